@@ -3,6 +3,7 @@
 // Units as in the file (degrees for angles); the core converts to radians where it computes.
 #include "Geometry.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
