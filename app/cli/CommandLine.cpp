@@ -1,0 +1,135 @@
+#include "CommandLine.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdarg>
+#include <cstdio>
+#include <iostream>
+
+namespace msts::cli {
+
+std::string ParsedArguments::value(const std::string &name, const std::string &fallback) const
+{
+    const auto it = values.find(name);
+    return it == values.end() || it->second.empty() ? fallback : it->second.back();
+}
+
+std::vector<std::string> ParsedArguments::all(const std::string &name) const
+{
+    const auto it = values.find(name);
+    return it == values.end() ? std::vector<std::string>{} : it->second;
+}
+
+ParsedArguments parseArguments(const std::vector<std::string> &arguments, const std::vector<OptionSpec> &options)
+{
+    std::vector<OptionSpec> specs = options;
+    specs.push_back({"help", "", "", false});
+    specs.push_back({"version", "", "", false});
+    ParsedArguments parsed;
+    bool optionsEnded = false;
+    for (std::size_t a = 0; a < arguments.size(); ++a) {
+        const std::string &arg = arguments[a];
+        if (optionsEnded || arg.size() < 2 || arg[0] != '-') {
+            parsed.positional.push_back(arg);
+            continue;
+        }
+        if (arg == "--") {
+            optionsEnded = true;
+            continue;
+        }
+        std::string name;
+        std::string inlineValue;
+        bool hasInlineValue = false;
+        if (arg == "-h") {
+            name = "help";
+        } else if (arg.rfind("--", 0) == 0) {
+            const std::size_t eq = arg.find('=');
+            name = arg.substr(2, eq == std::string::npos ? std::string::npos : eq - 2);
+            if (eq != std::string::npos) {
+                inlineValue = arg.substr(eq + 1);
+                hasInlineValue = true;
+            }
+        } else {
+            parsed.error = "unknown option '" + arg + "'";
+            return parsed;
+        }
+        const auto spec = std::find_if(specs.begin(), specs.end(), [&](const OptionSpec &s) { return s.name == name; });
+        if (spec == specs.end()) {
+            parsed.error = "unknown option '--" + name + "'";
+            return parsed;
+        }
+        std::string value;
+        if (spec->valueName.empty()) {
+            if (hasInlineValue) {
+                parsed.error = "option '--" + name + "' takes no value";
+                return parsed;
+            }
+        } else if (hasInlineValue) {
+            value = inlineValue;
+        } else if (a + 1 < arguments.size()) {
+            value = arguments[++a];
+        } else {
+            parsed.error = "option '--" + name + "' needs a value (" + spec->valueName + ")";
+            return parsed;
+        }
+        if (!spec->repeatable && !spec->valueName.empty() && parsed.isSet(name)) {
+            parsed.error = "option '--" + name + "' given more than once";
+            return parsed;
+        }
+        parsed.values[name].push_back(value);
+    }
+    return parsed;
+}
+
+std::string optionsHelp(const std::vector<OptionSpec> &options)
+{
+    std::vector<OptionSpec> all = options;
+    all.push_back({"help", "", "Show this help and exit.", false});
+    std::vector<std::string> left;
+    std::size_t width = 0;
+    for (const OptionSpec &o : all) {
+        std::string l = "  --" + o.name + (o.valueName.empty() ? "" : " " + o.valueName);
+        width = std::max(width, l.size());
+        left.push_back(l);
+    }
+    std::string text = "Options:\n";
+    for (std::size_t k = 0; k < all.size(); ++k)
+        text += left[k] + std::string(width - left[k].size() + 3, ' ') + all[k].help + "\n";
+    return text;
+}
+
+std::string versionText() { return std::string("msts ") + MSTS_VERSION; }
+
+std::string format(const char *pattern, ...)
+{
+    va_list args;
+    va_start(args, pattern);
+    va_list copy;
+    va_copy(copy, args);
+    const int size = std::vsnprintf(nullptr, 0, pattern, copy);
+    va_end(copy);
+    std::string out(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
+    if (size > 0)
+        std::vsnprintf(out.data(), out.size() + 1, pattern, args);
+    va_end(args);
+    return out;
+}
+
+bool parseInteger(const std::string &text, long long &value)
+{
+    const char *end = text.data() + text.size();
+    const auto result = std::from_chars(text.data(), end, value);
+    return !text.empty() && result.ec == std::errc{} && result.ptr == end;
+}
+
+bool parseNumber(const std::string &text, double &value)
+{
+    const char *end = text.data() + text.size();
+    const auto result = std::from_chars(text.data(), end, value);
+    return !text.empty() && result.ec == std::errc{} && result.ptr == end;
+}
+
+void printOut(const std::string &text) { std::cout << text << std::flush; }
+void printErr(const std::string &text) { std::cerr << text << std::flush; }
+
+} // namespace msts::cli

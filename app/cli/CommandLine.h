@@ -1,0 +1,54 @@
+#pragma once
+// The small argument parser the `msts` commands share, their exit codes and text helpers.
+// Options are `--name VALUE` or `--name=VALUE`; `--` ends the options; `-h` is `--help`.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace msts::cli {
+
+// Exit codes of every command.
+enum ExitCode : int {
+    kExitOk = 0,
+    kExitFailure = 1, // runtime failure: a file that cannot be written, an exception
+    kExitUsage = 2,   // bad usage or an invalid scenario
+};
+
+struct OptionSpec {
+    std::string name;      // without the dashes: "out"
+    std::string valueName; // empty: a flag
+    std::string help;
+    bool repeatable = false;
+};
+
+struct ParsedArguments {
+    std::map<std::string, std::vector<std::string>> values; // a flag holds one empty string
+    std::vector<std::string> positional;
+    std::string error; // empty: parsed
+
+    bool isSet(const std::string &name) const { return values.count(name) > 0; }
+    // The last value given, or fallback.
+    std::string value(const std::string &name, const std::string &fallback = {}) const;
+    std::vector<std::string> all(const std::string &name) const;
+};
+
+// --help is always accepted (and -h); --version too.
+ParsedArguments parseArguments(const std::vector<std::string> &arguments, const std::vector<OptionSpec> &options);
+
+// "  --out DIR      Write the run here." lines, aligned.
+std::string optionsHelp(const std::vector<OptionSpec> &options);
+
+// "msts 0.1.0"
+std::string versionText();
+
+// printf-style formatting into a std::string.
+std::string format(const char *pattern, ...) __attribute__((format(printf, 1, 2)));
+
+// Whole-string parses: false unless the text is exactly a number of that kind.
+bool parseInteger(const std::string &text, long long &value);
+bool parseNumber(const std::string &text, double &value);
+
+void printOut(const std::string &text);
+void printErr(const std::string &text);
+
+} // namespace msts::cli

@@ -1,0 +1,18 @@
+#pragma once
+// The `msts` commands. Each takes the arguments after its name and returns an exit code
+// (CommandLine.h); each has a help text for `msts help COMMAND` and `msts COMMAND --help`.
+#include <string>
+#include <vector>
+
+namespace msts::cli {
+
+int runCommand(const std::vector<std::string> &arguments);
+std::string runHelp();
+
+int validateCommand(const std::vector<std::string> &arguments);
+std::string validateHelp();
+
+int benchCommand(const std::vector<std::string> &arguments);
+std::string benchHelp();
+
+} // namespace msts::cli

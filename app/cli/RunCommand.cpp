@@ -1,0 +1,183 @@
+// msts run: one simulation of a scenario, written as a run folder (FORMATS.md "Run output").
+#include "CommandLine.h"
+#include "Commands.h"
+
+#include "PolicyRegistry.h"
+#include "RunSummary.h"
+#include "RunWriter.h"
+#include "ScenarioIo.h"
+#include "Simulation.h"
+
+#include <chrono>
+#include <exception>
+
+namespace msts::cli {
+namespace {
+
+const std::vector<OptionSpec> &runOptions()
+{
+    static const std::vector<OptionSpec> options{
+        {"out", "DIR", "Write the run folder here (required). An existing run folder is replaced.", false},
+        {"policy", "NAME", "Heading policy (same as --set policy.name=NAME).", false},
+        {"seed", "N", "Random seed (same as --set seed=N).", false},
+        {"duration-s", "S", "Simulated duration in seconds (same as --set time.duration_s=S).", false},
+        {"set", "KEY=VALUE", "Override a scenario field, e.g. receivers[1].speed_mps=90 (repeatable).", true},
+        {"version", "", "Show the version and exit.", false},
+    };
+    return options;
+}
+
+std::string joinedPolicyNames()
+{
+    std::string names;
+    for (const std::string &n : policyNames())
+        names += (names.empty() ? "" : ", ") + n;
+    return names;
+}
+
+// --policy, --seed and --duration-s become --set overrides, after a check that names the option.
+bool collectOverrides(const ParsedArguments &args, std::vector<std::string> &overrides, std::string &error)
+{
+    overrides = args.all("set");
+    if (args.isSet("policy")) {
+        const std::string name = args.value("policy");
+        if (!isPolicyName(name)) {
+            error = "--policy: unknown policy '" + name + "' (known: " + joinedPolicyNames() + ")";
+            return false;
+        }
+        overrides.push_back("policy.name=" + name);
+    }
+    if (args.isSet("seed")) {
+        long long seed = 0;
+        if (!parseInteger(args.value("seed"), seed) || seed < 0) {
+            error = "--seed: must be a non-negative integer (got '" + args.value("seed") + "')";
+            return false;
+        }
+        overrides.push_back("seed=" + args.value("seed"));
+    }
+    if (args.isSet("duration-s")) {
+        double duration = 0.0;
+        if (!parseNumber(args.value("duration-s"), duration)) {
+            error = "--duration-s: must be a number of seconds (got '" + args.value("duration-s") + "')";
+            return false;
+        }
+        overrides.push_back("time.duration_s=" + args.value("duration-s"));
+    }
+    return true;
+}
+
+void printSummary(const RunWriter &writer, const Simulation &sim, const RunSummary &summary, double wallTimeS)
+{
+    const Scenario &s = sim.scenario();
+    std::string text = "msts run: wrote " + writer.targetPath()
+        + " (tracks.csv, platforms.csv, measurements.csv, decisions.csv, run.json)\n";
+    text += format("scenario '%s', policy %s, seed %llu, %d steps of %g s\n", s.name.c_str(), sim.policyName().c_str(),
+                   static_cast<unsigned long long>(s.seed), summary.steps(), s.time.stepS);
+    text += format("%-20s %14s %12s %16s %14s  %s\n", "target", "final pos (m)", "RMS pos (m)", "final vel (m/s)",
+                   "RMS vel (m/s)", "diverged");
+    for (const TargetSummary &t : summary.targets())
+        text += format("%-20s %14.2f %12.2f %16.3f %14.3f  %s\n", t.name.c_str(), t.finalPositionErrorM,
+                       t.rmsPositionErrorM, t.finalVelocityErrorMps, t.rmsVelocityErrorMps,
+                       t.diverged ? "yes" : "no");
+    const RunCounters &c = sim.counters();
+    text += format("policy compute time: %.1f us per step (mean)\n", summary.meanComputeUs());
+    text += format("counters: excluded channels %lld, prior fallbacks %lld, rejected updates %lld, "
+                   "invalid headings %lld\n",
+                   static_cast<long long>(c.excludedChannels), static_cast<long long>(c.priorFallbacks),
+                   static_cast<long long>(c.rejectedUpdates), static_cast<long long>(c.invalidHeadings));
+    if (writer.nonFiniteCells() > 0)
+        text += format("warning: %lld non-finite values written as empty cells\n",
+                       static_cast<long long>(writer.nonFiniteCells()));
+    text += format("wall time: %.2f s\n", wallTimeS);
+    printOut(text);
+}
+
+} // namespace
+
+std::string runHelp()
+{
+    return "Usage: msts run SCENARIO --out DIR [OPTIONS]\n"
+           "Runs one simulation of SCENARIO (a *.msts.json file) and writes its output folder DIR:\n"
+           "tracks.csv, platforms.csv, measurements.csv, decisions.csv and run.json. The folder\n"
+           "appears only when the run is complete.\n\n"
+        + optionsHelp(runOptions())
+        + "\nExit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario.\n";
+}
+
+int runCommand(const std::vector<std::string> &arguments)
+{
+    const ParsedArguments args = parseArguments(arguments, runOptions());
+    if (!args.error.empty()) {
+        printErr("msts run: " + args.error + " (see msts run --help)\n");
+        return kExitUsage;
+    }
+    if (args.isSet("help")) {
+        printOut(runHelp());
+        return kExitOk;
+    }
+    if (args.isSet("version")) {
+        printOut(versionText() + "\n");
+        return kExitOk;
+    }
+    if (args.positional.size() != 1) {
+        printErr(format("msts run: expected one SCENARIO file, got %zu (see msts run --help)\n", args.positional.size()));
+        return kExitUsage;
+    }
+    if (!args.isSet("out") || args.value("out").empty()) {
+        printErr("msts run: --out DIR is required (see msts run --help)\n");
+        return kExitUsage;
+    }
+    std::vector<std::string> overrides;
+    std::string error;
+    if (!collectOverrides(args, overrides, error)) {
+        printErr("msts run: " + error + "\n");
+        return kExitUsage;
+    }
+    const std::string &path = args.positional.front();
+    const ScenarioLoadResult loaded = loadScenarioFile(path, overrides);
+    if (!loaded.ok()) {
+        for (const ScenarioError &e : loaded.errors)
+            printErr(e.message + "\n");
+        if (loaded.errors.empty())
+            printErr(path + ": invalid scenario\n");
+        return kExitUsage;
+    }
+
+    try {
+        const auto started = std::chrono::steady_clock::now();
+        Simulation sim(*loaded.scenario);
+        RunWriter writer(args.value("out"));
+        if (!writer.open(sim.scenario())) {
+            printErr("msts run: " + writer.errorString() + "\n");
+            return kExitFailure;
+        }
+        RunSummary summary(sim.scenario());
+        if (!writer.writeStep(sim.initialRecord())) {
+            printErr("msts run: " + writer.errorString() + "\n");
+            return kExitFailure;
+        }
+        while (!sim.finished()) {
+            const StepRecord &record = sim.step();
+            summary.add(record);
+            if (!writer.writeStep(record)) {
+                printErr("msts run: " + writer.errorString() + "\n");
+                return kExitFailure;
+            }
+        }
+        RunInfo info;
+        info.runIndex = 0;
+        info.counters = sim.counters();
+        info.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        if (!writer.commit(info)) {
+            printErr("msts run: " + writer.errorString() + "\n");
+            return kExitFailure;
+        }
+        printSummary(writer, sim, summary, info.wallTimeS);
+    } catch (const std::exception &e) {
+        printErr("msts run: " + path + ": " + e.what() + "\n");
+        return kExitFailure;
+    }
+    return kExitOk;
+}
+
+} // namespace msts::cli

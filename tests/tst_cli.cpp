@@ -1,0 +1,307 @@
+// Smoke tests of the `msts` executable: help and version, validate and a short run of every file
+// in scenarios/, exit codes and messages of bad usage, and the benchmark.
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+struct Result {
+    bool finished = false; // exited normally within the timeout
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+Result runMsts(const QStringList &arguments, int timeoutMs = 120000)
+{
+    QProcess process;
+    process.start(QStringLiteral(MSTS_CLI_PATH), arguments);
+    Result r;
+    if (!process.waitForStarted(10000))
+        return r;
+    const bool done = process.waitForFinished(timeoutMs);
+    if (!done)
+        process.kill();
+    r.finished = done && process.exitStatus() == QProcess::NormalExit;
+    r.exitCode = process.exitCode();
+    r.out = QString::fromUtf8(process.readAllStandardOutput());
+    r.err = QString::fromUtf8(process.readAllStandardError());
+    return r;
+}
+
+QString describe(const Result &r)
+{
+    return QStringLiteral("exit %1\nstdout:\n%2\nstderr:\n%3").arg(r.exitCode).arg(r.out, r.err);
+}
+
+QStringList scenarioFiles()
+{
+    const QDir dir(QStringLiteral(MSTS_SOURCE_DIR "/scenarios"));
+    QStringList files;
+    for (const QString &name : dir.entryList({QStringLiteral("*.msts.json")}, QDir::Files, QDir::Name))
+        files << dir.filePath(name);
+    return files;
+}
+
+// The data rows of a test over scenarios/, or one empty row (then the test skips) when none exist yet.
+void addScenarioRows()
+{
+    QTest::addColumn<QString>("path");
+    const QStringList files = scenarioFiles();
+    for (const QString &f : files)
+        QTest::newRow(qPrintable(QFileInfo(f).fileName())) << f;
+    if (files.isEmpty())
+        QTest::newRow("no scenarios") << QString();
+}
+
+const char *const kMinimalScenario = R"({
+  "format": "msts-scenario",
+  "version": 1,
+  "name": "minimal",
+  "transmitters": [ { "name": "Base", "position_m": [0, 0] } ],
+  "receivers": [ { "name": "UAV 1", "position_m": [10000, 20000] },
+                 { "name": "UAV 2", "position_m": [10000, 10000] } ],
+  "targets": [ { "name": "Target", "position_m": [0, 50000] } ]
+}
+)";
+
+bool writeFile(const QString &path, const QByteArray &bytes)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
+}
+
+} // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void helpOnEveryCommand_data();
+    void helpOnEveryCommand();
+    void version();
+    void validateEveryScenario_data();
+    void validateEveryScenario();
+    void validateReportsTheFileAndKey();
+    void validateReportsSyntaxErrorsWithLineAndColumn();
+    void runEveryScenario_data();
+    void runEveryScenario();
+    void runPrintsASummary();
+    void runWithABadSetFails();
+    void runWithBadUsageFails_data();
+    void runWithBadUsageFails();
+    void unknownCommandOrOptionFails();
+    void benchPrintsTheTableAndRatios();
+
+private:
+    QTemporaryDir m_dir;
+    QString m_minimal;
+};
+
+void TestCli::initTestCase()
+{
+    QVERIFY(QFileInfo(QStringLiteral(MSTS_CLI_PATH)).isExecutable());
+    QVERIFY(m_dir.isValid());
+    m_minimal = m_dir.filePath(QStringLiteral("minimal.msts.json"));
+    QVERIFY(writeFile(m_minimal, kMinimalScenario));
+}
+
+void TestCli::helpOnEveryCommand_data()
+{
+    QTest::addColumn<QStringList>("arguments");
+    QTest::addColumn<QString>("usage");
+    QTest::newRow("--help") << QStringList{"--help"} << "Usage: msts COMMAND";
+    QTest::newRow("help") << QStringList{"help"} << "Usage: msts COMMAND";
+    QTest::newRow("help run") << QStringList{"help", "run"} << "Usage: msts run";
+    QTest::newRow("run --help") << QStringList{"run", "--help"} << "Usage: msts run";
+    QTest::newRow("validate --help") << QStringList{"validate", "--help"} << "Usage: msts validate";
+    QTest::newRow("bench --help") << QStringList{"bench", "--help"} << "Usage: msts bench";
+    QTest::newRow("run -h") << QStringList{"run", "-h"} << "Usage: msts run";
+}
+
+void TestCli::helpOnEveryCommand()
+{
+    QFETCH(QStringList, arguments);
+    QFETCH(QString, usage);
+    const Result r = runMsts(arguments);
+    QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
+    QVERIFY2(r.out.startsWith(usage), qPrintable(describe(r)));
+    QVERIFY(r.err.isEmpty());
+    if (arguments.contains(QStringLiteral("run")))
+        for (const char *option : {"--out", "--policy", "--seed", "--duration-s", "--set"})
+            QVERIFY2(r.out.contains(QLatin1String(option)), option);
+}
+
+void TestCli::version()
+{
+    const Result r = runMsts({QStringLiteral("--version")});
+    QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
+    QCOMPARE(r.out, QStringLiteral("msts " MSTS_VERSION "\n"));
+    QCOMPARE(r.out, QStringLiteral("msts 0.1.0\n"));
+}
+
+void TestCli::validateEveryScenario_data() { addScenarioRows(); }
+
+void TestCli::validateEveryScenario()
+{
+    QFETCH(QString, path);
+    if (path.isEmpty())
+        QSKIP("scenarios/ holds no *.msts.json yet");
+    const Result r = runMsts({QStringLiteral("validate"), path});
+    QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
+    QCOMPARE(r.out, path + QStringLiteral(": ok\n"));
+}
+
+void TestCli::validateReportsTheFileAndKey()
+{
+    QByteArray bad = kMinimalScenario;
+    bad.replace("[10000, 10000] }", "[10000, 10000], \"speed_mps\": -3 }");
+    const QString badPath = m_dir.filePath(QStringLiteral("bad-speed.msts.json"));
+    QVERIFY(writeFile(badPath, bad));
+    const Result r = runMsts({QStringLiteral("validate"), m_minimal, badPath});
+    QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
+    QVERIFY2(r.err.contains(QStringLiteral("bad-speed.msts.json")), qPrintable(describe(r)));
+    QVERIFY2(r.err.contains(QStringLiteral("receivers[1].speed_mps")), qPrintable(describe(r)));
+    QVERIFY2(r.out.contains(m_minimal + QStringLiteral(": ok")), qPrintable(describe(r))); // the good one still
+    QVERIFY(!r.out.contains(QStringLiteral("bad-speed.msts.json: ok")));
+}
+
+void TestCli::validateReportsSyntaxErrorsWithLineAndColumn()
+{
+    const QString badPath = m_dir.filePath(QStringLiteral("bad-syntax.msts.json"));
+    QVERIFY(writeFile(badPath, "{\n  \"format\": \"msts-scenario\",\n  \"version\": 1,,\n}\n"));
+    const Result r = runMsts({QStringLiteral("validate"), badPath});
+    QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
+    const QRegularExpression location(QRegularExpression::escape(badPath) + QStringLiteral(":\\d+:\\d+: "));
+    QVERIFY2(location.match(r.err).hasMatch(), qPrintable(describe(r)));
+}
+
+void TestCli::runEveryScenario_data() { addScenarioRows(); }
+
+void TestCli::runEveryScenario()
+{
+    QFETCH(QString, path);
+    if (path.isEmpty())
+        QSKIP("scenarios/ holds no *.msts.json yet");
+    const QString out = m_dir.filePath(QStringLiteral("runs/") + QFileInfo(path).fileName());
+    const Result r = runMsts({QStringLiteral("run"), path, QStringLiteral("--duration-s"), QStringLiteral("30"),
+                              QStringLiteral("--out"), out},
+                             300000);
+    QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
+    for (const char *file : {"tracks.csv", "platforms.csv", "measurements.csv", "decisions.csv", "run.json"})
+        QVERIFY2(QFileInfo(out + '/' + file).isFile(), file);
+    QFile runFile(out + QStringLiteral("/run.json"));
+    QVERIFY(runFile.open(QIODevice::ReadOnly));
+    const QJsonObject run = QJsonDocument::fromJson(runFile.readAll()).object();
+    QCOMPARE(run[QStringLiteral("format")].toString(), QStringLiteral("msts-run"));
+    const double stepS = run[QStringLiteral("scenario")].toObject()[QStringLiteral("time")].toObject()[QStringLiteral("step_s")].toDouble();
+    QCOMPARE(run[QStringLiteral("steps")].toInt() * stepS, 30.0);
+    // Nothing but the run folder in its parent.
+    const QStringList left = QDir(m_dir.filePath(QStringLiteral("runs")))
+                                 .entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden);
+    for (const QString &name : left)
+        QVERIFY2(!name.startsWith(QLatin1Char('.')), qPrintable(name));
+}
+
+void TestCli::runPrintsASummary()
+{
+    const QString out = m_dir.filePath(QStringLiteral("summary-run"));
+    const Result r = runMsts({QStringLiteral("run"), m_minimal, QStringLiteral("--duration-s"), QStringLiteral("20"),
+                              QStringLiteral("--policy"), QStringLiteral("random"), QStringLiteral("--seed"),
+                              QStringLiteral("7"), QStringLiteral("--out"), out});
+    QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
+    QVERIFY2(r.out.contains(QDir::cleanPath(out)), qPrintable(describe(r)));
+    for (const char *text : {"20 steps", "policy random", "seed 7", "Target", "RMS pos (m)", "diverged",
+                             "us per step", "excluded channels"})
+        QVERIFY2(r.out.contains(QLatin1String(text)), text);
+    QFile decisions(out + QStringLiteral("/decisions.csv"));
+    QVERIFY(decisions.open(QIODevice::ReadOnly));
+    QCOMPARE(decisions.readAll().count('\n'), 21);
+    // Running again into the same folder replaces the run.
+    const Result again = runMsts({QStringLiteral("run"), m_minimal, QStringLiteral("--duration-s"),
+                                  QStringLiteral("10"), QStringLiteral("--out"), out});
+    QVERIFY2(again.finished && again.exitCode == 0, qPrintable(describe(again)));
+    decisions.close();
+    QVERIFY(decisions.open(QIODevice::ReadOnly));
+    QCOMPARE(decisions.readAll().count('\n'), 11);
+}
+
+void TestCli::runWithABadSetFails()
+{
+    const QString out = m_dir.filePath(QStringLiteral("bad-set-run"));
+    const Result r = runMsts({QStringLiteral("run"), m_minimal, QStringLiteral("--set"),
+                              QStringLiteral("receivers[1].speed_mps=-3"), QStringLiteral("--out"), out});
+    QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
+    QVERIFY2(r.err.contains(QStringLiteral("--set")), qPrintable(describe(r)));
+    QVERIFY2(r.err.contains(QStringLiteral("receivers[1].speed_mps")), qPrintable(describe(r)));
+    QVERIFY(!QFileInfo::exists(out));
+}
+
+void TestCli::runWithBadUsageFails_data()
+{
+    QTest::addColumn<QStringList>("extra");
+    QTest::addColumn<QString>("named"); // what the message must name
+    QTest::newRow("no --out") << QStringList{} << "--out";
+    QTest::newRow("unknown option") << QStringList{"--out", "x", "--frobnicate"} << "--frobnicate";
+    QTest::newRow("bad --policy") << QStringList{"--out", "x", "--policy", "best"} << "--policy";
+    QTest::newRow("bad --seed") << QStringList{"--out", "x", "--seed", "minus one"} << "--seed";
+    QTest::newRow("bad --duration-s") << QStringList{"--out", "x", "--duration-s", "long"} << "--duration-s";
+    QTest::newRow("--set without =") << QStringList{"--out", "x", "--set", "seed"} << "--set";
+    QTest::newRow("--set unknown key") << QStringList{"--out", "x", "--set", "polcy.name=mii"} << "polcy";
+    QTest::newRow("--out without value") << QStringList{"--out"} << "--out";
+}
+
+void TestCli::runWithBadUsageFails()
+{
+    QFETCH(QStringList, extra);
+    QFETCH(QString, named);
+    const QString out = m_dir.filePath(QStringLiteral("x"));
+    extra.replaceInStrings(QRegularExpression(QStringLiteral("^x$")), out);
+    const Result r = runMsts(QStringList{QStringLiteral("run"), m_minimal} + extra);
+    QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
+    QVERIFY2(r.err.contains(named), qPrintable(describe(r)));
+    QVERIFY(!QFileInfo::exists(out));
+}
+
+void TestCli::unknownCommandOrOptionFails()
+{
+    Result r = runMsts({QStringLiteral("frobnicate")});
+    QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
+    QVERIFY(r.err.contains(QStringLiteral("frobnicate")));
+    r = runMsts({QStringLiteral("--frobnicate")});
+    QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
+    QVERIFY(r.err.contains(QStringLiteral("--frobnicate")));
+    r = runMsts({});
+    QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
+    r = runMsts({QStringLiteral("validate")});
+    QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
+    r = runMsts({QStringLiteral("validate"), m_dir.filePath(QStringLiteral("missing.msts.json"))});
+    QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
+    QVERIFY(r.err.contains(QStringLiteral("missing.msts.json")));
+}
+
+void TestCli::benchPrintsTheTableAndRatios()
+{
+    QStringList arguments{QStringLiteral("bench"), QStringLiteral("--steps"), QStringLiteral("20"),
+                          QStringLiteral("--repeat"), QStringLiteral("3")};
+    // The default scenario is the source tree's paper-2010; until it exists, the minimal one.
+    if (!QFileInfo::exists(QStringLiteral(MSTS_SOURCE_DIR "/scenarios/paper-2010.msts.json")))
+        arguments << m_minimal;
+    const Result r = runMsts(arguments, 500000);
+    QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
+    for (const char *text : {"median us", "p95 us", "quasi-newton", "grid", "mia", "random", "fixed", "Ekf::update",
+                             "steps/s", "ratio MII grid / MIA", "ratio ECM grid / ECM quasi-Newton",
+                             "within 1% of the grid", "UAV 3"})
+        QVERIFY2(r.out.contains(QLatin1String(text)), text);
+    QCOMPARE(r.out.count(QStringLiteral("ratio MII grid / MIA")), 2); // the scenario and its 3-UAV variant
+}
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "tst_cli.moc"
