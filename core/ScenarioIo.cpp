@@ -1,5 +1,7 @@
 #include "ScenarioIo.h"
 
+#include "PolicyRegistry.h"
+
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -18,12 +20,6 @@
 #include <utility>
 
 namespace msts {
-
-const std::vector<std::string> &knownPolicyNames()
-{
-    static const std::vector<std::string> names{"ecm", "mii", "mia", "random", "fixed"};
-    return names;
-}
 
 namespace {
 
@@ -1190,7 +1186,7 @@ private:
         const std::string p = "policy";
         checkKeys(o, p, kPolicyKeys);
         if (const auto v = member(o, "name")) {
-            const auto &known = knownPolicyNames();
+            const auto &known = policyNames();
             const std::string name = v->isString() ? v->toString().toStdString() : std::string();
             if (!v->isString() || std::find(known.begin(), known.end(), name) == known.end())
                 error("policy.name", "unknown policy " + describe(*v) + " (known: " + joinNames(known) + ")");

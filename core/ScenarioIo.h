@@ -57,7 +57,4 @@ QByteArray serializeScenario(const Scenario &scenario);
 // naming the file.
 bool saveScenarioFile(const Scenario &scenario, const std::string &path, std::string *error);
 
-// The valid values of policy.name. For now a fixed list; to be wired to the policy registry.
-const std::vector<std::string> &knownPolicyNames();
-
 } // namespace msts

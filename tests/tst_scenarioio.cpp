@@ -1,6 +1,7 @@
 // Scenario files (core/ScenarioIo): every file in scenarios/ loads, save/load round trips, every
 // validation rule of FORMATS.md gives an error naming the file, the key path and the reason, and
 // --set overrides work and are reported as --set.
+#include "PolicyRegistry.h"
 #include "ScenarioIo.h"
 
 #include <QDir>
@@ -1114,7 +1115,7 @@ void TestScenarioIo::validateScenarioInCode()
 
 void TestScenarioIo::knownPolicies()
 {
-    const auto &names = knownPolicyNames();
+    const auto &names = policyNames();
     for (const char *name : {"ecm", "mii", "mia", "random", "fixed"}) {
         QVERIFY(std::find(names.begin(), names.end(), name) != names.end());
         const ScenarioLoadResult r = parseScenario(kExample, kSource, {std::string("policy.name=") + name});

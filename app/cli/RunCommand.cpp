@@ -4,11 +4,10 @@
 
 #include "PolicyRegistry.h"
 #include "RunSummary.h"
-#include "RunWriter.h"
+#include "RunToFolder.h"
 #include "ScenarioIo.h"
 #include "Simulation.h"
 
-#include <chrono>
 #include <exception>
 
 namespace msts::cli {
@@ -66,10 +65,10 @@ bool collectOverrides(const ParsedArguments &args, std::vector<std::string> &ove
     return true;
 }
 
-void printSummary(const RunWriter &writer, const Simulation &sim, const RunSummary &summary, double wallTimeS)
+void printSummary(const RunOutcome &outcome, const Simulation &sim, const RunSummary &summary)
 {
     const Scenario &s = sim.scenario();
-    std::string text = "msts run: wrote " + writer.targetPath()
+    std::string text = "msts run: wrote " + outcome.targetPath
         + " (tracks.csv, platforms.csv, measurements.csv, decisions.csv, run.json)\n";
     text += format("scenario '%s', policy %s, seed %llu, %d steps of %g s\n", s.name.c_str(), sim.policyName().c_str(),
                    static_cast<unsigned long long>(s.seed), summary.steps(), s.time.stepS);
@@ -85,10 +84,10 @@ void printSummary(const RunWriter &writer, const Simulation &sim, const RunSumma
                    "invalid headings %lld\n",
                    static_cast<long long>(c.excludedChannels), static_cast<long long>(c.priorFallbacks),
                    static_cast<long long>(c.rejectedUpdates), static_cast<long long>(c.invalidHeadings));
-    if (writer.nonFiniteCells() > 0)
+    if (outcome.nonFiniteCells > 0)
         text += format("warning: %lld non-finite values written as empty cells\n",
-                       static_cast<long long>(writer.nonFiniteCells()));
-    text += format("wall time: %.2f s\n", wallTimeS);
+                       static_cast<long long>(outcome.nonFiniteCells));
+    text += format("wall time: %.2f s\n", outcome.wallTimeS);
     printOut(text);
 }
 
@@ -144,35 +143,14 @@ int runCommand(const std::vector<std::string> &arguments)
     }
 
     try {
-        const auto started = std::chrono::steady_clock::now();
         Simulation sim(*loaded.scenario);
-        RunWriter writer(args.value("out"));
-        if (!writer.open(sim.scenario())) {
-            printErr("msts run: " + writer.errorString() + "\n");
-            return kExitFailure;
-        }
         RunSummary summary(sim.scenario());
-        if (!writer.writeStep(sim.initialRecord())) {
-            printErr("msts run: " + writer.errorString() + "\n");
+        const RunOutcome outcome = runToFolder(sim, args.value("out"), &summary);
+        if (!outcome.ok) {
+            printErr("msts run: " + outcome.error + "\n");
             return kExitFailure;
         }
-        while (!sim.finished()) {
-            const StepRecord &record = sim.step();
-            summary.add(record);
-            if (!writer.writeStep(record)) {
-                printErr("msts run: " + writer.errorString() + "\n");
-                return kExitFailure;
-            }
-        }
-        RunInfo info;
-        info.runIndex = 0;
-        info.counters = sim.counters();
-        info.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        if (!writer.commit(info)) {
-            printErr("msts run: " + writer.errorString() + "\n");
-            return kExitFailure;
-        }
-        printSummary(writer, sim, summary, info.wallTimeS);
+        printSummary(outcome, sim, summary);
     } catch (const std::exception &e) {
         printErr("msts run: " + path + ": " + e.what() + "\n");
         return kExitFailure;
