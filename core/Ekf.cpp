@@ -16,7 +16,7 @@ void Ekf::predict(const Mat4 &A, const Mat4 &Q)
 {
     m_x = A * m_x;
     m_P = A * m_P * A.transpose() + Q;
-    m_P = 0.5 * (m_P + m_P.transpose());
+    m_P = (0.5 * (m_P + m_P.transpose())).eval(); // eval: the transpose would alias
 }
 
 bool Ekf::update(const std::vector<Observation> &observations)
@@ -36,7 +36,7 @@ bool Ekf::update(const std::vector<Observation> &observations)
         x += K * innovation;
         const Mat4 IKH = Mat4::Identity() - K * H;
         P = IKH * P * IKH.transpose() + K * R * K.transpose(); // Joseph form
-        P = 0.5 * (P + P.transpose());
+        P = (0.5 * (P + P.transpose())).eval();
     }
     if (!x.allFinite() || !P.allFinite())
         return false;

@@ -13,7 +13,7 @@ void Pcrlb::advance(const Mat4 &A, const Mat4 &Q, const Mat4 &phiAtTruth)
 {
     const Mat4 predictedBound = Q + A * bound() * A.transpose();
     m_J = predictedBound.ldlt().solve(Mat4::Identity()) + phiAtTruth;
-    m_J = 0.5 * (m_J + m_J.transpose());
+    m_J = (0.5 * (m_J + m_J.transpose())).eval(); // eval: the transpose would alias
 }
 
 Mat4 Pcrlb::bound() const
