@@ -1,0 +1,132 @@
+#pragma once
+// The harmonic model behind MIA (MODEL.md 7.3 and 8, paper Sec. III-C, eq. 36-37): a trigonometric
+// series in the heading,
+//     J(theta) ~ a0 + sum_{m=1..K} ( a_m cos m theta + b_m sin m theta ),     K = 2M harmonics,
+// fitted by least squares to L samples at theta_l = 2 pi l / L, and its maximisation over arcs of
+// headings. Coefficients are stored as [a0, a1, b1, a2, b2, ..., aK, bK].
+#include "PolicyContext.h" // HeadingInterval
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <complex>
+#include <limits>
+#include <span>
+#include <vector>
+
+namespace msts {
+
+// The least-squares fit. The pseudo-inverse of the L x (2K+1) design matrix depends only on L and
+// K, so it is computed once here and a fit is one matrix-vector product.
+class TrigonometricFit {
+public:
+    TrigonometricFit(int sampleCount, int harmonics);
+
+    int sampleCount() const { return m_sampleCount; }
+    int harmonics() const { return m_harmonics; }
+    int coefficientCount() const { return 2 * m_harmonics + 1; }
+    // theta_l = 2 pi l / L, from east, on the full circle.
+    double sampleHeadingRad(int l) const { return 2.0 * kPi * l / m_sampleCount; }
+    const Eigen::MatrixXd &pseudoInverse() const { return m_pseudoInverse; }
+
+    // coefficients = pinv * samples; coefficients must already have coefficientCount() rows.
+    void fit(const Eigen::Ref<const Eigen::VectorXd> &samples, Eigen::Ref<Eigen::VectorXd> coefficients) const
+    {
+        coefficients.noalias() = m_pseudoInverse * samples;
+    }
+
+private:
+    int m_sampleCount = 0;
+    int m_harmonics = 0;
+    Eigen::MatrixXd m_pseudoInverse;
+};
+
+// A series and its first two derivatives with respect to the heading at one point.
+struct SeriesPoint {
+    double value = 0.0;
+    double slope = 0.0;
+    double curvature = 0.0;
+};
+double seriesValue(const Eigen::Ref<const Eigen::VectorXd> &coefficients, double thetaRad);
+SeriesPoint seriesPoint(const Eigen::Ref<const Eigen::VectorXd> &coefficients, double thetaRad);
+// The same at the heading whose cosine and sine are given.
+SeriesPoint seriesPointOnCircle(const Eigen::Ref<const Eigen::VectorXd> &coefficients, double cosTheta,
+                                double sinTheta);
+
+struct ArcMaximum {
+    bool found = false; // false: no arc, or (log sum) no point where every fit is positive
+    double headingRad = 0.0;
+    double value = -std::numeric_limits<double>::infinity();
+};
+
+// Maximisation of fitted series over a union of arcs [loRad, hiRad] (unwrapped, hiRad - loRad <=
+// 2 pi being the usual case; the whole circle is [theta - pi, theta + pi]). The buffers for the
+// polynomial roots and the dense scans are owned here and sized once, so that maximise() does not
+// allocate in the policy's per-step loop.
+class ArcMaximiser {
+public:
+    // How the polynomial's roots are found: the Aberth-Ehrlich iteration (fast; it falls back on
+    // the companion matrix if it does not converge), or the companion matrix's eigenvalues always.
+    enum class RootFinder { Aberth, Companion };
+
+    explicit ArcMaximiser(int harmonics, RootFinder rootFinder = RootFinder::Aberth);
+
+    int harmonics() const { return m_harmonics; }
+    RootFinder rootFinder() const { return m_rootFinder; }
+
+    // The stationary headings of the series, in (-pi, pi]: the angles of the roots of the
+    // degree-2K polynomial z^K J'(theta), z = exp(i theta), in whose coefficients z^(K+m) has
+    // m (b_m + i a_m) / 2 and z^(K-m) has m (b_m - i a_m) / 2. Every root gives its angle (the
+    // projection onto the unit circle), with no tolerance on | |z| - 1 |: rounding moves a root of
+    // multiplicity m off the circle by ~eps^(1/m) (6e-6 for a triple one), so a tolerance could
+    // only lose true stationary points, while the roots off the circle are at most 2K extra
+    // candidates, harmless where every candidate is scored on the series. The span points into
+    // this object's buffer.
+    std::span<const double> stationaryHeadings(const Eigen::Ref<const Eigen::VectorXd> &coefficients);
+
+    // The maximum of one series over the arcs (MODEL.md 7.3): candidates are every arc's ends and
+    // the stationary headings inside it, each scored on the series. Ties: the first candidate.
+    ArcMaximum maximise(const Eigen::Ref<const Eigen::VectorXd> &coefficients, std::span<const HeadingInterval> arcs);
+
+    // The maximum of sum_t w_t ln(series_t) over the arcs (MODEL.md 8), one series per column of
+    // coefficients: a dense scan of each arc (kScanIntervals + 1 points, ends included), then a
+    // safeguarded Newton refinement on the analytic derivatives from every local maximum of the
+    // scan. Points where a series with non-zero weight is <= 0 score -infinity and are skipped.
+    ArcMaximum maximiseLogSum(const Eigen::Ref<const Eigen::MatrixXd> &coefficients, std::span<const double> weights,
+                              std::span<const HeadingInterval> arcs);
+
+    // The log-sum objective at one heading, with its first two derivatives (slope and curvature
+    // are zero where the value is -infinity).
+    SeriesPoint logSumPoint(const Eigen::Ref<const Eigen::MatrixXd> &coefficients, std::span<const double> weights,
+                            double thetaRad);
+
+    static constexpr int kScanIntervals = 64;
+
+private:
+    using Complex = std::complex<double>;
+
+    // Roots of sum_k m_polynomial[k] z^k for k = 0..degree (degree >= 1, leading coefficient non
+    // zero) into m_roots, by the chosen root finder.
+    void findRoots(int degree);
+    bool aberth(const Complex *p, int degree);
+    void companionRoots(const Complex *p, int degree);
+    void fillHarmonicTable(double thetaRad);
+    // Safeguarded Newton ascent of the log sum inside [loRad, hiRad], from startRad.
+    ArcMaximum refineLogSum(const Eigen::Ref<const Eigen::MatrixXd> &coefficients, std::span<const double> weights,
+                            double loRad, double hiRad, double startRad, double startValue);
+
+    int m_harmonics = 0;
+    RootFinder m_rootFinder = RootFinder::Aberth;
+    std::vector<Complex> m_polynomial; // 2K + 1 coefficients, z^0 first
+    std::vector<Complex> m_roots;
+    std::vector<double> m_moduli; // |p_k|
+    std::vector<char> m_converged;
+    std::vector<double> m_angles;
+    std::vector<Complex> m_unitRoots;       // the roots projected onto the unit circle
+    std::vector<Complex> m_startDirections; // Aberth's starting directions for degree 2K
+    std::vector<double> m_harmonicTable; // cos m theta, sin m theta, m = 1..K
+    std::vector<double> m_scan;          // the dense scan's values
+    Eigen::MatrixXcd m_companion;
+    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> m_eigenSolver;
+};
+
+} // namespace msts
