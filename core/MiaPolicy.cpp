@@ -95,17 +95,22 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
     if (context.transmitterCount() != m_transmitters)
         prepare(context.transmitterCount());
 
-    // Rank deficiency (MODEL.md 7.2): the same per-target decision as MII.
-    const std::vector<char> priorForms = miiPriorForms(context);
-    for (const char prior : priorForms)
-        decision.priorFallbacks += prior ? 1 : 0;
-    decision.costKind = decision.priorFallbacks > 0 ? CostKind::LogDetPrior : CostKind::LogDet;
-
-    // Phi_i at the previous headings, once per step and target: the Jacobi point.
+    // Phi_i at the previous headings, once per step and target: the Jacobi point. Its usable
+    // channels decide the rank deficiency (MODEL.md 7.2) exactly as miiPriorForms does for MII.
     m_previousInformation.resize(static_cast<std::size_t>(T) * N);
-    for (int t = 0; t < T; ++t)
-        for (int i = 0; i < N; ++i)
-            m_previousInformation[t * N + i] = context.receiverInformation(t, i, decision.headingsRad[i]);
+    m_priorForms.assign(T, 0);
+    for (int t = 0; t < T; ++t) {
+        int usable = 0;
+        for (int i = 0; i < N; ++i) {
+            int receiverUsable = 0;
+            m_previousInformation[t * N + i] = context.receiverInformation(t, i, decision.headingsRad[i], nullptr, &receiverUsable);
+            usable += receiverUsable;
+        }
+        m_priorForms[t] = usable < 2 ? 1 : 0;
+        decision.priorFallbacks += m_priorForms[t];
+    }
+    const std::vector<char> &priorForms = m_priorForms;
+    decision.costKind = decision.priorFallbacks > 0 ? CostKind::LogDetPrior : CostKind::LogDet;
     m_coefficients.resize(m_fit.coefficientCount(), T);
     m_weights.resize(T);
     for (int t = 0; t < T; ++t)
@@ -135,7 +140,7 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
                 if (j != i)
                     others += m_previousInformation[t * N + j];
             for (int l = 0; l < L; ++l) {
-                const Mat4 phi = others + context.receiverInformation(t, i, m_fit.sampleHeadingRad(l));
+                const Mat4 phi = others + context.receiverInformation(t, i, m_fit.sampleUnit(l));
                 m_samples[l] = positiveDeterminant(phi);
             }
             m_fit.fit(m_samples, m_coefficients.col(t)); // the harmonic model of eq. (37)

@@ -35,6 +35,7 @@ private:
     ArcMaximiser m_maximiser;
     // Per step, sized once: Phi_i at the previous headings, index t * N + i.
     std::vector<Mat4> m_previousInformation;
+    std::vector<char> m_priorForms;
     Eigen::VectorXd m_samples;      // J_i(theta_l)
     Eigen::MatrixXd m_coefficients; // one column of fit coefficients per target
     std::vector<double> m_weights;

@@ -23,42 +23,51 @@ std::vector<double> PolicyContext::previousHeadings() const
     return headings;
 }
 
+void PolicyContext::moveAlong(int receiver, const Vec2 &headingUnit, Vec2 &positionM, Vec2 &velocityMps) const
+{
+    const ReceiverKinematics &previous = receivers[receiver];
+    velocityMps = previous.mobile ? Vec2(previous.speedMps * headingUnit) : Vec2::Zero();
+    positionM = previous.positionM + stepS * velocityMps; // eq. (15); a fixed receiver stays
+}
+
 ReceiverKinematics PolicyContext::receiverAt(int receiver, double headingRad) const
 {
     ReceiverKinematics next = receivers[receiver];
-    if (!next.mobile) {
-        next.velocityMps = Vec2::Zero();
-        return next;
-    }
-    const Vec2 u = unitVector(headingRad);
-    next.headingRad = headingRad;
-    next.velocityMps = next.speedMps * u;
-    next.positionM = receivers[receiver].positionM + stepS * next.velocityMps; // eq. (15)
+    moveAlong(receiver, unitVector(headingRad), next.positionM, next.velocityMps);
+    if (next.mobile)
+        next.headingRad = headingRad;
     return next;
 }
 
 Mat4 PolicyContext::receiverInformation(int target, int receiver, double headingRad, Mat4 *dPhi,
                                         int *usableChannels) const
 {
-    const ReceiverKinematics rx = receiverAt(receiver, headingRad);
+    return receiverInformation(target, receiver, unitVector(headingRad), dPhi, usableChannels);
+}
+
+Mat4 PolicyContext::receiverInformation(int target, int receiver, const Vec2 &headingUnit, Mat4 *dPhi,
+                                        int *usableChannels) const
+{
+    const ReceiverKinematics &previous = receivers[receiver];
+    Vec2 position;
+    Vec2 velocity;
+    moveAlong(receiver, headingUnit, position, velocity);
     const Vec4 &x = targets[target].x;
     Mat4 phi = Mat4::Zero();
     if (dPhi)
         dPhi->setZero();
     int usable = 0;
-    // d r/d theta = V dt [-sin, cos], d v/d theta = V [-sin, cos] (zero for a fixed receiver).
-    const Vec2 perpendicular = rx.mobile ? Vec2(rx.speedMps * Vec2(-std::sin(headingRad), std::cos(headingRad)))
-                                         : Vec2::Zero();
     for (int j = 0; j < transmitterCount(); ++j) {
-        const ChannelGeometry geometry{transmitters[j].positionM, transmitters[j].velocityMps, rx.positionM,
-                                       rx.velocityMps};
+        const ChannelGeometry geometry{transmitters[j].positionM, transmitters[j].velocityMps, position, velocity};
         const ChannelRadar &r = channelRadar(target, j, receiver);
         const ChannelEvaluation ch = evaluateChannel(r, x, geometry);
         if (!ch.usable)
             continue;
         ++usable;
         phi += channelInformation(ch);
-        if (dPhi) {
+        if (dPhi && previous.mobile) {
+            // d r/d theta = V dt [-sin, cos], d v/d theta = V [-sin, cos].
+            const Vec2 perpendicular = previous.speedMps * Vec2(-headingUnit.y(), headingUnit.x());
             const ChannelSensitivity s = channelSensitivity(r, x, geometry, ch, stepS * perpendicular, perpendicular);
             *dPhi += channelInformationDerivative(ch, s);
         }

@@ -70,6 +70,10 @@ public:
     // that were not excluded (MODEL.md sec. 4).
     Mat4 receiverInformation(int target, int receiver, double headingRad, Mat4 *dPhi = nullptr,
                              int *usableChannels = nullptr) const;
+    // The same for the heading whose unit vector [cos, sin] is given (MIA's fixed sample headings
+    // precompute theirs: the sine and cosine are a third of the cost).
+    Mat4 receiverInformation(int target, int receiver, const Vec2 &headingUnit, Mat4 *dPhi = nullptr,
+                             int *usableChannels = nullptr) const;
 
     // The turn box of receiver i: [theta_prev - C_i, theta_prev + C_i].
     HeadingInterval turnBox(int receiver) const;
@@ -87,6 +91,10 @@ public:
     // The heading of the box that maximises the smallest distance to the predicted targets: what a
     // receiver takes when no feasible heading keeps the standoff.
     double farthestHeading(int receiver) const;
+
+private:
+    // Receiver i's position and velocity at k when it flies along headingUnit (eq. 15).
+    void moveAlong(int receiver, const Vec2 &headingUnit, Vec2 &positionM, Vec2 &velocityMps) const;
 };
 
 } // namespace msts

@@ -35,8 +35,8 @@ double ecmCost(const PolicyContext &context, const std::vector<double> &headings
         gradient->assign(headingsRad.size(), 0.0);
     double total = 0.0;
     const Mat4 W = context.ecmWeights.asDiagonal();
+    std::vector<Mat4> dPhi(gradient ? context.receivers.size() : 0, Mat4::Zero()); // no allocation without
     for (int t = 0; t < context.targetCount(); ++t) {
-        std::vector<Mat4> dPhi(context.receivers.size(), Mat4::Zero());
         Mat4 phi = Mat4::Zero();
         for (int i = 0; i < context.receiverCount(); ++i)
             phi += context.receiverInformation(t, i, headingsRad[i], gradient ? &dPhi[i] : nullptr);
@@ -82,8 +82,8 @@ double miiCost(const PolicyContext &context, const std::vector<double> &headings
     if (gradient)
         gradient->assign(headingsRad.size(), 0.0);
     double total = 0.0;
+    std::vector<Mat4> dPhi(gradient ? context.receivers.size() : 0, Mat4::Zero()); // no allocation without
     for (int t = 0; t < context.targetCount(); ++t) {
-        std::vector<Mat4> dPhi(context.receivers.size(), Mat4::Zero());
         Mat4 phi = Mat4::Zero();
         for (int i = 0; i < context.receiverCount(); ++i)
             phi += context.receiverInformation(t, i, headingsRad[i], gradient ? &dPhi[i] : nullptr);

@@ -48,6 +48,7 @@ TrigonometricFit::TrigonometricFit(int sampleCount, int harmonics)
     Eigen::MatrixXd design(m_sampleCount, coefficientCount());
     for (int l = 0; l < m_sampleCount; ++l) {
         const double theta = sampleHeadingRad(l);
+        m_sampleUnits.push_back(unitVector(theta));
         design(l, 0) = 1.0;
         for (int m = 1; m <= m_harmonics; ++m) {
             design(l, 2 * m - 1) = std::cos(m * theta);

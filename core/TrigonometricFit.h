@@ -26,6 +26,8 @@ public:
     int coefficientCount() const { return 2 * m_harmonics + 1; }
     // theta_l = 2 pi l / L, from east, on the full circle.
     double sampleHeadingRad(int l) const { return 2.0 * kPi * l / m_sampleCount; }
+    // [cos, sin] of sampleHeadingRad(l), computed once.
+    const Vec2 &sampleUnit(int l) const { return m_sampleUnits[l]; }
     const Eigen::MatrixXd &pseudoInverse() const { return m_pseudoInverse; }
 
     // coefficients = pinv * samples; coefficients must already have coefficientCount() rows.
@@ -38,6 +40,7 @@ private:
     int m_sampleCount = 0;
     int m_harmonics = 0;
     Eigen::MatrixXd m_pseudoInverse;
+    std::vector<Vec2> m_sampleUnits;
 };
 
 // A series and its first two derivatives with respect to the heading at one point.
