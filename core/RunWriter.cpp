@@ -1,14 +1,12 @@
 #include "RunWriter.h"
 
+#include "AtomicFolder.h"
 #include "ScenarioIo.h"
 
-#include <QDir>
 #include <QFile>
-#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QTemporaryDir>
 
 #include <array>
 #include <charconv>
@@ -112,19 +110,17 @@ private:
     bool m_first = true;
 };
 
-bool isEmptyDir(const QString &path)
-{
-    return QDir(path).isEmpty(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden | QDir::System);
-}
-
 } // namespace
 
 struct RunWriter::Impl {
+    explicit Impl(const std::string &targetDir)
+        : folder(targetDir, QLatin1String(kRunFile)), target(folder.target()), targetPath(target.toStdString())
+    {
+    }
+
+    AtomicFolder folder;
+    QString target; // absolute, clean
     std::string targetPath;
-    QString target;  // absolute, clean
-    QString parent;
-    QString name;
-    std::unique_ptr<QTemporaryDir> temp;
     std::array<CsvFile, 4> files; // tracks, platforms, measurements, decisions
     Scenario scenario;
     std::vector<std::string> targetNames, transmitterNames, receiverNames; // CSV-quoted
@@ -148,7 +144,7 @@ struct RunWriter::Impl {
         failed = true;
         for (CsvFile &f : files)
             f.file.close();
-        temp.reset();
+        folder.discard();
         return false;
     }
 
@@ -162,64 +158,16 @@ struct RunWriter::Impl {
         f.buffer.clear();
         return true;
     }
-
-    // An existing target may be replaced only when it is empty or an earlier run's folder.
-    bool checkReplaceable()
-    {
-        const QFileInfo info(target);
-        if (!info.exists() && !info.isSymLink())
-            return true;
-        if (!info.isDir())
-            return fail(QStringLiteral("%1: exists and is not a folder").arg(target));
-        if (!isEmptyDir(target) && !QFileInfo::exists(target + QLatin1Char('/') + QLatin1String(kRunFile)))
-            return fail(QStringLiteral("%1: exists and is neither empty nor a run folder (no %2); not replacing it")
-                            .arg(target, QLatin1String(kRunFile)));
-        return true;
-    }
-
-    bool publish()
-    {
-        const QString tempPath = temp->path();
-        std::unique_ptr<QTemporaryDir> aside;
-        QString asidePath;
-        if (!checkReplaceable())
-            return false;
-        if (QFileInfo::exists(target)) {
-            aside = std::make_unique<QTemporaryDir>(parent + QStringLiteral("/.") + name + QStringLiteral(".old-XXXXXX"));
-            if (!aside->isValid())
-                return fail(QStringLiteral("%1: cannot create a folder to move the old run aside: %2")
-                                .arg(parent, aside->errorString()));
-            asidePath = aside->path() + QStringLiteral("/old");
-            if (!QDir().rename(target, asidePath))
-                return fail(QStringLiteral("%1: cannot move the existing folder aside").arg(target));
-        }
-        if (!QDir().rename(tempPath, target)) {
-            if (!asidePath.isEmpty())
-                QDir().rename(asidePath, target); // put the old run back
-            return fail(QStringLiteral("%1: cannot rename %2 into place").arg(target, tempPath));
-        }
-        temp->setAutoRemove(false); // its path is now the target's
-        temp.reset();
-        return true; // `aside` removes the old run as it goes out of scope
-    }
 };
 
-RunWriter::RunWriter(const std::string &targetDir) : m_impl(std::make_unique<Impl>())
-{
-    Impl &d = *m_impl;
-    d.target = QDir::cleanPath(QFileInfo(qs(targetDir)).absoluteFilePath());
-    const QFileInfo info(d.target);
-    d.parent = info.absolutePath();
-    d.name = info.fileName();
-    d.targetPath = d.target.toStdString();
-}
+RunWriter::RunWriter(const std::string &targetDir) : m_impl(std::make_unique<Impl>(targetDir)) {}
 
 RunWriter::~RunWriter()
 {
     // Without a commit the temporary folder goes (QTemporaryDir's auto-remove), files closed first.
     for (CsvFile &f : m_impl->files)
         f.file.close();
-    m_impl->temp.reset();
+    m_impl->folder.discard();
 }
 
 const std::string &RunWriter::targetPath() const { return m_impl->targetPath; }
@@ -233,15 +181,8 @@ bool RunWriter::open(const Scenario &scenario)
     if (d.opened)
         return d.fail(QStringLiteral("%1: already open").arg(d.target));
     d.opened = true;
-    if (d.name.isEmpty() || d.name == QLatin1String(".") || d.name == QLatin1String(".."))
-        return d.fail(QStringLiteral("%1: not a usable output folder name").arg(d.target));
-    if (!d.checkReplaceable())
-        return false;
-    if (!QDir().mkpath(d.parent))
-        return d.fail(QStringLiteral("%1: cannot create the folder").arg(d.parent));
-    d.temp = std::make_unique<QTemporaryDir>(d.parent + QStringLiteral("/.") + d.name + QStringLiteral(".tmp-XXXXXX"));
-    if (!d.temp->isValid())
-        return d.fail(QStringLiteral("%1: cannot create a temporary folder: %2").arg(d.parent, d.temp->errorString()));
+    if (!d.folder.create())
+        return d.fail(qs(d.folder.errorString()));
 
     d.scenario = scenario;
     for (const Target &t : scenario.targets)
@@ -260,7 +201,7 @@ bool RunWriter::open(const Scenario &scenario)
     }};
     for (std::size_t f = 0; f < layout.size(); ++f) {
         CsvFile &file = d.files[f];
-        file.file.setFileName(d.temp->filePath(QLatin1String(layout[f].first)));
+        file.file.setFileName(d.folder.filePath(QLatin1String(layout[f].first)));
         if (!file.file.open(QIODevice::WriteOnly | QIODevice::Truncate))
             return d.fail(QStringLiteral("%1: cannot create: %2").arg(file.file.fileName(), file.file.errorString()));
         file.buffer = layout[f].second;
@@ -273,7 +214,7 @@ bool RunWriter::writeStep(const StepRecord &record)
     Impl &d = *m_impl;
     if (d.failed)
         return false;
-    if (!d.opened || d.committed || !d.temp)
+    if (!d.opened || d.committed || !d.folder.isCreated())
         return d.fail(QStringLiteral("%1: writer is not open").arg(d.target));
     const std::size_t T = d.targetNames.size();
     const std::size_t M = d.transmitterNames.size();
@@ -369,7 +310,7 @@ bool RunWriter::commit(const RunInfo &info)
     Impl &d = *m_impl;
     if (d.failed)
         return false;
-    if (!d.opened || d.committed || !d.temp)
+    if (!d.opened || d.committed || !d.folder.isCreated())
         return d.fail(QStringLiteral("%1: writer is not open").arg(d.target));
     for (CsvFile &f : d.files) {
         if (!d.hand(f))
@@ -408,15 +349,15 @@ bool RunWriter::commit(const RunInfo &info)
     run[QStringLiteral("targets")] = targets;
     run[QStringLiteral("wall_time_s")] = std::isfinite(info.wallTimeS) ? info.wallTimeS : 0.0;
 
-    QFile runFile(d.temp->filePath(QLatin1String(kRunFile)));
+    QFile runFile(d.folder.filePath(QLatin1String(kRunFile)));
     const QByteArray json = QJsonDocument(run).toJson(QJsonDocument::Indented);
     if (!runFile.open(QIODevice::WriteOnly | QIODevice::Truncate) || runFile.write(json) != json.size()
         || !runFile.flush())
         return d.fail(QStringLiteral("%1: cannot write: %2").arg(runFile.fileName(), runFile.errorString()));
     runFile.close();
 
-    if (!d.publish())
-        return false;
+    if (!d.folder.commit())
+        return d.fail(qs(d.folder.errorString()));
     d.committed = true;
     return true;
 }

@@ -4,6 +4,10 @@
 #include <string>
 #include <vector>
 
+namespace msts {
+struct MonteCarloSummary;
+}
+
 namespace msts::cli {
 
 int runCommand(const std::vector<std::string> &arguments);
@@ -14,5 +18,14 @@ std::string validateHelp();
 
 int benchCommand(const std::vector<std::string> &arguments);
 std::string benchHelp();
+
+int monteCarloCommand(const std::vector<std::string> &arguments);
+std::string monteCarloHelp();
+
+int mergeCommand(const std::vector<std::string> &arguments);
+std::string mergeHelp();
+
+// The table of summary.csv that montecarlo and merge print.
+std::string monteCarloSummaryTable(const MonteCarloSummary &summary);
 
 } // namespace msts::cli

@@ -23,6 +23,9 @@ const std::vector<Command> &commands()
         {"run", "Run one simulation of a scenario and write its output folder.", runCommand, runHelp},
         {"validate", "Check scenario files and report every error.", validateCommand, validateHelp},
         {"bench", "Time every policy and solver, the filter update and a whole run.", benchCommand, benchHelp},
+        {"montecarlo", "Run paired Monte Carlo studies of policies (threads, shards) and their statistics.",
+         monteCarloCommand, monteCarloHelp},
+        {"merge", "Combine the shard folders of a Monte Carlo study into its summary.", mergeCommand, mergeHelp},
     };
     return table;
 }
@@ -33,12 +36,13 @@ std::string topHelp()
                        "Multistatic Tracking Studio: multistatic-radar tracking with heading-controlled UAV receivers.\n\n"
                        "Commands:\n";
     for (const Command &c : commands())
-        text += format("  %-10s %s\n", c.name, c.summary);
-    text += "  help       Show this help, or a command's (msts help COMMAND).\n\n"
+        text += format("  %-11s %s\n", c.name, c.summary);
+    text += "  help        Show this help, or a command's (msts help COMMAND).\n\n"
             "Options:\n"
             "  --help     Show this help and exit.\n"
             "  --version  Show the version and exit.\n\n"
-            "Exit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario.\n"
+            "Exit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario,\n"
+            "130 interrupted (Ctrl-C).\n"
             "Run 'msts COMMAND --help' for a command's options.\n";
     return text;
 }

@@ -1,0 +1,389 @@
+// msts montecarlo: N paired runs per policy of a scenario, spread over threads, reduced in
+// FORMATS.md's fixed order and written as summary.csv, per_step.csv and run.json (or, with
+// --shard I/N, the shard's block sums for msts merge).
+#include "CommandLine.h"
+#include "Commands.h"
+
+#include "MonteCarlo.h"
+#include "MonteCarloWriter.h"
+#include "PolicyRegistry.h"
+#include "ScenarioIo.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <exception>
+#include <thread>
+
+#include <unistd.h>
+
+namespace msts::cli {
+namespace {
+
+const std::vector<OptionSpec> &monteCarloOptions()
+{
+    static const std::vector<OptionSpec> options{
+        {"runs", "N", "Paired runs per policy (required, 1 to 1000000).", false},
+        {"out", "DIR", "Write the study folder here (required). An earlier output folder is replaced.", false},
+        {"policies", "LIST", "Comma-separated policies (default: all registered, ecm,mii,mia,random,fixed).", false},
+        {"seed", "N", "Random seed (same as --set seed=N).", false},
+        {"threads", "K", "Worker threads (default: all cores).", false},
+        {"duration-s", "S", "Simulated duration in seconds (same as --set time.duration_s=S).", false},
+        {"set", "KEY=VALUE", "Override a scenario field, e.g. receivers[1].speed_mps=90 (repeatable).", true},
+        {"shard", "I/N", "Run only the blocks of shard I of N (block b belongs to shard b mod N); merge them with msts merge.", false},
+        {"version", "", "Show the version and exit.", false},
+    };
+    return options;
+}
+
+// Set by SIGINT or SIGTERM; the workers check it between steps.
+std::atomic<bool> g_interrupted{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+void onInterrupt(int signal)
+{
+    if (g_interrupted.load()) { // a second Ctrl-C: stop at once
+        std::signal(signal, SIG_DFL);
+        std::raise(signal);
+        return;
+    }
+    g_signal = signal;
+    g_interrupted.store(true);
+}
+
+// Installs the handlers for its lifetime.
+class InterruptGuard {
+public:
+    InterruptGuard()
+    {
+        g_interrupted = false;
+        g_signal = 0;
+        struct sigaction action = {};
+        action.sa_handler = onInterrupt;
+        sigemptyset(&action.sa_mask);
+        sigaction(SIGINT, &action, &m_previousInt);
+        sigaction(SIGTERM, &action, &m_previousTerm);
+    }
+    ~InterruptGuard()
+    {
+        sigaction(SIGINT, &m_previousInt, nullptr);
+        sigaction(SIGTERM, &m_previousTerm, nullptr);
+    }
+    InterruptGuard(const InterruptGuard &) = delete;
+    InterruptGuard &operator=(const InterruptGuard &) = delete;
+
+    // 128 + the signal, as a shell reports a process killed by it.
+    static int exitCode() { return 128 + (g_signal != 0 ? static_cast<int>(g_signal) : SIGINT); }
+
+private:
+    struct sigaction m_previousInt = {};
+    struct sigaction m_previousTerm = {};
+};
+
+std::string durationText(double seconds)
+{
+    if (!std::isfinite(seconds) || seconds < 0.0)
+        return "?";
+    const long long s = std::llround(seconds);
+    if (s < 60)
+        return format("%llds", s);
+    if (s < 3600)
+        return format("%lldm%02llds", s / 60, s % 60);
+    return format("%lldh%02lldm", s / 3600, (s / 60) % 60);
+}
+
+// Progress on stderr: a bar redrawn in place on a terminal, else a line at every 10%.
+class ProgressReporter {
+public:
+    ProgressReporter() : m_terminal(::isatty(2) == 1), m_started(std::chrono::steady_clock::now()) {}
+
+    void update(std::int64_t done, std::int64_t total)
+    {
+        if (total <= 0)
+            return;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_started).count();
+        const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
+        const double eta = rate > 0.0 ? (total - done) / rate : -1.0;
+        const int percent = static_cast<int>(done * 100 / total);
+        if (m_terminal) {
+            constexpr int kWidth = 30;
+            const int filled = static_cast<int>(done * kWidth / total);
+            std::string bar(static_cast<std::size_t>(filled), '#');
+            bar += std::string(static_cast<std::size_t>(kWidth - filled), '.');
+            printErr(format("\r[%s] %lld/%lld runs %3d%%  %.1f runs/s  ETA %s\033[K", bar.c_str(),
+                            static_cast<long long>(done), static_cast<long long>(total), percent, rate,
+                            done >= total ? "0s" : durationText(eta).c_str()));
+            m_drawn = true;
+            return;
+        }
+        const int decile = static_cast<int>(done * 10 / total);
+        if (decile > m_decile) {
+            m_decile = decile;
+            printErr(format("msts montecarlo: %d%% (%lld/%lld runs, %s elapsed, ETA %s)\n", decile * 10,
+                            static_cast<long long>(done), static_cast<long long>(total), durationText(elapsed).c_str(),
+                            done >= total ? "0s" : durationText(eta).c_str()));
+        }
+    }
+    // Ends the bar's line.
+    void finish()
+    {
+        if (m_drawn)
+            printErr("\n");
+        m_drawn = false;
+    }
+
+private:
+    bool m_terminal;
+    std::chrono::steady_clock::time_point m_started;
+    bool m_drawn = false;
+    int m_decile = 0;
+};
+
+bool parsePolicies(const std::string &text, std::vector<std::string> &policies, std::string &error)
+{
+    policies.clear();
+    std::size_t begin = 0;
+    while (true) {
+        const std::size_t comma = text.find(',', begin);
+        const std::string name = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+        if (name.empty()) {
+            error = "--policies: an empty policy name in '" + text + "'";
+            return false;
+        }
+        if (!isPolicyName(name)) {
+            std::string known;
+            for (const std::string &n : policyNames())
+                known += (known.empty() ? "" : ", ") + n;
+            error = "--policies: unknown policy '" + name + "' (known: " + known + ")";
+            return false;
+        }
+        for (const std::string &p : policies)
+            if (p == name) {
+                error = "--policies: '" + name + "' given twice";
+                return false;
+            }
+        policies.push_back(name);
+        if (comma == std::string::npos)
+            return true;
+        begin = comma + 1;
+    }
+}
+
+bool parseShard(const std::string &text, MonteCarloShard &shard, std::string &error)
+{
+    const std::size_t slash = text.find('/');
+    long long index = 0, count = 0;
+    if (slash == std::string::npos || !parseInteger(text.substr(0, slash), index)
+        || !parseInteger(text.substr(slash + 1), count) || count < 1 || count > 1000000 || index < 0 || index >= count) {
+        error = "--shard: must be I/N with 0 <= I < N, e.g. 0/4 (got '" + text + "')";
+        return false;
+    }
+    shard.index = static_cast<int>(index);
+    shard.count = static_cast<int>(count);
+    return true;
+}
+
+std::string summaryHeaderText(const Scenario &s, std::int64_t runs, std::size_t policies, int threads, double wallTimeS)
+{
+    return format("scenario '%s', seed %llu, %lld paired runs of %zu %s, %d steps of %g s, %d threads, "
+                  "wall time %.2f s\n",
+                  s.name.c_str(), static_cast<unsigned long long>(s.seed), static_cast<long long>(runs), policies,
+                  policies == 1 ? "policy" : "policies", s.time.steps(), s.time.stepS, threads, wallTimeS);
+}
+
+} // namespace
+
+std::string monteCarloSummaryTable(const MonteCarloSummary &summary)
+{
+    std::string text = format("%-8s %-16s %6s %11s %23s %12s %10s %10s %8s %9s %17s %11s\n", "policy", "target", "runs",
+                              "RMSE (m)", "95% CI (m)", "RMSE (m/s)", "median (m)", "p95 (m)", "diverged",
+                              "mean NEES", "95% band", "compute us");
+    for (const MonteCarloSummaryRow &r : summary.rows) {
+        const std::string ci = r.hasInterval ? format("[%.2f, %.2f]", r.positionRmseLowM, r.positionRmseHighM) : "-";
+        const std::string band = format("[%.3f, %.3f]", r.neesBandLow, r.neesBandHigh);
+        text += format("%-8s %-16s %6lld %11.2f %23s %12.3f %10.2f %10.2f %8lld %9.3f %17s %11.1f\n", r.policy.c_str(),
+                       r.target.c_str(), static_cast<long long>(r.runs), r.positionRmseM, ci.c_str(), r.velocityRmseMps,
+                       r.positionMedianM, r.positionP95M, static_cast<long long>(r.diverged), r.meanNees, band.c_str(),
+                       r.meanComputeUs);
+    }
+    return text;
+}
+
+std::string monteCarloHelp()
+{
+    return "Usage: msts montecarlo SCENARIO --runs N --out DIR [OPTIONS]\n"
+           "Runs N paired simulations of SCENARIO per policy: run r of every policy sees the same\n"
+           "truth and the same measurement noise. The runs are spread over --threads workers; sums\n"
+           "are taken in fixed blocks of 64 runs, so the same seed gives byte-identical files\n"
+           "whatever the thread count (FORMATS.md \"Monte Carlo output\"). DIR receives\n"
+           "summary.csv (per policy and target: RMSEs with 95% intervals, median and 95th\n"
+           "percentile of the per-run RMSE, diverged runs, mean NEES with its 95% chi-square band,\n"
+           "policy compute time), per_step.csv (per step: RMSEs, mean NEES, PCRLB) and run.json.\n\n"
+           "With --shard I/N only the blocks of shard I run (block b belongs to shard b mod N) and\n"
+           "DIR receives the shard's sums (blocks.csv, runs.csv, run.json); 'msts merge' combines\n"
+           "the N shard folders into the same files an unsharded run gives.\n\n"
+           "Progress goes to stderr (a bar on a terminal, else a line at every 10%). Ctrl-C stops\n"
+           "within a second and leaves no output folder. The folder appears only when complete.\n\n"
+        + optionsHelp(monteCarloOptions())
+        + "\nExit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario,\n"
+          "130 interrupted (Ctrl-C; 143 for SIGTERM).\n";
+}
+
+int monteCarloCommand(const std::vector<std::string> &arguments)
+{
+    const ParsedArguments args = parseArguments(arguments, monteCarloOptions());
+    const auto usage = [](const std::string &message) {
+        printErr("msts montecarlo: " + message + "\n");
+        return static_cast<int>(kExitUsage);
+    };
+    if (!args.error.empty())
+        return usage(args.error + " (see msts montecarlo --help)");
+    if (args.isSet("help")) {
+        printOut(monteCarloHelp());
+        return kExitOk;
+    }
+    if (args.isSet("version")) {
+        printOut(versionText() + "\n");
+        return kExitOk;
+    }
+    if (args.positional.size() != 1)
+        return usage(format("expected one SCENARIO file, got %zu (see msts montecarlo --help)", args.positional.size()));
+    if (!args.isSet("out") || args.value("out").empty())
+        return usage("--out DIR is required (see msts montecarlo --help)");
+    if (!args.isSet("runs"))
+        return usage("--runs N is required (see msts montecarlo --help)");
+    long long runs = 0;
+    if (!parseInteger(args.value("runs"), runs) || runs < 1 || runs > 1000000)
+        return usage("--runs: must be an integer from 1 to 1000000 (got '" + args.value("runs") + "')");
+
+    MonteCarloOptions options;
+    options.runs = runs;
+    std::string error;
+    if (args.isSet("policies")) {
+        if (!parsePolicies(args.value("policies"), options.policies, error))
+            return usage(error);
+    } else {
+        options.policies = policyNames();
+    }
+    if (args.isSet("threads")) {
+        long long threads = 0;
+        if (!parseInteger(args.value("threads"), threads) || threads < 1 || threads > 4096)
+            return usage("--threads: must be an integer from 1 to 4096 (got '" + args.value("threads") + "')");
+        options.threads = static_cast<int>(threads);
+    } else {
+        options.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    }
+    const bool sharded = args.isSet("shard");
+    if (sharded && !parseShard(args.value("shard"), options.shard, error))
+        return usage(error);
+    options.keepBlockSums = sharded; // a shard folder holds its block sums
+
+    std::vector<std::string> overrides = args.all("set");
+    if (args.isSet("seed")) {
+        long long seed = 0;
+        if (!parseInteger(args.value("seed"), seed) || seed < 0)
+            return usage("--seed: must be a non-negative integer (got '" + args.value("seed") + "')");
+        overrides.push_back("seed=" + args.value("seed"));
+    }
+    if (args.isSet("duration-s")) {
+        double duration = 0.0;
+        if (!parseNumber(args.value("duration-s"), duration))
+            return usage("--duration-s: must be a number of seconds (got '" + args.value("duration-s") + "')");
+        overrides.push_back("time.duration_s=" + args.value("duration-s"));
+    }
+    const std::string &path = args.positional.front();
+    const ScenarioLoadResult loaded = loadScenarioFile(path, overrides);
+    if (!loaded.ok()) {
+        for (const ScenarioError &e : loaded.errors)
+            printErr(e.message + "\n");
+        if (loaded.errors.empty())
+            printErr(path + ": invalid scenario\n");
+        return kExitUsage;
+    }
+    const Scenario &scenario = *loaded.scenario;
+    const std::string out = args.value("out");
+    if (!checkMonteCarloTarget(out, error)) { // before the computation, not after it
+        printErr("msts montecarlo: " + error + "\n");
+        return kExitFailure;
+    }
+
+    InterruptGuard interrupts;
+    {
+        std::int64_t runsToDo = 0;
+        for (int b : monteCarloShardBlocks(runs, options.shard))
+            runsToDo += monteCarloBlockEnd(b, runs) - monteCarloBlockBegin(b);
+        const std::string shardText =
+            sharded ? format(" (shard %d/%d: %lld of them)", options.shard.index, options.shard.count,
+                             static_cast<long long>(runsToDo))
+                    : std::string();
+        printErr(format("msts montecarlo: %lld runs x %zu %s%s, %d steps each, on %d threads; Ctrl-C stops\n", runs,
+                        options.policies.size(), options.policies.size() == 1 ? "policy" : "policies",
+                        shardText.c_str(), scenario.time.steps(), options.threads));
+    }
+    ProgressReporter progress;
+    options.cancel = &g_interrupted;
+    options.progress = [&progress](std::int64_t done, std::int64_t total) { progress.update(done, total); };
+    MonteCarloOutcome outcome;
+    try {
+        outcome = runMonteCarlo(scenario, options);
+    } catch (const std::exception &e) {
+        progress.finish();
+        printErr("msts montecarlo: " + path + ": " + e.what() + "\n");
+        return kExitFailure;
+    }
+    progress.finish();
+    if (outcome.cancelled || g_interrupted.load()) {
+        printErr("msts montecarlo: interrupted; no output written\n");
+        return InterruptGuard::exitCode();
+    }
+    if (!outcome.ok) {
+        printErr("msts montecarlo: " + path + ": " + outcome.error + "\n");
+        return kExitFailure;
+    }
+
+    MonteCarloProvenance provenance;
+    provenance.scenario = scenario;
+    provenance.policies = options.policies;
+    provenance.runs = runs;
+    provenance.threads = outcome.threads;
+    provenance.wallTimeS = outcome.wallTimeS;
+    provenance.shard = options.shard;
+    std::string target;
+    bool written = false;
+    MonteCarloSummary summary;
+    if (sharded) {
+        written = writeMonteCarloShard(out, outcome.data, provenance, error, &target, &g_interrupted);
+    } else {
+        summary = summarizeMonteCarlo(outcome.data);
+        written = writeMonteCarloStudy(out, outcome.data, summary, provenance, error, &target, &g_interrupted);
+    }
+    if (g_interrupted.load()) {
+        printErr("msts montecarlo: interrupted; no output written\n");
+        return InterruptGuard::exitCode();
+    }
+    if (!written) {
+        printErr("msts montecarlo: " + error + "\n");
+        return kExitFailure;
+    }
+
+    if (sharded) {
+        const std::vector<int> blocks = monteCarloShardBlocks(runs, options.shard);
+        std::int64_t shardRuns = 0;
+        for (int b : blocks)
+            shardRuns += monteCarloBlockEnd(b, runs) - monteCarloBlockBegin(b);
+        printOut(format("msts montecarlo: wrote shard %d/%d to %s (blocks.csv, runs.csv, run.json): %zu of %d blocks, "
+                        "%lld of %lld runs per policy\n",
+                        options.shard.index, options.shard.count, target.c_str(), blocks.size(),
+                        monteCarloBlockCount(runs), static_cast<long long>(shardRuns), runs)
+                 + summaryHeaderText(scenario, runs, options.policies.size(), outcome.threads, outcome.wallTimeS)
+                 + "combine the shard folders with: msts merge SHARD_DIR... --out DIR\n");
+        return kExitOk;
+    }
+    printOut("msts montecarlo: wrote " + target + " (summary.csv, per_step.csv, run.json)\n"
+             + summaryHeaderText(scenario, runs, options.policies.size(), outcome.threads, outcome.wallTimeS)
+             + monteCarloSummaryTable(summary));
+    return kExitOk;
+}
+
+} // namespace msts::cli
