@@ -5,6 +5,9 @@ foreach(source ${MSTS_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source} ${CMAKE_CURRENT_SOURCE_DIR}/TestSupport.h)
   target_link_libraries(${name} PRIVATE msts_core Qt6::Test msts_warnings)
+  if(name MATCHES "^tst_ui_")
+    target_link_libraries(${name} PRIVATE msts_ui)
+  endif()
   target_compile_definitions(${name} PRIVATE
     MSTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MSTS_CLI_PATH="$<TARGET_FILE:msts>")

@@ -1,0 +1,82 @@
+#pragma once
+// What the app keeps of a run for drawing: per-step series for the charts and the tracks for the
+// map, decimated so that memory stays bounded however long the run (the full data goes to CSV
+// through the core's RunWriter, never through this). Lives in the GUI thread; fed with the
+// StepRecords the worker produced.
+#include "Scenario.h"
+#include "StepRecord.h"
+
+#include <vector>
+
+namespace msts::ui {
+
+class RunHistory {
+public:
+    // Series longer than this are halved (every other point dropped) and the stride doubled.
+    static constexpr int kMaxPoints = 8192;
+    // The paper's figures mark every 300 s of a UAV's track.
+    static constexpr double kMarkerIntervalS = 300.0;
+
+    void reset(const Scenario &scenario);
+    void append(const StepRecord &record);
+
+    bool isEmpty() const { return m_hasLatest == false; }
+    int lastStep() const { return m_latest.step; }
+    double lastTimeS() const { return m_latest.timeS; }
+    // The most recent record, whole (covariance ellipse, current headings, status bar).
+    const StepRecord &latest() const { return m_latest; }
+
+    // Every `stride()`-th step is kept (1 until the first halving). `generation()` changes whenever
+    // the kept points were thinned: a view that appends incrementally must then rebuild.
+    int stride() const { return m_stride; }
+    int generation() const { return m_generation; }
+    int pointCount() const { return static_cast<int>(m_timeS.size()); }
+
+    const std::vector<double> &timesS() const { return m_timeS; }
+    const std::vector<double> &headingDeg(int receiver) const { return m_headingDeg[receiver]; }
+    const std::vector<double> &positionErrorM(int target) const { return m_positionErrorM[target]; }
+    const std::vector<double> &velocityErrorMps(int target) const { return m_velocityErrorMps[target]; }
+    const std::vector<double> &pcrlbPositionM(int target) const { return m_pcrlbM[target]; }
+    // Per channel in measurements order ((t * M + j) * N + i); NaN where the channel was excluded.
+    const std::vector<double> &snrDb(int channel) const { return m_snrDb[channel]; }
+    const std::vector<double> &computeUs() const { return m_computeUs; }
+
+    const std::vector<Vec2> &trueTrack(int target) const { return m_trueTrack[target]; }
+    const std::vector<Vec2> &estimatedTrack(int target) const { return m_estimatedTrack[target]; }
+    const std::vector<Vec2> &receiverTrack(int receiver) const { return m_receiverTrack[receiver]; }
+    const std::vector<Vec2> &transmitterTrack(int transmitter) const { return m_transmitterTrack[transmitter]; }
+    // Positions at t = 0, 300 s, 600 s, ... (never thinned).
+    const std::vector<Vec2> &receiverMarkers(int receiver) const { return m_receiverMarkers[receiver]; }
+    const std::vector<Vec2> &targetMarkers(int target) const { return m_targetMarkers[target]; }
+
+    int receiverCount() const { return static_cast<int>(m_headingDeg.size()); }
+    int targetCount() const { return static_cast<int>(m_positionErrorM.size()); }
+    int transmitterCount() const { return static_cast<int>(m_transmitterTrack.size()); }
+    int channelCount() const { return static_cast<int>(m_snrDb.size()); }
+
+private:
+    void keep(const StepRecord &record);
+    void thin();
+
+    double m_stepS = 1.0;
+    int m_stride = 1;
+    int m_generation = 0;
+    bool m_hasLatest = false;
+    StepRecord m_latest;
+
+    std::vector<double> m_timeS;
+    std::vector<double> m_computeUs;
+    std::vector<std::vector<double>> m_headingDeg;
+    std::vector<std::vector<double>> m_positionErrorM;
+    std::vector<std::vector<double>> m_velocityErrorMps;
+    std::vector<std::vector<double>> m_pcrlbM;
+    std::vector<std::vector<double>> m_snrDb;
+    std::vector<std::vector<Vec2>> m_trueTrack;
+    std::vector<std::vector<Vec2>> m_estimatedTrack;
+    std::vector<std::vector<Vec2>> m_receiverTrack;
+    std::vector<std::vector<Vec2>> m_transmitterTrack;
+    std::vector<std::vector<Vec2>> m_receiverMarkers;
+    std::vector<std::vector<Vec2>> m_targetMarkers;
+};
+
+} // namespace msts::ui

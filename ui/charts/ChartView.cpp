@@ -1,0 +1,472 @@
+#include "ChartView.h"
+
+#include "ChartExport.h"
+
+#include <QChart>
+#include <QCursor>
+#include <QGraphicsLayout>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QLogValueAxis>
+#include <QPainter>
+#include <QToolTip>
+#include <QValueAxis>
+
+#include <algorithm>
+
+namespace msts::ui {
+namespace {
+
+const QColor kTextColor(0x33, 0x33, 0x33);
+const QColor kAxisLineColor(0x99, 0x99, 0x99);
+const QColor kGridColor(0xE4, 0xE4, 0xE4);
+const QColor kMinorGridColor(0xF2, 0xF2, 0xF2);
+
+// 1, 2, 2.5 or 5 times a power of ten, at least `rough`.
+double niceStep(double rough)
+{
+    if (!(rough > 0.0) || !std::isfinite(rough))
+        return 1.0;
+    const double magnitude = std::pow(10.0, std::floor(std::log10(rough)));
+    const double f = rough / magnitude;
+    const double nice = f <= 1.0 ? 1.0 : f <= 2.0 ? 2.0 : f <= 2.5 ? 2.5 : f <= 5.0 ? 5.0 : 10.0;
+    return nice * magnitude;
+}
+
+// Sets a dynamic-tick axis's range and tick interval in the order that never lays out more ticks
+// than before or after: a shown chart lays out every intermediate state at once, and [0, 1500] s
+// at the previous 0.2 s interval would be 7500 ticks and labels.
+void setTicks(QValueAxis *axis, double lo, double hi, double interval)
+{
+    if (axis->min() == lo && axis->max() == hi && axis->tickInterval() == interval && axis->tickAnchor() == lo)
+        return;
+    if (interval >= axis->tickInterval()) {
+        axis->setTickInterval(interval);
+        axis->setTickAnchor(lo);
+        axis->setRange(lo, hi);
+    } else {
+        axis->setRange(lo, hi);
+        axis->setTickAnchor(lo);
+        axis->setTickInterval(interval);
+    }
+}
+
+QString formatNumber(double v, int decimals)
+{
+    return QString::number(v, 'f', decimals);
+}
+
+} // namespace
+
+ChartView::ChartView(QWidget *parent)
+    : QChartView(new QChart, parent)
+{
+    QChart *c = chart();
+    c->setAnimationOptions(QChart::NoAnimation);
+    c->setBackgroundRoundness(0);
+    c->setBackgroundBrush(Qt::white);
+    c->setMargins(QMargins(4, 4, 12, 4));
+    c->setTitleBrush(kTextColor);
+    QFont titleFont = font();
+    titleFont.setBold(true);
+    c->setTitleFont(titleFont);
+
+    QLegend *legend = c->legend();
+    legend->setAlignment(Qt::AlignTop);
+    legend->setMarkerShape(QLegend::MarkerShapeFromSeries);
+    legend->setLabelColor(kTextColor);
+    QFont legendFont = font();
+    legendFont.setPointSizeF(legendFont.pointSizeF() * 0.92);
+    legend->setFont(legendFont);
+
+    m_timeAxis = new QValueAxis;
+    c->addAxis(m_timeAxis, Qt::AlignBottom);
+    styleAxis(m_timeAxis, tr("time (s)"));
+    setTimeRange(1.0);
+    auto *value = new QValueAxis;
+    value->setTickInterval(0.2);
+    value->setRange(0.0, 1.0);
+    c->addAxis(value, Qt::AlignLeft);
+    m_valueAxis = value;
+    styleAxis(m_valueAxis, {});
+
+    setRenderHint(QPainter::Antialiasing);
+    setRubberBand(QChartView::NoRubberBand);
+    setMinimumSize(240, 160);
+}
+
+ChartView::~ChartView() = default;
+
+void ChartView::styleAxis(QAbstractAxis *axis, const QString &title)
+{
+    axis->setTitleText(title);
+    axis->setTitleBrush(kTextColor);
+    axis->setLabelsBrush(kTextColor);
+    QFont titleFont = font();
+    axis->setTitleFont(titleFont);
+    QFont labelFont = font();
+    labelFont.setPointSizeF(labelFont.pointSizeF() * 0.9);
+    axis->setLabelsFont(labelFont);
+    axis->setLinePenColor(kAxisLineColor);
+    axis->setGridLineColor(kGridColor);
+    axis->setMinorGridLineColor(kMinorGridColor);
+    if (auto *v = qobject_cast<QValueAxis *>(axis)) {
+        v->setLabelFormat(QStringLiteral("%g"));
+        if (!(v->tickInterval() > 0.0))
+            v->setTickInterval(std::max(v->max() - v->min(), 1e-9) / 5.0);
+        v->setTickType(QValueAxis::TicksDynamic);
+    } else if (auto *l = qobject_cast<QLogValueAxis *>(axis)) {
+        l->setBase(10.0);
+        l->setLabelFormat(QStringLiteral("%g"));
+        l->setMinorTickCount(-1); // 2..9 in every decade
+    }
+}
+
+void ChartView::setTitles(const QString &title, const QString &valueTitle)
+{
+    chart()->setTitle(title);
+    m_valueTitle = valueTitle;
+    m_valueAxis->setTitleText(valueTitle);
+}
+
+// --- Lines -------------------------------------------------------------------------------------
+
+int ChartView::addLine(const LineStyle &style)
+{
+    Line line;
+    line.style = style;
+    m_lines.push_back(line);
+    const int index = lineCount() - 1;
+    addPiece(index);
+    return index;
+}
+
+QLineSeries *ChartView::addPiece(int index)
+{
+    Line &line = m_lines[index];
+    auto *series = new QLineSeries;
+    series->setName(line.style.name);
+    chart()->addSeries(series); // the chart owns it
+    series->attachAxis(m_timeAxis);
+    series->attachAxis(m_valueAxis);
+    QPen pen(line.style.color);
+    pen.setWidthF(line.style.width);
+    pen.setStyle(line.style.penStyle);
+    pen.setCapStyle(Qt::RoundCap);
+    pen.setJoinStyle(Qt::RoundJoin);
+    series->setPen(pen); // after addSeries, which applies the theme's colours
+    if (!line.pieces.empty()) {
+        const QList<QLegendMarker *> markers = chart()->legend()->markers(series);
+        for (QLegendMarker *marker : markers)
+            marker->setVisible(false);
+    }
+    connect(series, &QXYSeries::hovered, this,
+            [this, series](const QPointF &point, bool state) { showHover(series, point, state); });
+    m_lineOfSeries.insert(series, index);
+    line.pieces.push_back(series);
+    return series;
+}
+
+void ChartView::removeAllLines()
+{
+    for (Line &line : m_lines)
+        for (QLineSeries *series : line.pieces) {
+            chart()->removeSeries(series);
+            delete series;
+        }
+    m_lines.clear();
+    m_lineOfSeries.clear();
+}
+
+void ChartView::clearLines()
+{
+    for (Line &line : m_lines) {
+        while (line.pieces.size() > 1) {
+            QLineSeries *series = line.pieces.back();
+            line.pieces.pop_back();
+            m_lineOfSeries.remove(series);
+            chart()->removeSeries(series);
+            delete series;
+        }
+        line.pieces.front()->clear();
+        line.committed.clear();
+        line.breakPending = false;
+        line.dirty = false;
+        line.bucket = -1;
+        line.bucketPoints = 0;
+    }
+}
+
+void ChartView::commitBucket(Line &line)
+{
+    if (line.bucketPoints == 0)
+        return;
+    if (line.low == line.high) {
+        line.committed.append(line.low);
+    } else if (line.low.x() <= line.high.x()) {
+        line.committed.append(line.low);
+        line.committed.append(line.high);
+    } else {
+        line.committed.append(line.high);
+        line.committed.append(line.low);
+    }
+    line.bucketPoints = 0;
+}
+
+void ChartView::closePiece(int index, bool joined)
+{
+    Line &line = m_lines[index];
+    if (static_cast<int>(line.pieces.size()) >= kMaxPieces)
+        return; // too many gaps: the last piece just grows (and joins across gaps)
+    line.pieces.back()->replace(line.committed);
+    const QPointF joint = line.committed.isEmpty() ? QPointF() : line.committed.constLast();
+    const bool hadPoints = !line.committed.isEmpty();
+    line.committed.clear();
+    if (joined && hadPoints)
+        line.committed.append(joint); // the new piece starts where the old one ended
+    addPiece(index);
+    line.dirty = true;
+}
+
+void ChartView::appendPoint(int index, double x, double y)
+{
+    if (!std::isfinite(x) || !std::isfinite(y)) {
+        breakLine(index);
+        return;
+    }
+    Line &line = m_lines[index];
+    const QPointF p(x, plotted(y));
+    if (line.breakPending) {
+        line.breakPending = false;
+        commitBucket(line);
+        if (!line.committed.isEmpty())
+            closePiece(index, false);
+    }
+    const long long bucket = m_bucketWidthS > 0.0 ? static_cast<long long>(std::floor(x / m_bucketWidthS)) : 0;
+    if (bucket != line.bucket || line.bucketPoints == 0) {
+        commitBucket(line);
+        line.bucket = bucket;
+        line.low = p;
+        line.high = p;
+        line.bucketPoints = 1;
+    } else {
+        if (p.y() < line.low.y())
+            line.low = p;
+        if (p.y() > line.high.y())
+            line.high = p;
+        ++line.bucketPoints;
+    }
+    line.dirty = true;
+    if (line.committed.size() >= kPieceSize)
+        closePiece(index, true);
+}
+
+void ChartView::breakLine(int index)
+{
+    m_lines[index].breakPending = true;
+}
+
+void ChartView::flushLines()
+{
+    for (Line &line : m_lines) {
+        if (!line.dirty)
+            continue;
+        line.dirty = false;
+        QList<QPointF> points = line.committed;
+        if (line.bucketPoints > 0) {
+            if (line.low == line.high) {
+                points.append(line.low);
+            } else if (line.low.x() <= line.high.x()) {
+                points.append(line.low);
+                points.append(line.high);
+            } else {
+                points.append(line.high);
+                points.append(line.low);
+            }
+        }
+        line.pieces.back()->replace(points); // one signal for the whole piece
+    }
+}
+
+QString ChartView::lineName(int index) const
+{
+    return m_lines[index].style.name;
+}
+
+QList<QPointF> ChartView::linePoints(int index) const
+{
+    QList<QPointF> all;
+    for (const QLineSeries *series : m_lines[index].pieces) {
+        const QList<QPointF> points = series->points();
+        auto begin = points.cbegin();
+        if (!all.isEmpty() && !points.isEmpty() && points.constFirst() == all.constLast())
+            ++begin; // the joint repeated from the previous piece
+        all.append(QList<QPointF>(begin, points.cend()));
+    }
+    return all;
+}
+
+int ChartView::linePieceCount(int index) const
+{
+    return static_cast<int>(m_lines[index].pieces.size());
+}
+
+QList<QLineSeries *> ChartView::lineSeries(int index) const
+{
+    const auto &pieces = m_lines[index].pieces;
+    return QList<QLineSeries *>(pieces.begin(), pieces.end());
+}
+
+// --- Axes --------------------------------------------------------------------------------------
+
+bool ChartView::setTimeRange(double maxS)
+{
+    if (!(maxS > 0.0) || !std::isfinite(maxS))
+        maxS = 1.0;
+    if (maxS == m_timeMaxS)
+        return false;
+    m_timeMaxS = maxS;
+    m_bucketWidthS = maxS / kBuckets;
+    setTicks(m_timeAxis, 0.0, maxS, niceStep(maxS / 6.0));
+    return true;
+}
+
+void ChartView::setFixedValueRange(double lo, double hi, double tickInterval)
+{
+    if (auto *axis = qobject_cast<QValueAxis *>(m_valueAxis))
+        setTicks(axis, lo, hi, tickInterval);
+}
+
+void ChartView::setValueAxisLog(bool log)
+{
+    if (log == m_log)
+        return;
+    QAbstractAxis *old = m_valueAxis;
+    chart()->removeAxis(old); // detaches it from every series
+    delete old;
+    if (log) {
+        auto *axis = new QLogValueAxis;
+        axis->setRange(1.0, 10.0);
+        m_valueAxis = axis;
+    } else {
+        auto *axis = new QValueAxis;
+        axis->setTickInterval(0.2);
+        axis->setRange(0.0, 1.0);
+        m_valueAxis = axis;
+    }
+    chart()->addAxis(m_valueAxis, Qt::AlignLeft);
+    styleAxis(m_valueAxis, m_valueTitle);
+    for (const Line &line : m_lines)
+        for (QLineSeries *series : line.pieces)
+            series->attachAxis(m_valueAxis);
+    m_log = log;
+    m_logFloor = 1.0;
+}
+
+bool ChartView::fitValueAxis(const ValueExtent &extent, ValueFit fit)
+{
+    if (m_log) {
+        auto *axis = static_cast<QLogValueAxis *>(m_valueAxis);
+        const double hi = extent.max > 0.0 ? std::pow(10.0, std::ceil(std::log10(extent.max))) : 10.0;
+        double lo = std::isfinite(extent.minPositive) ? std::pow(10.0, std::floor(std::log10(extent.minPositive))) : hi / 10.0;
+        if (lo >= hi)
+            lo = hi / 10.0;
+        lo = std::max(lo, hi * std::pow(10.0, -kMaxLogDecades));
+        // A hair outside the decades: QLogValueAxis places ticks from ceil(log10(min)), and
+        // log10(pow(10, -1)) may come out a rounding error above -1, losing the bottom label.
+        const double min = lo * (1.0 - 1e-9);
+        const double max = hi * (1.0 + 1e-9);
+        if (axis->min() != min || axis->max() != max)
+            axis->setRange(min, max);
+        const bool moved = lo != m_logFloor;
+        m_logFloor = lo;
+        return moved;
+    }
+    if (fit == ValueFit::Fixed)
+        return false;
+    auto *axis = static_cast<QValueAxis *>(m_valueAxis);
+    double lo = 0.0;
+    double hi = 1.0;
+    if (!extent.isEmpty()) {
+        lo = fit == ValueFit::FromZero ? std::min(0.0, extent.min) : extent.min;
+        hi = extent.max;
+    }
+    if (hi - lo <= 0.0) {
+        const double pad = std::max(1.0, 0.1 * std::abs(hi));
+        lo = fit == ValueFit::FromZero && lo >= 0.0 ? 0.0 : lo - pad / 2.0;
+        hi += pad / 2.0;
+    }
+    const double step = niceStep((hi - lo) / 5.0);
+    lo = std::floor(lo / step) * step;
+    hi = std::ceil(hi / step) * step;
+    if (hi <= lo)
+        hi = lo + step;
+    setTicks(axis, lo, hi, step);
+    return false;
+}
+
+double ChartView::plotted(double y) const
+{
+    return m_log ? std::max(y, m_logFloor) : y;
+}
+
+// --- Hover -------------------------------------------------------------------------------------
+
+QString ChartView::toolTipText(const QLineSeries *series, const QPointF &point) const
+{
+    const int index = m_lineOfSeries.value(series, -1);
+    if (index < 0)
+        return {};
+    const QList<QPointF> points = series->points();
+    if (points.isEmpty())
+        return {};
+    auto it = std::lower_bound(points.cbegin(), points.cend(), point.x(),
+                               [](const QPointF &p, double x) { return p.x() < x; });
+    if (it == points.cend() || (it != points.cbegin() && point.x() - (it - 1)->x() < it->x() - point.x()))
+        --it;
+    const LineStyle &style = m_lines[index].style;
+    const double t = it->x();
+    const int timeDecimals = t == std::floor(t) ? 0 : 2;
+    QString value = formatNumber(it->y(), style.decimals);
+    if (!style.unit.isEmpty())
+        value += (style.unit == QStringLiteral("\u00B0") ? QString() : QStringLiteral(" ")) + style.unit;
+    return QStringLiteral("%1\nt = %2 s\n%3 = %4").arg(style.name, formatNumber(t, timeDecimals), style.quantity, value);
+}
+
+void ChartView::showHover(const QLineSeries *series, const QPointF &point, bool state)
+{
+    if (state)
+        QToolTip::showText(QCursor::pos(), toolTipText(series, point), this);
+    else
+        QToolTip::hideText();
+}
+
+// --- Export ------------------------------------------------------------------------------------
+
+void ChartView::renderTo(QPainter &painter, QSize size)
+{
+    QChart *c = chart();
+    const QSizeF oldSize = c->size();
+    c->resize(QSizeF(size)); // lays the chart out at once for the new size
+    if (c->layout())
+        c->layout()->activate();
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setRenderHint(QPainter::TextAntialiasing);
+    scene()->render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), QRectF(c->pos(), QSizeF(size)), Qt::IgnoreAspectRatio);
+    c->resize(oldSize);
+    if (c->layout())
+        c->layout()->activate();
+}
+
+bool ChartView::exportPng(const QString &path, QSize size, QString *error)
+{
+    return exportFigurePng(path, size, [this](QPainter &painter, QSize s) { renderTo(painter, s); }, error);
+}
+
+bool ChartView::exportSvg(const QString &path, QSize size, QString *error)
+{
+    return exportFigureSvg(path, size, [this](QPainter &painter, QSize s) { renderTo(painter, s); }, chart()->title(), error);
+}
+
+} // namespace msts::ui

@@ -1,0 +1,157 @@
+#pragma once
+// The charts' common base: a QChartView with a time axis (bottom), one value axis (left; linear or
+// logarithmic), hover tooltips and PNG/SVG export, drawing "lines" (one per UAV, per channel, per
+// policy). A line is drawn as one or more QLineSeries, its "pieces":
+//  - Qt Charts cannot leave a gap in a series (it drops NaN points and joins their neighbours), so
+//    a gap (a heading wrapping at +-180 deg, an excluded channel) starts a new piece;
+//  - Qt Charts lays out a whole series again on every change (~3 us a point), so a line is also cut
+//    every kPieceSize points: appending to a running line then re-lays out its last piece only.
+// Only a line's first piece has a legend entry. For display a line keeps at most two points (the
+// lowest and the highest, in time order) per 1/kBuckets of the time axis, so that a line never
+// has more points than the screen can show; spikes survive, and a run of up to kBuckets steps
+// over the axis keeps every point.
+#include <QChartView>
+#include <QHash>
+#include <QList>
+#include <QPointF>
+#include <QSize>
+#include <QString>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+class QAbstractAxis;
+class QLineSeries;
+class QValueAxis;
+
+namespace msts::ui {
+
+// The extent of the values a chart shows (finite values only).
+struct ValueExtent {
+    double min = std::numeric_limits<double>::infinity();
+    double max = -std::numeric_limits<double>::infinity();
+    double minPositive = std::numeric_limits<double>::infinity();
+
+    void include(double v)
+    {
+        if (!std::isfinite(v))
+            return;
+        min = std::min(min, v);
+        max = std::max(max, v);
+        if (v > 0.0)
+            minPositive = std::min(minPositive, v);
+    }
+    bool isEmpty() const { return !(min <= max); }
+};
+
+// How the value axis follows the data.
+enum class ValueFit {
+    Fixed,    // set once with setFixedValueRange (headings: -180..180)
+    FromZero, // 0 .. a nice number above the maximum (error norms)
+    Around,   // nice numbers below the minimum and above the maximum (SNR)
+};
+
+class ChartView : public QChartView {
+    Q_OBJECT
+
+public:
+    static constexpr int kBuckets = 1024;
+    static constexpr int kPieceSize = 128;
+    static constexpr int kMaxPieces = 512; // past this many gaps, a line is joined across gaps
+    static constexpr int kMaxLogDecades = 6;
+
+    explicit ChartView(QWidget *parent = nullptr);
+    ~ChartView() override;
+
+    // Renders the chart at `size` (pixels) into a PNG or SVG file, written atomically (QSaveFile);
+    // the view itself is left as it was. False with `error` set when the file cannot be written.
+    bool exportPng(const QString &path, QSize size, QString *error = nullptr);
+    bool exportSvg(const QString &path, QSize size, QString *error = nullptr);
+    // Paints the chart laid out at `size` on `painter` (for composite figures).
+    void renderTo(QPainter &painter, QSize size);
+
+    // --- What is drawn (for tests and for the tooltips). ---
+    int lineCount() const { return static_cast<int>(m_lines.size()); }
+    QString lineName(int line) const;
+    // Every point of the line, in order, over all its pieces (the point a piece repeats from the
+    // previous one to stay joined is listed once).
+    QList<QPointF> linePoints(int line) const;
+    int linePieceCount(int line) const;
+    QList<QLineSeries *> lineSeries(int line) const;
+    // What hovering `series` at `point` shows: the line's name, the time and the value of the point
+    // of the series nearest in time. Empty for a series that is not one of this chart's.
+    QString toolTipText(const QLineSeries *series, const QPointF &point) const;
+
+    QValueAxis *timeAxis() const { return m_timeAxis; }
+    QAbstractAxis *valueAxis() const { return m_valueAxis; }
+    bool isLogScale() const { return m_log; }
+    // How often the lines were rebuilt from scratch (appending does not count).
+    int rebuildCount() const { return m_rebuilds; }
+
+protected:
+    struct LineStyle {
+        QString name;
+        QColor color;
+        Qt::PenStyle penStyle = Qt::SolidLine;
+        double width = 1.6;
+        QString quantity; // in the tooltip: "heading", "position error"
+        QString unit;     // "deg", "m"
+        int decimals = 1;
+    };
+
+    void setTitles(const QString &title, const QString &valueTitle);
+    int addLine(const LineStyle &style);
+    void removeAllLines();
+    void clearLines(); // keeps the lines, drops every point (and every piece but the first)
+    // Appends to a line; points must come in increasing time. A non-finite y is a gap.
+    void appendPoint(int line, double x, double y);
+    void breakLine(int line); // the next point starts a new piece
+    void flushLines();        // hands the changed pieces to Qt Charts: one replace() each
+    void noteRebuild() { ++m_rebuilds; }
+
+    // [0, maxS] s. True when the display buckets changed: the caller must append every point again.
+    bool setTimeRange(double maxS);
+    void setFixedValueRange(double lo, double hi, double tickInterval);
+    // Swaps the value axis for a QLogValueAxis (or back) and re-attaches every piece; the caller
+    // must append every point again (values are clamped differently).
+    void setValueAxisLog(bool log);
+    // Fits the value axis to `extent`. True when the log axis's floor moved: the points drawn at
+    // the floor (clamped) must be appended again.
+    bool fitValueAxis(const ValueExtent &extent, ValueFit fit);
+
+    // The value as drawn: on a log axis, clamped to the axis floor (a log axis cannot show 0).
+    double plotted(double y) const;
+
+private:
+    struct Line {
+        LineStyle style;
+        std::vector<QLineSeries *> pieces;
+        QList<QPointF> committed; // the last piece's points of closed buckets
+        bool breakPending = false;
+        bool dirty = false;
+        // The open display bucket.
+        long long bucket = -1;
+        QPointF low, high;
+        int bucketPoints = 0;
+    };
+    QLineSeries *addPiece(int line);
+    void commitBucket(Line &line);
+    void closePiece(int line, bool joined);
+    void styleAxis(QAbstractAxis *axis, const QString &title);
+    void showHover(const QLineSeries *series, const QPointF &point, bool state);
+
+    QValueAxis *m_timeAxis = nullptr;
+    QAbstractAxis *m_valueAxis = nullptr;
+    QString m_valueTitle;
+    bool m_log = false;
+    double m_logFloor = 1.0;
+    double m_timeMaxS = 0.0;
+    double m_bucketWidthS = 0.0;
+    std::vector<Line> m_lines;
+    QHash<const QLineSeries *, int> m_lineOfSeries;
+    int m_rebuilds = 0;
+};
+
+} // namespace msts::ui

@@ -1,0 +1,172 @@
+#include "ErrorChart.h"
+
+#include "ChartExport.h"
+#include "Palette.h"
+
+#include <QChart>
+#include <QLegend>
+#include <QPainter>
+#include <QVBoxLayout>
+
+namespace msts::ui {
+
+ErrorNormChart::ErrorNormChart(Quantity quantity, QWidget *parent)
+    : HistoryChart(parent)
+    , m_quantity(quantity)
+{
+    if (quantity == Quantity::Position)
+        setTitles(tr("Position error"), tr("position error (m)"));
+    else
+        setTitles(tr("Velocity error"), tr("velocity error (m/s)"));
+}
+
+void ErrorNormChart::setLogScale(bool log)
+{
+    if (log == isLogScale())
+        return;
+    setValueAxisLog(log);
+    invalidate();
+    refresh();
+}
+
+int ErrorNormChart::errorLine(int target) const
+{
+    const int perTarget = m_quantity == Quantity::Position ? 2 : 1;
+    return target >= 0 && target < m_targets ? target * perTarget : -1;
+}
+
+int ErrorNormChart::boundLine(int target) const
+{
+    return m_quantity == Quantity::Position && target >= 0 && target < m_targets ? target * 2 + 1 : -1;
+}
+
+const std::vector<double> &ErrorNormChart::values(const RunHistory &history, int target) const
+{
+    return m_quantity == Quantity::Position ? history.positionErrorM(target) : history.velocityErrorMps(target);
+}
+
+void ErrorNormChart::createLines(const RunHistory &history)
+{
+    m_targets = history.targetCount();
+    const bool several = m_targets > 1;
+    for (int t = 0; t < m_targets; ++t) {
+        LineStyle error;
+        error.color = targetColor(t);
+        error.width = 1.2; // a noisy line: thin, so that the bound beside it stays visible
+        error.decimals = 2;
+        if (m_quantity == Quantity::Position) {
+            error.name = several ? tr("%1: position error").arg(targetName(t)) : tr("position error");
+            error.quantity = tr("position error");
+            error.unit = QStringLiteral("m");
+        } else {
+            error.name = several ? tr("%1: velocity error").arg(targetName(t)) : tr("velocity error");
+            error.quantity = tr("velocity error");
+            error.unit = QStringLiteral("m/s");
+        }
+        addLine(error);
+        if (m_quantity == Quantity::Position) {
+            LineStyle bound;
+            bound.name = several ? tr("%1: PCRLB").arg(targetName(t)) : tr("PCRLB");
+            bound.color = referenceColor(targetColor(t));
+            bound.penStyle = Qt::DashLine;
+            bound.width = 1.4;
+            bound.quantity = tr("PCRLB");
+            bound.unit = QStringLiteral("m");
+            bound.decimals = 2;
+            addLine(bound);
+        }
+    }
+    // One line (the velocity error of one target): the chart's title says it all.
+    chart()->legend()->setVisible(lineCount() > 1);
+}
+
+void ErrorNormChart::scanValues(const RunHistory &history, int from, int to, ValueExtent &extent) const
+{
+    for (int t = 0; t < history.targetCount(); ++t) {
+        const std::vector<double> &v = values(history, t);
+        for (int k = from; k < to; ++k)
+            extent.include(v[k]);
+        if (m_quantity == Quantity::Position) {
+            const std::vector<double> &bound = history.pcrlbPositionM(t);
+            for (int k = from; k < to; ++k)
+                extent.include(bound[k]);
+        }
+    }
+}
+
+void ErrorNormChart::appendPoints(const RunHistory &history, int from, int to)
+{
+    const std::vector<double> &times = history.timesS();
+    for (int t = 0; t < m_targets; ++t) {
+        const std::vector<double> &v = values(history, t);
+        const int line = errorLine(t);
+        for (int k = from; k < to; ++k)
+            appendPoint(line, times[k], v[k]);
+        if (m_quantity == Quantity::Position) {
+            const std::vector<double> &bound = history.pcrlbPositionM(t);
+            const int boundIndex = boundLine(t);
+            for (int k = from; k < to; ++k)
+                appendPoint(boundIndex, times[k], bound[k]);
+        }
+    }
+}
+
+// --- ErrorChart --------------------------------------------------------------------------------
+
+ErrorChart::ErrorChart(QWidget *parent)
+    : QWidget(parent)
+    , m_position(new ErrorNormChart(ErrorNormChart::Quantity::Position, this))
+    , m_velocity(new ErrorNormChart(ErrorNormChart::Quantity::Velocity, this))
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(m_position, 1);
+    layout->addWidget(m_velocity, 1);
+}
+
+void ErrorChart::setHistory(const RunHistory *history)
+{
+    m_position->setHistory(history);
+    m_velocity->setHistory(history);
+}
+
+void ErrorChart::setScenario(const Scenario &scenario)
+{
+    m_position->setScenario(scenario);
+    m_velocity->setScenario(scenario);
+}
+
+void ErrorChart::refresh()
+{
+    m_position->refresh();
+    m_velocity->refresh();
+}
+
+void ErrorChart::setLogScale(bool log)
+{
+    m_position->setLogScale(log);
+    m_velocity->setLogScale(log);
+}
+
+void ErrorChart::renderTo(QPainter &painter, QSize size)
+{
+    const int top = size.height() / 2;
+    m_position->renderTo(painter, QSize(size.width(), top));
+    painter.save();
+    painter.translate(0, top);
+    m_velocity->renderTo(painter, QSize(size.width(), size.height() - top));
+    painter.restore();
+}
+
+bool ErrorChart::exportPng(const QString &path, QSize size, QString *error)
+{
+    return exportFigurePng(path, size, [this](QPainter &painter, QSize s) { renderTo(painter, s); }, error);
+}
+
+bool ErrorChart::exportSvg(const QString &path, QSize size, QString *error)
+{
+    return exportFigureSvg(path, size, [this](QPainter &painter, QSize s) { renderTo(painter, s); }, tr("Tracking errors"), error);
+}
+
+} // namespace msts::ui

@@ -1,0 +1,67 @@
+#pragma once
+// The app's colours, one place for the charts and the map: UAV i has the same colour in every
+// view. Based on the Okabe-Ito palette (distinguishable with the common colour-vision
+// deficiencies), calm on a white background.
+#include <QColor>
+
+#include <array>
+
+namespace msts::ui {
+
+// A qualitative colour for the i-th of a list (UAVs, policies); cycles after 8, a shade darker
+// each cycle.
+inline QColor seriesColor(int i)
+{
+    static const std::array<QColor, 8> colors{
+        QColor(0x00, 0x72, 0xB2), // blue
+        QColor(0xD5, 0x5E, 0x00), // vermillion
+        QColor(0x00, 0x9E, 0x73), // bluish green
+        QColor(0xCC, 0x79, 0xA7), // reddish purple
+        QColor(0xE6, 0x9F, 0x00), // orange
+        QColor(0x56, 0xB4, 0xE9), // sky blue
+        QColor(0x8C, 0x6D, 0x31), // ochre
+        QColor(0x6A, 0x3D, 0x9A), // violet
+    };
+    const int n = static_cast<int>(colors.size());
+    const int index = ((i % n) + n) % n;
+    const int cycle = i >= 0 ? i / n : 0;
+    return cycle == 0 ? colors[index] : colors[index].darker(100 + 25 * cycle);
+}
+
+// Receiver (UAV) i, in scenario order.
+inline QColor receiverColor(int i) { return seriesColor(i); }
+
+// Target t: dark neutral tones, so that they never read as a UAV.
+inline QColor targetColor(int t)
+{
+    static const std::array<QColor, 4> colors{
+        QColor(0x33, 0x33, 0x33), // charcoal
+        QColor(0x7A, 0x4E, 0x2D), // brown
+        QColor(0x4B, 0x5D, 0x73), // slate
+        QColor(0x6B, 0x3A, 0x5B), // plum
+    };
+    const int n = static_cast<int>(colors.size());
+    return colors[((t % n) + n) % n];
+}
+
+// Transmitter j.
+inline QColor transmitterColor(int j)
+{
+    static const std::array<QColor, 3> colors{QColor(0x55, 0x55, 0x55), QColor(0x2F, 0x6B, 0x4F), QColor(0x80, 0x5B, 0x10)};
+    const int n = static_cast<int>(colors.size());
+    return colors[((j % n) + n) % n];
+}
+
+// Policy number i of policyNames() (so a policy keeps its colour whichever are compared).
+inline QColor policyColor(int i) { return seriesColor(i); }
+
+// Secondary marks (a bound, a reference), drawn dashed: a lighter tone of the main colour, and
+// for the app's dark neutral tones a mid grey (lighter() barely changes them).
+inline QColor referenceColor(const QColor &main)
+{
+    if (main.valueF() < 0.35)
+        return QColor::fromHsvF(main.hsvHueF() < 0 ? 0 : main.hsvHueF(), main.hsvSaturationF() * 0.6, 0.58);
+    return main.lighter(140);
+}
+
+} // namespace msts::ui

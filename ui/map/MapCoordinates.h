@@ -1,0 +1,40 @@
+#pragma once
+// The map's one convention. Scene units are metres of the East-North frame (MODEL.md sec. 1) with
+// the y axis flipped, because a QGraphicsScene's y grows downwards:
+//     scene x = east,  scene y = -north.
+// The view applies only a uniform scale (pixels per metre), never a rotation or a flip, so text
+// and symbols are never mirrored. Headings are degrees counter-clockwise from east (+x); in scene
+// and item coordinates the direction of heading h is (cos h, -sin h). Every conversion goes
+// through these functions.
+#include "Geometry.h"
+
+#include <QPointF>
+
+#include <cmath>
+
+namespace msts::ui::map {
+
+inline QPointF toScene(const Vec2 &eastNorthM) { return {eastNorthM.x(), -eastNorthM.y()}; }
+inline Vec2 toEastNorth(const QPointF &sceneM) { return {sceneM.x(), -sceneM.y()}; }
+inline Vec2 sceneDeltaToEastNorth(const QPointF &deltaM) { return {deltaM.x(), -deltaM.y()}; }
+
+// Unit vector of a heading in scene (and ignore-transformation item) coordinates.
+inline QPointF sceneDirection(double headingDeg)
+{
+    const double h = degToRad(headingDeg);
+    return {std::cos(h), -std::sin(h)};
+}
+
+// The heading of a scene-coordinate direction, in degrees (-180, 180].
+inline double headingDegOf(const QPointF &sceneDirectionVector)
+{
+    return headingDegForOutput(std::atan2(-sceneDirectionVector.y(), sceneDirectionVector.x()));
+}
+
+// The heading of an East-North velocity, in degrees (-180, 180].
+inline double headingDegOf(const Vec2 &eastNorthVelocity)
+{
+    return headingDegForOutput(std::atan2(eastNorthVelocity.y(), eastNorthVelocity.x()));
+}
+
+} // namespace msts::ui::map

@@ -1,0 +1,534 @@
+#include "MapScene.h"
+
+#include "HeadingHandle.h"
+#include "MapCoordinates.h"
+#include "PlatformItem.h"
+#include "RunHistory.h"
+#include "TrackOverlay.h"
+
+#include <QGraphicsSceneContextMenuEvent>
+#include <QGraphicsSceneMouseEvent>
+#include <QGraphicsView>
+#include <QMenu>
+
+#include <algorithm>
+#include <cmath>
+
+namespace msts::ui {
+
+using map::PlatformDisplay;
+using map::PlatformItem;
+
+namespace {
+
+// The map's extent: +-10 000 km around the origin (the view pans within it).
+constexpr double kSceneHalfExtentM = 1.0e7;
+
+// The view's metres per pixel, from the viewport a mouse event came from (1 if unknown).
+double metresPerPixelOf(const QWidget *viewport)
+{
+    const auto *view = viewport ? qobject_cast<const QGraphicsView *>(viewport->parentWidget()) : nullptr;
+    if (!view || view->transform().m11() <= 0.0)
+        return 1.0;
+    return 1.0 / view->transform().m11();
+}
+
+// Rounds a clicked position to a power of ten no coarser than one pixel: clean numbers in the
+// scenario file, still within a pixel of the click.
+Vec2 roundToPixel(const Vec2 &positionM, double metresPerPixel)
+{
+    const double step = std::pow(10.0, std::floor(std::log10(std::max(metresPerPixel, 1e-3))));
+    return {std::round(positionM.x() / step) * step, std::round(positionM.y() / step) * step};
+}
+
+EntityKind kindOf(MapScene::Tool tool)
+{
+    switch (tool) {
+    case MapScene::Tool::PlaceTransmitter:
+        return EntityKind::Transmitter;
+    case MapScene::Tool::PlaceTarget:
+        return EntityKind::Target;
+    case MapScene::Tool::PlaceReceiver:
+    case MapScene::Tool::Select:
+        break;
+    }
+    return EntityKind::Receiver;
+}
+
+} // namespace
+
+MapScene::MapScene(ScenarioDocument *document, QObject *parent)
+    : QGraphicsScene(parent)
+    , m_document(document)
+    , m_overlay(std::make_unique<map::TrackOverlay>(this))
+{
+    setSceneRect(-kSceneHalfExtentM, -kSceneHalfExtentM, 2 * kSceneHalfExtentM, 2 * kSceneHalfExtentM);
+    // Few items, many of them changing every frame during a run: no BSP index.
+    setItemIndexMethod(NoIndex);
+    connect(document, &ScenarioDocument::scenarioChanged, this, &MapScene::syncItems);
+    connect(document, &ScenarioDocument::selectionChanged, this, &MapScene::syncSelectionFromDocument);
+    connect(this, &QGraphicsScene::selectionChanged, this, &MapScene::syncSelectionToDocument);
+    syncItems();
+}
+
+MapScene::~MapScene()
+{
+    // Leave the document alone while the base class deletes the items.
+    disconnect(this, &QGraphicsScene::selectionChanged, this, &MapScene::syncSelectionToDocument);
+    m_overlay.reset();
+}
+
+QPointF MapScene::scenePointFor(const Vec2 &eastNorthM) { return map::toScene(eastNorthM); }
+
+Vec2 MapScene::eastNorthFor(const QPointF &scenePoint) { return map::toEastNorth(scenePoint); }
+
+void MapScene::setTool(Tool tool)
+{
+    if (tool == m_tool)
+        return;
+    m_tool = tool;
+    emit toolChanged(tool);
+}
+
+// --- Items ---
+
+std::vector<PlatformItem *> &MapScene::itemsOf(EntityKind kind)
+{
+    switch (kind) {
+    case EntityKind::Transmitter:
+        return m_transmitters;
+    case EntityKind::Receiver:
+        return m_receivers;
+    case EntityKind::Target:
+        break;
+    }
+    return m_targets;
+}
+
+const std::vector<PlatformItem *> &MapScene::itemsOf(EntityKind kind) const
+{
+    return const_cast<MapScene *>(this)->itemsOf(kind);
+}
+
+PlatformItem *MapScene::platformItem(const EntityRef &entity) const
+{
+    const auto &items = itemsOf(entity.kind);
+    return entity.index >= 0 && entity.index < static_cast<int>(items.size()) ? items[entity.index] : nullptr;
+}
+
+void MapScene::syncItems()
+{
+    if (!m_document)
+        return;
+    const Scenario &s = m_document->scenario();
+    // Items are reused by index; removing from the middle shifts which entity an item shows, and
+    // the document's selection (pruned already) is reapplied at the end.
+    m_syncingSelection = true;
+    auto resize = [this](std::vector<PlatformItem *> &items, std::size_t n, auto make) {
+        while (items.size() > n) {
+            delete items.back();
+            items.pop_back();
+        }
+        while (items.size() < n) {
+            PlatformItem *item = make(static_cast<int>(items.size()));
+            item->setEditable(isEditable());
+            if (m_pixelScale != 1.0)
+                item->setTransform(QTransform::fromScale(m_pixelScale, m_pixelScale));
+            addItem(item);
+            items.push_back(item);
+        }
+    };
+    resize(m_transmitters, s.transmitters.size(), [](int i) { return new map::TransmitterItem(i); });
+    resize(m_receivers, s.receivers.size(), [](int i) { return new map::ReceiverItem(i); });
+    resize(m_targets, s.targets.size(), [](int i) { return new map::TargetItem(i); });
+    m_syncingSelection = false;
+    updateEditableState();
+    updatePlatformDisplays();
+    updateRangeEllipses();
+    syncSelectionFromDocument();
+}
+
+void MapScene::updateEditableState()
+{
+    const bool run = isShowingRun();
+    if (run == m_wasShowingRun)
+        return;
+    m_wasShowingRun = run;
+    for (auto *list : {&m_transmitters, &m_receivers, &m_targets})
+        for (PlatformItem *item : *list)
+            item->setEditable(!run);
+}
+
+void MapScene::updatePlatformDisplays()
+{
+    if (!m_document)
+        return;
+    const Scenario &s = m_document->scenario();
+    const bool run = isShowingRun();
+    const StepRecord *latest = run ? &m_history->latest() : nullptr;
+    const int runTransmitters = run ? m_history->transmitterCount() : 0;
+    const int runReceivers = run ? m_history->receiverCount() : 0;
+    auto platformAt = [latest](int k) -> const PlatformRecord * {
+        return latest && k >= 0 && k < static_cast<int>(latest->platforms.size()) ? &latest->platforms[k] : nullptr;
+    };
+
+    for (std::size_t j = 0; j < m_transmitters.size(); ++j) {
+        const Transmitter &tx = s.transmitters[j];
+        PlatformDisplay d;
+        d.name = QString::fromStdString(tx.name);
+        d.positionM = tx.positionM;
+        d.color = map::style::transmitter();
+        if (const PlatformRecord *p = static_cast<int>(j) < runTransmitters ? platformAt(static_cast<int>(j)) : nullptr)
+            d.positionM = p->positionM;
+        m_transmitters[j]->setDisplay(d);
+    }
+    for (std::size_t i = 0; i < m_receivers.size(); ++i) {
+        const Receiver &rx = s.receivers[i];
+        PlatformDisplay d;
+        d.name = QString::fromStdString(rx.name);
+        d.positionM = rx.positionM;
+        d.headingDeg = rx.headingDeg;
+        d.speedMps = rx.mobile ? rx.speedMps : 0.0;
+        d.mobile = rx.mobile;
+        d.color = map::style::receiverColor(static_cast<int>(i));
+        const int k = runTransmitters + static_cast<int>(i);
+        if (const PlatformRecord *p = static_cast<int>(i) < runReceivers ? platformAt(k) : nullptr) {
+            d.positionM = p->positionM;
+            d.headingDeg = p->headingDeg.value_or(d.headingDeg);
+            d.speedMps = p->velocityMps.norm();
+        }
+        m_receivers[i]->setDisplay(d);
+    }
+    for (std::size_t t = 0; t < m_targets.size(); ++t) {
+        const Target &target = s.targets[t];
+        PlatformDisplay d;
+        d.name = QString::fromStdString(target.name);
+        d.positionM = target.positionM;
+        d.headingDeg = target.headingDeg;
+        d.speedMps = target.speedMps;
+        d.color = map::style::targetColor(static_cast<int>(t));
+        if (latest && t < latest->tracks.size() && static_cast<int>(t) < m_history->targetCount()) {
+            const Vec4 &truth = latest->tracks[t].truth;
+            d.positionM = positionOf(truth);
+            const Vec2 v = velocityOf(truth);
+            d.speedMps = v.norm();
+            if (d.speedMps > 0.0)
+                d.headingDeg = map::headingDegOf(v);
+        }
+        m_targets[t]->setDisplay(d);
+    }
+}
+
+void MapScene::updateRangeEllipses()
+{
+    std::vector<map::RangeChannel> channels;
+    if (m_showRangeEllipses && m_document) {
+        const Scenario &s = m_document->scenario();
+        if (isShowingRun()) {
+            // Channels as the run has them, through the current estimate.
+            const StepRecord &latest = m_history->latest();
+            const int M = m_history->transmitterCount();
+            const int N = m_history->receiverCount();
+            const int T = std::min<int>(m_history->targetCount(), static_cast<int>(latest.tracks.size()));
+            if (static_cast<int>(latest.platforms.size()) >= M + N)
+                for (int t = 0; t < T; ++t)
+                    for (int j = 0; j < M; ++j)
+                        for (int i = 0; i < N; ++i)
+                            channels.push_back({latest.platforms[j].positionM, latest.platforms[M + i].positionM,
+                                                positionOf(latest.tracks[t].estimate), map::style::receiverColor(i)});
+        } else {
+            for (std::size_t t = 0; t < s.targets.size(); ++t)
+                for (std::size_t j = 0; j < s.transmitters.size(); ++j)
+                    for (std::size_t i = 0; i < s.receivers.size(); ++i)
+                        channels.push_back({s.transmitters[j].positionM, s.receivers[i].positionM, s.targets[t].positionM,
+                                            map::style::receiverColor(static_cast<int>(i))});
+        }
+    }
+    m_overlay->setRangeChannels(channels);
+}
+
+// --- Run ---
+
+void MapScene::setRunHistory(const RunHistory *history)
+{
+    m_history = history;
+    m_overlay->clearRun();
+    refreshRun();
+}
+
+bool MapScene::isShowingRun() const { return m_history && !m_history->isEmpty() && m_history->lastStep() > 0; }
+
+void MapScene::refreshRun()
+{
+    const bool run = isShowingRun();
+    if (run)
+        m_overlay->update(*m_history, m_covarianceSigma);
+    else if (m_overlay->hasRun())
+        m_overlay->clearRun();
+    updateEditableState();
+    updatePlatformDisplays();
+    updateRangeEllipses();
+    update(); // the views' legend and clock (drawn in the foreground)
+}
+
+void MapScene::setCovarianceSigma(double sigma)
+{
+    if (!(sigma > 0.0) || sigma == m_covarianceSigma)
+        return;
+    m_covarianceSigma = sigma;
+    if (isShowingRun())
+        m_overlay->update(*m_history, m_covarianceSigma);
+    update();
+}
+
+void MapScene::setShowRangeEllipses(bool show)
+{
+    if (show == m_showRangeEllipses)
+        return;
+    m_showRangeEllipses = show;
+    updateRangeEllipses();
+    update();
+}
+
+QRectF MapScene::contentBounds() const
+{
+    QRectF r = m_overlay->bounds();
+    for (const auto *list : {&m_transmitters, &m_receivers, &m_targets})
+        for (const PlatformItem *item : *list) {
+            const QRectF point(item->pos() - QPointF(0.5, 0.5), QSizeF(1.0, 1.0));
+            r = r.isNull() ? point : r.united(point);
+        }
+    return r;
+}
+
+std::vector<QPointF> MapScene::trackSamples(int perTrack) const
+{
+    std::vector<QPointF> points;
+    m_overlay->appendSamples(points, perTrack);
+    return points;
+}
+
+std::vector<PlatformItem *> MapScene::platformItems() const
+{
+    std::vector<PlatformItem *> items = m_transmitters;
+    items.insert(items.end(), m_receivers.begin(), m_receivers.end());
+    items.insert(items.end(), m_targets.begin(), m_targets.end());
+    return items;
+}
+
+// --- Selection ---
+
+QList<EntityRef> MapScene::selectedEntities() const
+{
+    QList<EntityRef> refs;
+    for (const auto *list : {&m_transmitters, &m_receivers, &m_targets})
+        for (const PlatformItem *item : *list)
+            if (item->isSelected())
+                refs.push_back(item->entity());
+    return refs;
+}
+
+void MapScene::syncSelectionToDocument()
+{
+    if (m_syncingSelection || !m_document)
+        return;
+    m_syncingSelection = true;
+    m_document->setSelection(selectedEntities());
+    m_syncingSelection = false;
+}
+
+void MapScene::syncSelectionFromDocument()
+{
+    if (m_syncingSelection || !m_document)
+        return;
+    m_syncingSelection = true;
+    const QList<EntityRef> &selection = m_document->selection();
+    for (auto *list : {&m_transmitters, &m_receivers, &m_targets})
+        for (PlatformItem *item : *list)
+            item->setSelected(selection.contains(item->entity()));
+    m_syncingSelection = false;
+}
+
+// --- Edits ---
+
+void MapScene::refuseDrag()
+{
+    emit statusMessage(tr("The map shows the run: reset it to drag platforms to new start positions."));
+}
+
+void MapScene::placeAt(EntityKind kind, const QPointF &scenePos, double metresPerPixel)
+{
+    if (!m_document)
+        return;
+    m_document->addEntity(kind, roundToPixel(map::toEastNorth(scenePos), metresPerPixel));
+}
+
+void MapScene::moveSelectionBy(const Vec2 &deltaM)
+{
+    const QList<EntityRef> refs = selectedEntities();
+    if (refs.isEmpty() || !isEditable() || !m_document)
+        return;
+    m_document->moveEntities(refs, deltaM, ScenarioDocument::MoveMerge);
+}
+
+void MapScene::setCourseOf(const EntityRef &entity, double headingDeg, std::optional<double> speedMps)
+{
+    if (!isEditable() || !m_document || entity.index < 0 || entity.index >= m_document->count(entity.kind))
+        return;
+    const Scenario &s = m_document->scenario();
+    double speed = 0.0;
+    if (entity.kind == EntityKind::Receiver)
+        speed = s.receivers[entity.index].speedMps;
+    else if (entity.kind == EntityKind::Target)
+        speed = s.targets[entity.index].speedMps;
+    else
+        return;
+    m_document->setCourse(entity, headingDeg, speedMps.value_or(speed), ScenarioDocument::CourseMerge);
+}
+
+void MapScene::endEditBurst()
+{
+    if (m_document)
+        m_document->finishEditBurst();
+}
+
+void MapScene::deleteSelection()
+{
+    if (!m_document)
+        return;
+    const QList<EntityRef> refs = m_document->selection();
+    if (refs.isEmpty())
+        return;
+    if (!m_document->removeEntities(refs))
+        emit statusMessage(tr("Not deleted: a scenario needs at least one transmitter, one UAV and one target."));
+}
+
+void MapScene::setHeadingOf(const QList<EntityRef> &entities, double headingDeg)
+{
+    if (!m_document)
+        return;
+    Scenario s = m_document->scenario();
+    int changed = 0;
+    for (const EntityRef &e : entities) {
+        if (e.kind == EntityKind::Receiver && e.index < static_cast<int>(s.receivers.size())) {
+            s.receivers[e.index].headingDeg = headingDeg;
+            ++changed;
+        } else if (e.kind == EntityKind::Target && e.index < static_cast<int>(s.targets.size())) {
+            s.targets[e.index].headingDeg = headingDeg;
+            ++changed;
+        }
+    }
+    if (changed == 1)
+        m_document->edit(s, tr("Set course of %1").arg(m_document->nameOf(entities.front())));
+    else if (changed > 1)
+        m_document->edit(s, tr("Set heading of %n items", "", changed));
+}
+
+// --- Mouse ---
+
+void MapScene::mousePressEvent(QGraphicsSceneMouseEvent *event)
+{
+    if (m_tool != Tool::Select && event->button() == Qt::LeftButton) {
+        placeAt(kindOf(m_tool), event->scenePos(), metresPerPixelOf(event->widget()));
+        if (!(event->modifiers() & Qt::ShiftModifier))
+            setTool(Tool::Select);
+        event->accept();
+        return;
+    }
+    QGraphicsScene::mousePressEvent(event);
+}
+
+void MapScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent *event)
+{
+    if (m_tool != Tool::Select && event->button() == Qt::LeftButton) {
+        mousePressEvent(event);
+        return;
+    }
+    QGraphicsScene::mouseDoubleClickEvent(event);
+}
+
+void MapScene::contextMenuEvent(QGraphicsSceneContextMenuEvent *event)
+{
+    QGraphicsScene::contextMenuEvent(event); // an item under the cursor shows its own menu
+    if (event->isAccepted())
+        return;
+    m_contextMetresPerPixel = metresPerPixelOf(event->widget());
+    std::unique_ptr<QMenu> menu(createContextMenu(event->scenePos(), nullptr));
+    menu->exec(event->screenPos());
+    event->accept();
+}
+
+void MapScene::showContextMenu(PlatformItem *item, const QPointF &scenePos, const QPoint &screenPos)
+{
+    if (!item->isSelected()) {
+        clearSelection();
+        item->setSelected(true);
+    }
+    std::unique_ptr<QMenu> menu(createContextMenu(scenePos, item));
+    menu->exec(screenPos);
+}
+
+QMenu *MapScene::createContextMenu(const QPointF &scenePos, PlatformItem *item)
+{
+    auto *menu = new QMenu;
+    if (item) {
+        QList<EntityRef> refs = selectedEntities();
+        if (!refs.contains(item->entity()))
+            refs = {item->entity()};
+        QAction *remove = menu->addAction(refs.size() == 1 ? tr("Delete %1").arg(item->display().name)
+                                                           : tr("Delete %n items", "", int(refs.size())));
+        remove->setShortcut(QKeySequence::Delete); // shown only: the view handles the key
+        connect(remove, &QAction::triggered, this, [this, refs] {
+            if (!m_document->removeEntities(refs))
+                emit statusMessage(tr("Not deleted: a scenario needs at least one transmitter, one UAV and one target."));
+        });
+        const bool steerable = std::any_of(refs.begin(), refs.end(), [](const EntityRef &e) { return e.kind != EntityKind::Transmitter; });
+        if (steerable) {
+            QMenu *heading = menu->addMenu(tr("Heading"));
+            const std::pair<QString, double> presets[] = {
+                {tr("North (90\u00b0)"), 90.0}, {tr("East (0\u00b0)"), 0.0}, {tr("South (\u221290\u00b0)"), -90.0}, {tr("West (180\u00b0)"), 180.0}};
+            for (const auto &[text, deg] : presets) {
+                QAction *a = heading->addAction(text);
+                connect(a, &QAction::triggered, this, [this, refs, deg] { setHeadingOf(refs, deg); });
+            }
+        }
+        return menu;
+    }
+    const double mpp = m_contextMetresPerPixel;
+    const std::pair<QString, EntityKind> adds[] = {{tr("Add transmitter here"), EntityKind::Transmitter},
+                                                   {tr("Add UAV here"), EntityKind::Receiver},
+                                                   {tr("Add target here"), EntityKind::Target}};
+    for (const auto &[text, kind] : adds) {
+        QAction *a = menu->addAction(text);
+        connect(a, &QAction::triggered, this, [this, kind, scenePos, mpp] { placeAt(kind, scenePos, mpp); });
+    }
+    menu->addSeparator();
+    QAction *fit = menu->addAction(tr("Fit all"));
+    connect(fit, &QAction::triggered, this, &MapScene::fitAllRequested);
+    return menu;
+}
+
+// --- Export ---
+
+void MapScene::beginExport(double scale)
+{
+    m_exporting = true;
+    m_pixelScale = scale;
+    const QTransform t = QTransform::fromScale(scale, scale);
+    for (auto *list : {&m_transmitters, &m_receivers, &m_targets})
+        for (PlatformItem *item : *list)
+            item->setTransform(t);
+    m_overlay->setPixelScale(scale);
+}
+
+void MapScene::endExport()
+{
+    m_exporting = false;
+    m_pixelScale = 1.0;
+    for (auto *list : {&m_transmitters, &m_receivers, &m_targets})
+        for (PlatformItem *item : *list)
+            item->setTransform(QTransform());
+    m_overlay->setPixelScale(1.0);
+}
+
+} // namespace msts::ui

@@ -1,0 +1,142 @@
+#pragma once
+// The map canvas's scene: one item per transmitter, UAV and target of the ScenarioDocument, the
+// run overlays (TrackOverlay) while a run is shown, and the edit mode. It owns no scenario data:
+// every edit goes through the document (and so its undo stack), and the items follow the
+// document's scenarioChanged. Selection is synced both ways with document->selection().
+// Scene units are metres, scene y = -north (MapCoordinates.h).
+#include "ScenarioDocument.h"
+
+#include <QGraphicsScene>
+#include <QList>
+#include <QPointer>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+class QMenu;
+
+namespace msts::ui {
+
+class RunHistory;
+
+namespace map {
+class PlatformItem;
+class TrackOverlay;
+} // namespace map
+
+class MapScene : public QGraphicsScene {
+    Q_OBJECT
+
+public:
+    enum class Tool { Select, PlaceTransmitter, PlaceReceiver, PlaceTarget };
+    Q_ENUM(Tool)
+
+    explicit MapScene(ScenarioDocument *document, QObject *parent = nullptr);
+    ~MapScene() override;
+
+    ScenarioDocument *document() const { return m_document; }
+
+    // The scene point of an East-North position and back (MapCoordinates.h: scene y = -north).
+    static QPointF scenePointFor(const Vec2 &eastNorthM);
+    static Vec2 eastNorthFor(const QPointF &scenePoint);
+
+    // A click in a place tool adds the entity there and returns to Select (Shift+click keeps the
+    // tool, to place several).
+    void setTool(Tool tool);
+    Tool tool() const { return m_tool; }
+
+    // nullptr: no run overlays. The history is not owned; it must outlive its use here.
+    void setRunHistory(const RunHistory *history);
+    const RunHistory *runHistory() const { return m_history; }
+    // New data in the history: update the overlays incrementally (cheap; call at <= 60 Hz).
+    void refreshRun();
+    // A run is on the map: the history has gone past step 0 (step 0 alone is the scenario as
+    // edited). Platforms then show at their latest positions and cannot be dragged (they are not
+    // where the scenario has them); other edits work, and the main window resets the run on any
+    // edit. The scenario shows again when the history is reset or removed.
+    bool isShowingRun() const;
+    bool isEditable() const { return !isShowingRun(); } // platforms and handles can be dragged
+
+    void setCovarianceSigma(double sigma); // ellipse size in standard deviations (1, 2, 3)
+    double covarianceSigma() const { return m_covarianceSigma; }
+    // Each channel's bistatic range ellipse (foci: transmitter and receiver), through the estimated
+    // target during a run, through the target's scenario position otherwise.
+    void setShowRangeEllipses(bool show);
+    bool showRangeEllipses() const { return m_showRangeEllipses; }
+
+    // The item of an entity (nullptr if out of range).
+    map::PlatformItem *platformItem(const EntityRef &entity) const;
+    // Every platform, target and track on the map, in scene coordinates (empty rect if nothing).
+    QRectF contentBounds() const;
+    // Up to perTrack points of each run track, scene coordinates.
+    std::vector<QPointF> trackSamples(int perTrack) const;
+    // Every platform item (transmitters, receivers, targets).
+    std::vector<map::PlatformItem *> platformItems() const;
+
+    // Removes the selected entities (the Delete key; a main-window action can call it too).
+    void deleteSelection();
+    // Points the UAVs and targets among `entities` along a heading, as one undo step.
+    void setHeadingOf(const QList<EntityRef> &entities, double headingDeg);
+
+    // The context menu for a right-click at scenePos: on an item (Delete, heading presets) when
+    // `item` is not null, else on empty space (Add ... here, Fit all). The caller owns the menu.
+    QMenu *createContextMenu(const QPointF &scenePos, map::PlatformItem *item);
+
+    // --- Used by the items ---
+    void moveSelectionBy(const Vec2 &deltaM);     // one step of a drag (merged into one undo step)
+    // One step of a heading-handle drag; no speed: keep the entity's.
+    void setCourseOf(const EntityRef &entity, double headingDeg, std::optional<double> speedMps = {});
+    void endEditBurst();                          // mouse release: the drag is one undo step
+    void refuseDrag(); // a platform dragged while a run is shown: say why nothing moves
+    void showContextMenu(map::PlatformItem *item, const QPointF &scenePos, const QPoint &screenPos);
+    void activate(const EntityRef &entity) { emit entityActivated(entity); }
+
+    // --- Rendering for export (MapView::renderMap) ---
+    // Scales the pixel-sized symbols and line widths by `scale` and hides hover/selection marks.
+    void beginExport(double scale);
+    void endExport();
+    bool isExporting() const { return m_exporting; }
+    double pixelScale() const { return m_pixelScale; }
+
+signals:
+    void toolChanged(MapScene::Tool tool);
+    void fitAllRequested(); // "Fit all" from the context menu: the view fits
+    void entityActivated(const msts::ui::EntityRef &entity); // double-click: e.g. show its properties
+    void statusMessage(const QString &message); // a refused edit or drag, for the status bar
+
+protected:
+    void mousePressEvent(QGraphicsSceneMouseEvent *event) override;
+    void mouseDoubleClickEvent(QGraphicsSceneMouseEvent *event) override;
+    void contextMenuEvent(QGraphicsSceneContextMenuEvent *event) override;
+
+private:
+    void syncItems();                 // items to the scenario (counts, names, positions)
+    void updatePlatformDisplays();    // positions from the scenario or the latest step
+    void updateEditableState();       // items locked while a run is shown
+    void syncSelectionToDocument();
+    void syncSelectionFromDocument();
+    void updateRangeEllipses();
+    void placeAt(EntityKind kind, const QPointF &scenePos, double metresPerPixel);
+
+    QList<EntityRef> selectedEntities() const;
+    std::vector<map::PlatformItem *> &itemsOf(EntityKind kind);
+    const std::vector<map::PlatformItem *> &itemsOf(EntityKind kind) const;
+
+    QPointer<ScenarioDocument> m_document;
+    Tool m_tool = Tool::Select;
+    const RunHistory *m_history = nullptr;
+    double m_covarianceSigma = 2.0;
+    bool m_showRangeEllipses = false;
+    bool m_wasShowingRun = false;
+    bool m_syncingSelection = false;
+    bool m_exporting = false;
+    double m_pixelScale = 1.0;
+    double m_contextMetresPerPixel = 1.0;
+    std::vector<map::PlatformItem *> m_transmitters;
+    std::vector<map::PlatformItem *> m_receivers;
+    std::vector<map::PlatformItem *> m_targets;
+    std::unique_ptr<map::TrackOverlay> m_overlay;
+};
+
+} // namespace msts::ui

@@ -1,0 +1,95 @@
+#pragma once
+// Colours, sizes and item type ids of the map, in one place. Sizes are in device-independent
+// pixels (the symbols ignore the view's scale).
+#include <QColor>
+#include <QFont>
+#include <QGraphicsItem>
+
+namespace msts::ui::map {
+
+// QGraphicsItem::type() of the map's items (qgraphicsitem_cast works on all of them).
+namespace itemtype {
+inline constexpr int Transmitter = QGraphicsItem::UserType + 1;
+inline constexpr int Receiver = QGraphicsItem::UserType + 2;
+inline constexpr int Target = QGraphicsItem::UserType + 3;
+inline constexpr int HeadingHandle = QGraphicsItem::UserType + 4;
+inline constexpr int TrackPath = QGraphicsItem::UserType + 10;
+inline constexpr int CovarianceEllipse = QGraphicsItem::UserType + 11;
+inline constexpr int RangeEllipse = QGraphicsItem::UserType + 12;
+inline constexpr int Marker = QGraphicsItem::UserType + 13;
+} // namespace itemtype
+
+// Stacking order, bottom to top.
+namespace zorder {
+inline constexpr double RangeEllipse = 1.0;
+inline constexpr double Track = 2.0;
+inline constexpr double Covariance = 3.0;
+inline constexpr double Marker = 4.0;
+inline constexpr double Platform = 10.0;
+inline constexpr double SelectedPlatform = 11.0;
+} // namespace zorder
+
+namespace style {
+
+inline QColor background() { return {0xf6, 0xf7, 0xf4}; }
+inline QColor gridMinor() { return {0xec, 0xee, 0xea}; }
+inline QColor gridMajor() { return {0xdc, 0xe0, 0xdb}; }
+inline QColor gridAxis() { return {0xb9, 0xc0, 0xba}; }
+inline QColor rulerBackground() { return {255, 255, 255, 215}; }
+inline QColor rulerText() { return {0x5c, 0x66, 0x70}; }
+inline QColor text() { return {0x26, 0x2d, 0x34}; }
+inline QColor labelBackground() { return {255, 255, 255, 205}; }
+inline QColor selection() { return {0x1a, 0x73, 0xe8}; }
+inline QColor transmitter() { return {0x37, 0x47, 0x4f}; }
+
+// One colour per UAV, muted and mutually distinct on the light background (no red: red is the
+// target's). Shared by index with anything else that draws UAVs.
+inline QColor receiverColor(int index)
+{
+    static const QColor palette[] = {
+        {0x2f, 0x6d, 0xb5}, // blue
+        {0xe0, 0x82, 0x1e}, // orange
+        {0x3a, 0x9a, 0x4a}, // green
+        {0x8a, 0x5a, 0xb8}, // purple
+        {0x1f, 0x9e, 0x9a}, // teal
+        {0x9c, 0x6b, 0x4e}, // brown
+        {0xd4, 0x6a, 0xa8}, // pink
+        {0x7a, 0x86, 0x2c}, // olive
+        {0x60, 0x6c, 0x7a}, // slate
+    };
+    constexpr int n = static_cast<int>(sizeof palette / sizeof palette[0]);
+    return palette[((index % n) + n) % n];
+}
+
+// Targets: reds and wines.
+inline QColor targetColor(int index)
+{
+    static const QColor palette[] = {{0xc6, 0x28, 0x28}, {0x8e, 0x24, 0x5c}, {0xd8, 0x4f, 0x1f}, {0x6d, 0x1b, 0x1b}};
+    constexpr int n = static_cast<int>(sizeof palette / sizeof palette[0]);
+    return palette[((index % n) + n) % n];
+}
+
+// A target's estimated track: near black in the target's hue, dashed over the red truth.
+inline QColor estimateColor(int index) { return targetColor(index).darker(260); }
+
+inline QFont labelFont()
+{
+    QFont f;
+    f.setPixelSize(12);
+    return f;
+}
+
+inline QFont rulerFont()
+{
+    QFont f;
+    f.setPixelSize(10);
+    return f;
+}
+
+// The heading handle's length shows the speed: this many pixels per m/s, within the limits.
+inline constexpr double kHandlePxPerMps = 0.35;
+inline constexpr double kHandleMinPx = 18.0;
+inline constexpr double kHandleMaxPx = 140.0;
+
+} // namespace style
+} // namespace msts::ui::map

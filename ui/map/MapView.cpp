@@ -1,0 +1,303 @@
+#include "MapView.h"
+
+#include "MapCoordinates.h"
+#include "MapRenderer.h"
+#include "MapScene.h"
+#include "MapStyle.h"
+#include "PlatformItem.h"
+#include "RunHistory.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QScrollBar>
+#include <QTimer>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+namespace msts::ui {
+namespace {
+
+constexpr double kFitMarginPx = 56.0;    // room for symbols, labels and the rulers
+constexpr double kFitMinExtentM = 2000.0; // a single platform: show 2 km around it
+constexpr double kWheelZoomPerNotch = 1.2;
+constexpr double kKeyPanFraction = 0.12;
+
+} // namespace
+
+MapView::MapView(MapScene *scene, QWidget *parent)
+    : QGraphicsView(scene, parent)
+    , m_scene(scene)
+{
+    setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing | QPainter::SmoothPixmapTransform);
+    // The rulers, scale bar and north arrow are fixed to the viewport: repaint it whole (no
+    // scrolling of pixels), never cache the background.
+    setViewportUpdateMode(FullViewportUpdate);
+    setCacheMode(CacheNone);
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    setFrameShape(QFrame::NoFrame);
+    // Wheel zoom keeps the point under the cursor fixed (AnchorUnderMouse, done exactly in
+    // zoomAt() from the event position, so that it also holds for synthetic events).
+    setTransformationAnchor(NoAnchor);
+    setResizeAnchor(AnchorViewCenter);
+    setRubberBandSelectionMode(Qt::IntersectsItemShape);
+    setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(true);
+    setMinimumSize(200, 150);
+    setScale(1.0 / 100.0);
+    centerOn(0.0, 0.0);
+
+    connect(scene, &MapScene::toolChanged, this, &MapView::updateToolMode);
+    connect(scene, &MapScene::fitAllRequested, this, &MapView::fitAll);
+    updateToolMode();
+}
+
+// --- Zoom and pan ---
+
+void MapView::setScale(double pixelsPerMetre)
+{
+    const double s = std::clamp(pixelsPerMetre, kMinPixelsPerMetre, kMaxPixelsPerMetre);
+    setTransform(QTransform::fromScale(s, s)); // uniform, no flip: MapCoordinates.h
+}
+
+void MapView::zoomAt(const QPointF &viewportPos, double factor)
+{
+    const QPointF anchor = mapToScene(viewportPos.toPoint());
+    setScale(pixelsPerMetre() * factor);
+    const QPointF centre(viewport()->width() / 2.0, viewport()->height() / 2.0);
+    centerOn(anchor + (centre - viewportPos) / pixelsPerMetre());
+}
+
+void MapView::zoomBy(double factor)
+{
+    zoomAt(QPointF(viewport()->width() / 2.0, viewport()->height() / 2.0), factor);
+}
+
+void MapView::panBy(const QPointF &deltaPx)
+{
+    horizontalScrollBar()->setValue(horizontalScrollBar()->value() - qRound(deltaPx.x()));
+    verticalScrollBar()->setValue(verticalScrollBar()->value() - qRound(deltaPx.y()));
+}
+
+void MapView::fitAll()
+{
+    QRectF r = m_scene->contentBounds();
+    if (r.isNull())
+        r = QRectF(-kFitMinExtentM / 2, -kFitMinExtentM / 2, kFitMinExtentM, kFitMinExtentM);
+    const QPointF centre = r.center();
+    const double w = std::max(r.width(), kFitMinExtentM);
+    const double h = std::max(r.height(), kFitMinExtentM);
+    const double availableW = std::max(40.0, viewport()->width() - 2 * kFitMarginPx - map::kRulerPx);
+    const double availableH = std::max(40.0, viewport()->height() - 2 * kFitMarginPx - map::kRulerPx);
+    setScale(std::min(availableW / w, availableH / h));
+    // Centre in the part of the viewport the rulers leave free.
+    centerOn(centre - QPointF(map::kRulerPx / 2, -map::kRulerPx / 2) / pixelsPerMetre());
+}
+
+void MapView::showEvent(QShowEvent *event)
+{
+    QGraphicsView::showEvent(event);
+    if (!m_fittedOnce) {
+        m_fittedOnce = true;
+        // After the layout has given the viewport its final size.
+        QTimer::singleShot(0, this, &MapView::fitAll);
+    }
+}
+
+// --- Drawing ---
+
+void MapView::drawBackground(QPainter *painter, const QRectF &rect)
+{
+    map::drawGrid(painter, rect, pixelsPerMetre(), m_scene->pixelScale());
+}
+
+void MapView::drawForeground(QPainter *painter, const QRectF &)
+{
+    painter->save();
+    // From scene coordinates to viewport pixels. The painter maps viewport pixels to the device:
+    // the identity on screen, the export target's scale in renderMap().
+    painter->setWorldTransform(viewportTransform().inverted() * painter->worldTransform());
+    const QRectF vp(QPointF(0, 0), QSizeF(viewport()->size()));
+    map::drawRulers(painter, vp, viewportTransform());
+    map::drawScaleBar(painter, vp, pixelsPerMetre());
+    map::drawNorthArrow(painter, vp);
+    if (m_scene->isShowingRun()) {
+        map::LegendInfo info;
+        info.timeS = m_scene->runHistory()->lastTimeS();
+        info.sigma = m_scene->covarianceSigma();
+        info.rangeEllipses = m_scene->showRangeEllipses();
+        info.targetColor = map::style::targetColor(0);
+        info.estimateColor = map::style::estimateColor(0);
+        info.receiverColor = map::style::receiverColor(0);
+        map::drawLegend(painter, legendPosition(map::legendSize(info)), info);
+    }
+    painter->restore();
+}
+
+QPointF MapView::legendPosition(const QSizeF &size)
+{
+    // The corner (top-left, top-right below the north arrow, bottom-right, bottom-left above the
+    // scale bar) that covers the fewest platforms and track points.
+    const double w = viewport()->width();
+    const double h = viewport()->height();
+    const double m = 10.0;
+    const QPointF corners[] = {
+        {map::kRulerPx + m, m},
+        {w - size.width() - m, 66.0},
+        {w - size.width() - m, h - map::kRulerPx - m - size.height()},
+        {map::kRulerPx + m, h - map::kRulerPx - 52.0 - size.height()},
+    };
+    int scores[4] = {0, 0, 0, 0};
+    const std::vector<QPointF> samples = m_scene->trackSamples(300);
+    const std::vector<map::PlatformItem *> platforms = m_scene->platformItems();
+    const QTransform toViewport = viewportTransform();
+    for (int c = 0; c < 4; ++c) {
+        const QRectF r = QRectF(corners[c], size).adjusted(-12, -12, 12, 12);
+        for (const QPointF &p : samples)
+            scores[c] += r.contains(toViewport.map(p)) ? 1 : 0;
+        for (const map::PlatformItem *p : platforms) // a symbol and its label weigh more
+            scores[c] += r.adjusted(-30, -15, 30, 15).contains(toViewport.map(p->pos())) ? 40 : 0;
+    }
+    int best = 0;
+    for (int c = 1; c < 4; ++c)
+        if (scores[c] < scores[best])
+            best = c;
+    if (scores[best] + 3 < scores[m_legendCorner])
+        m_legendCorner = best;
+    return corners[m_legendCorner];
+}
+
+void MapView::renderMap(QPainter *painter, const QRectF &target)
+{
+    const QRectF source(QPointF(0, 0), QSizeF(viewport()->size()));
+    if (source.isEmpty() || target.isEmpty())
+        return;
+    const double scale = std::min(target.width() / source.width(), target.height() / source.height());
+    QRectF fitted(QPointF(0, 0), source.size() * scale);
+    fitted.moveCenter(target.center());
+    painter->save();
+    painter->fillRect(target, map::style::background());
+    painter->setRenderHints(renderHints());
+    painter->setClipRect(fitted, Qt::IntersectClip);
+    // Symbols are pixel-sized (they ignore the view's scale, so a painter scale would not reach
+    // them): scale them, and the line widths, with the target.
+    m_scene->beginExport(scale);
+    render(painter, fitted, source.toRect(), Qt::IgnoreAspectRatio);
+    m_scene->endExport();
+    painter->restore();
+}
+
+// --- Mouse and keys ---
+
+void MapView::updateToolMode()
+{
+    if (m_scene->tool() == MapScene::Tool::Select) {
+        setDragMode(ScrollHandDrag); // left drag on empty space pans; the hand cursor says so
+    } else {
+        setDragMode(NoDrag);
+        viewport()->setCursor(Qt::CrossCursor);
+    }
+}
+
+void MapView::mousePressEvent(QMouseEvent *event)
+{
+    if (event->button() == Qt::MiddleButton) {
+        m_middlePanning = true;
+        m_lastPanPos = event->position();
+        viewport()->setCursor(Qt::ClosedHandCursor);
+        event->accept();
+        return;
+    }
+    // Shift (replace) or Ctrl (add) + left drag on empty space: rubber-band selection.
+    if (event->button() == Qt::LeftButton && m_scene->tool() == MapScene::Tool::Select
+        && (event->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier))) {
+        m_rubberBandGesture = true;
+        setDragMode(RubberBandDrag);
+    }
+    QGraphicsView::mousePressEvent(event);
+}
+
+void MapView::mouseMoveEvent(QMouseEvent *event)
+{
+    if (m_middlePanning) {
+        panBy(event->position() - m_lastPanPos);
+        m_lastPanPos = event->position();
+        event->accept();
+    } else {
+        QGraphicsView::mouseMoveEvent(event);
+    }
+    const Vec2 eastNorth = map::toEastNorth(mapToScene(event->position().toPoint()));
+    emit cursorMoved(QPointF(eastNorth.x(), eastNorth.y()));
+}
+
+void MapView::mouseReleaseEvent(QMouseEvent *event)
+{
+    if (m_middlePanning && event->button() == Qt::MiddleButton) {
+        m_middlePanning = false;
+        updateToolMode();
+        if (m_scene->tool() == MapScene::Tool::Select)
+            viewport()->setCursor(Qt::OpenHandCursor);
+        event->accept();
+        return;
+    }
+    QGraphicsView::mouseReleaseEvent(event);
+    if (m_rubberBandGesture && event->button() == Qt::LeftButton) {
+        m_rubberBandGesture = false;
+        updateToolMode();
+    }
+}
+
+void MapView::wheelEvent(QWheelEvent *event)
+{
+    const double notches = event->angleDelta().y() / 120.0; // 120 units = one notch of 15 deg
+    if (notches == 0.0) {
+        event->ignore();
+        return;
+    }
+    zoomAt(event->position(), std::pow(kWheelZoomPerNotch, notches));
+    event->accept();
+}
+
+void MapView::keyPressEvent(QKeyEvent *event)
+{
+    const QPointF step(viewport()->width() * kKeyPanFraction, viewport()->height() * kKeyPanFraction);
+    switch (event->key()) {
+    case Qt::Key_Left:
+        panBy({step.x(), 0.0});
+        return;
+    case Qt::Key_Right:
+        panBy({-step.x(), 0.0});
+        return;
+    case Qt::Key_Up:
+        panBy({0.0, step.y()});
+        return;
+    case Qt::Key_Down:
+        panBy({0.0, -step.y()});
+        return;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+        zoomBy(1.25);
+        return;
+    case Qt::Key_Minus:
+        zoomBy(1.0 / 1.25);
+        return;
+    case Qt::Key_Delete:
+    case Qt::Key_Backspace:
+        m_scene->deleteSelection();
+        return;
+    case Qt::Key_Escape:
+        if (m_scene->tool() != MapScene::Tool::Select)
+            m_scene->setTool(MapScene::Tool::Select);
+        else
+            m_scene->clearSelection();
+        return;
+    default:
+        break;
+    }
+    QGraphicsView::keyPressEvent(event);
+}
+
+} // namespace msts::ui

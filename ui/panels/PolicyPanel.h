@@ -1,0 +1,35 @@
+#pragma once
+// The scenario-wide settings: the heading policy and its parameters (only those that apply to
+// the chosen policy are enabled), time, measurements, the radar environment, the filter, the
+// divergence threshold, and the scenario's name and description. Same validation and undo rules
+// as the property editor: every change is validated first and is one undo step ("Set policy").
+#include "ScenarioDocument.h"
+
+#include <QWidget>
+
+namespace msts::ui {
+
+namespace panels {
+class ScenarioBinder;
+class ValidationMessage;
+} // namespace panels
+
+class PolicyPanel : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit PolicyPanel(ScenarioDocument *document, QWidget *parent = nullptr);
+
+    // The label the policy combo shows for a registered name, e.g. "mia" ->
+    // "MIA — closed-form approximation (fast)"; the name itself for one it does not know.
+    static QString policyLabel(const QString &name);
+
+private:
+    void refresh();
+
+    ScenarioDocument *m_document;
+    panels::ValidationMessage *m_message = nullptr;
+    panels::ScenarioBinder *m_binder = nullptr;
+};
+
+} // namespace msts::ui

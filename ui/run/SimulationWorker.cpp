@@ -1,0 +1,218 @@
+#include "SimulationWorker.h"
+
+#include <exception>
+#include <iterator>
+#include <utility>
+
+namespace msts::ui {
+
+SimulationWorker::SimulationWorker()
+    : m_thread([this] { threadMain(); })
+{
+}
+
+SimulationWorker::~SimulationWorker()
+{
+    stop();
+}
+
+void SimulationWorker::command()
+{
+    m_serial.fetch_add(1, std::memory_order_release);
+}
+
+void SimulationWorker::load(std::unique_ptr<Simulation> simulation, std::uint64_t generation)
+{
+    std::unique_ptr<Simulation> notAdopted; // an earlier load the worker has not picked up yet
+    std::vector<StepRecord> stale;
+    {
+        std::lock_guard lock(m_mutex);
+        notAdopted = std::move(m_next);
+        m_next = std::move(simulation);
+        m_loaded = true;
+        m_generation = generation;
+        m_hasRun = m_next != nullptr;
+        m_running = false;
+        m_stepsRequested = 0;
+        m_reanchor = true;
+        stale.swap(m_pending);
+        m_finished = false;
+        m_failed = false;
+        m_error.clear();
+        command();
+    }
+    m_wake.notify_one();
+    // `notAdopted` and `stale` are freed here, outside the lock.
+}
+
+void SimulationWorker::setRunning(bool running)
+{
+    {
+        std::lock_guard lock(m_mutex);
+        if (m_running == running)
+            return;
+        m_running = running;
+        m_reanchor = true;
+        command();
+    }
+    m_wake.notify_one();
+}
+
+void SimulationWorker::requestStep()
+{
+    {
+        std::lock_guard lock(m_mutex);
+        if (!m_hasRun || m_finished || m_failed)
+            return;
+        ++m_stepsRequested;
+        command();
+    }
+    m_wake.notify_one();
+}
+
+void SimulationWorker::setSpeed(int multiplier)
+{
+    {
+        std::lock_guard lock(m_mutex);
+        const int speed = multiplier > 0 ? multiplier : 0;
+        if (m_speed == speed)
+            return;
+        m_speed = speed;
+        m_reanchor = true;
+        command();
+    }
+    m_wake.notify_one();
+}
+
+void SimulationWorker::stop()
+{
+    {
+        std::lock_guard lock(m_mutex);
+        m_quit = true;
+        command();
+    }
+    m_wake.notify_one();
+    if (m_thread.joinable())
+        m_thread.join();
+}
+
+void SimulationWorker::take(WorkerBatch &batch)
+{
+    bool wasFull = false;
+    batch.records.clear();
+    {
+        std::lock_guard lock(m_mutex);
+        wasFull = m_pending.size() >= kMaxPendingRecords;
+        batch.generation = m_generation;
+        batch.records.swap(m_pending); // the batch's old capacity is reused by the worker
+        batch.finished = m_finished;
+        batch.failed = m_failed;
+        batch.error = m_error;
+        batch.busy = m_inFlight || m_stepsRequested > 0 || (m_running && m_hasRun && !m_finished && !m_failed);
+    }
+    if (wasFull)
+        m_wake.notify_one();
+}
+
+void SimulationWorker::threadMain()
+{
+    const auto budget = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(kChunkBudgetMs));
+    const auto maxLag = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(kMaxLagMs));
+
+    // Worker-local: the run being computed and its pacing.
+    std::unique_ptr<Simulation> simulation;
+    std::uint64_t generation = 0;
+    std::vector<StepRecord> chunk;
+    Clock::time_point anchor{}; // when step `anchorStep` was due
+    int anchorStep = 0;
+
+    std::unique_lock lock(m_mutex);
+    while (!m_quit) {
+        if (m_loaded) { // a new run (reset): adopt it, free the old one outside the lock
+            std::unique_ptr<Simulation> old = std::move(simulation);
+            simulation = std::move(m_next);
+            generation = m_generation;
+            m_loaded = false;
+            m_finished = simulation && simulation->finished();
+            lock.unlock();
+            old.reset();
+            lock.lock();
+            continue;
+        }
+        const bool canStep = simulation && !m_failed && !simulation->finished();
+        if (!canStep)
+            m_stepsRequested = 0;
+        const bool stepping = m_stepsRequested > 0;
+        if (!canStep || (!m_running && !stepping) || m_pending.size() >= kMaxPendingRecords) {
+            m_wake.wait(lock); // a command, or take() making room
+            continue;
+        }
+
+        // Pacing (1x, 10x, 100x): step k is due at anchor + (k - anchorStep) dt / multiplier on
+        // the steady clock. A requested step is never paced.
+        const bool paced = !stepping && m_speed > 0;
+        Clock::duration interval = Clock::duration::zero();
+        if (paced) {
+            interval = std::chrono::duration_cast<Clock::duration>(
+                std::chrono::duration<double>(simulation->scenario().time.stepS / m_speed));
+            const int next = simulation->currentStep() + 1;
+            const auto now = Clock::now();
+            if (m_reanchor || now - (anchor + (next - anchorStep) * interval) > maxLag) {
+                anchor = now; // the first step of a run is due at once
+                anchorStep = next;
+                m_reanchor = false;
+            }
+            const auto due = anchor + (next - anchorStep) * interval;
+            if (now < due) {
+                m_wake.wait_until(lock, due); // or earlier, on a command
+                continue;
+            }
+        }
+
+        if (stepping)
+            --m_stepsRequested;
+        const std::size_t room = kMaxPendingRecords - m_pending.size(); // > 0, checked above
+        const std::uint64_t serial = m_serial.load(std::memory_order_acquire);
+        m_inFlight = true;
+        lock.unlock();
+
+        // One chunk: at most kChunkBudgetMs of work, cut short by any command.
+        chunk.clear();
+        bool failed = false;
+        std::string error;
+        const auto started = Clock::now();
+        try {
+            for (;;) {
+                chunk.push_back(simulation->step());
+                if (stepping || simulation->finished() || chunk.size() >= room)
+                    break;
+                if (m_serial.load(std::memory_order_acquire) != serial)
+                    break;
+                const auto now = Clock::now();
+                if (now - started >= budget)
+                    break;
+                if (paced && now < anchor + (simulation->currentStep() + 1 - anchorStep) * interval)
+                    break;
+            }
+        } catch (const std::exception &e) {
+            failed = true;
+            error = "step " + std::to_string(simulation->currentStep()) + ": " + e.what();
+        } catch (...) {
+            failed = true;
+            error = "step " + std::to_string(simulation->currentStep()) + ": unknown error";
+        }
+
+        lock.lock();
+        m_inFlight = false;
+        if (m_loaded || generation != m_generation)
+            continue; // the run was replaced while this chunk ran: it is stale, drop it
+        m_pending.insert(m_pending.end(), std::make_move_iterator(chunk.begin()), std::make_move_iterator(chunk.end()));
+        if (failed) {
+            m_failed = true;
+            m_error = error;
+        }
+        m_finished = simulation->finished();
+    }
+}
+
+} // namespace msts::ui
