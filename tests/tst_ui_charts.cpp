@@ -37,6 +37,13 @@ using namespace msts::ui;
 
 namespace {
 
+// The functional bound on responsiveness; ThreadSanitizer (the MSTS_TSAN build) runs 5-15x slower.
+#if defined(__SANITIZE_THREAD__)
+constexpr qint64 kResponseMs = 1000;
+#else
+constexpr qint64 kResponseMs = 100;
+#endif
+
 Scenario scenario(double durationS, const std::string &policy = "mia")
 {
     Scenario s = msts::test::paperScenario();
@@ -619,7 +626,7 @@ private slots:
         QElapsedTimer clock;
         clock.start();
         panel.setScenario(scenario(100, "mia"));
-        QVERIFY2(clock.elapsed() < 100, qPrintable(QString::number(clock.elapsed())));
+        QVERIFY2(clock.elapsed() < kResponseMs, qPrintable(QString::number(clock.elapsed())));
         QVERIFY(!panel.isRunning());
         QVERIFY(panel.results().empty());
         QTest::qWait(100);
@@ -631,7 +638,7 @@ private slots:
         QTest::qWait(50);
         clock.restart();
         delete other;
-        QVERIFY2(clock.elapsed() < 100, qPrintable(QString::number(clock.elapsed())));
+        QVERIFY2(clock.elapsed() < kResponseMs, qPrintable(QString::number(clock.elapsed())));
     }
 };
 

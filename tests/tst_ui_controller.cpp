@@ -22,7 +22,12 @@ using State = msts::ui::SimulationController::State;
 
 namespace {
 
+// The functional bound on responsiveness; ThreadSanitizer (the MSTS_TSAN build) runs 5-15x slower.
+#if defined(__SANITIZE_THREAD__)
+constexpr qint64 kResponseMs = 1000;
+#else
 constexpr qint64 kResponseMs = 100;
+#endif
 
 Scenario scenario(double durationS, const std::string &policy = "mia", double stepS = 1.0)
 {
@@ -394,10 +399,10 @@ private slots:
         msts::ui::WorkerBatch batch;
         worker.take(batch);
         QCOMPARE(batch.generation, std::uint64_t(2));
-        QVERIFY(batch.records.empty()); // run 1's records and its chunk in flight are gone
+        QCOMPARE(batch.count, std::size_t(0)); // run 1's records and its chunk in flight are gone
         QTest::qWait(50);
         worker.take(batch);
-        QVERIFY(batch.records.empty()); // run 2 is idle until told
+        QCOMPARE(batch.count, std::size_t(0)); // run 2 is idle until told
         QVERIFY(!batch.busy);
         worker.requestStep();
         QElapsedTimer clock;
@@ -405,8 +410,8 @@ private slots:
         do { // take() consumes: no QTRY_ macro, which evaluates its expression again
             QTest::qWait(5);
             worker.take(batch);
-        } while (batch.records.empty() && clock.elapsed() < 1000);
-        QCOMPARE(batch.records.size(), std::size_t(1));
+        } while (batch.count == 0 && clock.elapsed() < 1000);
+        QCOMPARE(batch.count, std::size_t(1));
         QCOMPARE(batch.records.front().step, 1);
         QCOMPARE(batch.generation, std::uint64_t(2));
     }

@@ -138,13 +138,16 @@ int ChartView::addLine(const LineStyle &style)
     line.style = style;
     m_lines.push_back(line);
     const int index = lineCount() - 1;
-    addPiece(index);
+    m_lines[index].pieces.push_back(createSeries(index, true));
+    for (int i = 0; i < kSparePieces; ++i)
+        m_lines[index].spares.push_back(createSeries(index, false));
+    std::reverse(m_lines[index].spares.begin(), m_lines[index].spares.end()); // taken from the back
     return index;
 }
 
-QLineSeries *ChartView::addPiece(int index)
+QLineSeries *ChartView::createSeries(int index, bool inLegend)
 {
-    Line &line = m_lines[index];
+    const Line &line = m_lines[index];
     auto *series = new QLineSeries;
     series->setName(line.style.name);
     chart()->addSeries(series); // the chart owns it
@@ -156,7 +159,7 @@ QLineSeries *ChartView::addPiece(int index)
     pen.setCapStyle(Qt::RoundCap);
     pen.setJoinStyle(Qt::RoundJoin);
     series->setPen(pen); // after addSeries, which applies the theme's colours
-    if (!line.pieces.empty()) {
+    if (!inLegend) {
         const QList<QLegendMarker *> markers = chart()->legend()->markers(series);
         for (QLegendMarker *marker : markers)
             marker->setVisible(false);
@@ -164,17 +167,35 @@ QLineSeries *ChartView::addPiece(int index)
     connect(series, &QXYSeries::hovered, this,
             [this, series](const QPointF &point, bool state) { showHover(series, point, state); });
     m_lineOfSeries.insert(series, index);
+    return series;
+}
+
+QLineSeries *ChartView::addPiece(int index)
+{
+    Line &line = m_lines[index];
+    QLineSeries *series = nullptr;
+    if (!line.spares.empty()) {
+        series = line.spares.back();
+        line.spares.pop_back();
+    } else {
+        series = createSeries(index, false);
+    }
     line.pieces.push_back(series);
     return series;
 }
 
 void ChartView::removeAllLines()
 {
-    for (Line &line : m_lines)
+    for (Line &line : m_lines) {
         for (QLineSeries *series : line.pieces) {
             chart()->removeSeries(series);
             delete series;
         }
+        for (QLineSeries *series : line.spares) {
+            chart()->removeSeries(series);
+            delete series;
+        }
+    }
     m_lines.clear();
     m_lineOfSeries.clear();
 }
@@ -182,12 +203,11 @@ void ChartView::removeAllLines()
 void ChartView::clearLines()
 {
     for (Line &line : m_lines) {
-        while (line.pieces.size() > 1) {
+        while (line.pieces.size() > 1) { // back to the spares, emptied: no series leaves the chart
             QLineSeries *series = line.pieces.back();
             line.pieces.pop_back();
-            m_lineOfSeries.remove(series);
-            chart()->removeSeries(series);
-            delete series;
+            series->clear();
+            line.spares.push_back(series);
         }
         line.pieces.front()->clear();
         line.committed.clear();
@@ -342,6 +362,7 @@ void ChartView::setValueAxisLog(bool log)
 {
     if (log == m_log)
         return;
+    clearLines(); // a log axis must never see the old values (0 has no logarithm): appended again
     QAbstractAxis *old = m_valueAxis;
     chart()->removeAxis(old); // detaches it from every series
     delete old;
@@ -357,9 +378,12 @@ void ChartView::setValueAxisLog(bool log)
     }
     chart()->addAxis(m_valueAxis, Qt::AlignLeft);
     styleAxis(m_valueAxis, m_valueTitle);
-    for (const Line &line : m_lines)
+    for (const Line &line : m_lines) {
         for (QLineSeries *series : line.pieces)
             series->attachAxis(m_valueAxis);
+        for (QLineSeries *series : line.spares)
+            series->attachAxis(m_valueAxis);
+    }
     m_log = log;
     m_logFloor = 1.0;
 }
@@ -397,12 +421,27 @@ bool ChartView::fitValueAxis(const ValueExtent &extent, ValueFit fit)
         lo = fit == ValueFit::FromZero && lo >= 0.0 ? 0.0 : lo - pad / 2.0;
         hi += pad / 2.0;
     }
-    const double step = niceStep((hi - lo) / 5.0);
-    lo = std::floor(lo / step) * step;
-    hi = std::ceil(hi / step) * step;
-    if (hi <= lo)
-        hi = lo + step;
-    setTicks(axis, lo, hi, step);
+    const auto nice = [](double a, double b, double &step) {
+        step = niceStep((b - a) / 5.0);
+        a = std::floor(a / step) * step;
+        b = std::ceil(b / step) * step;
+        return std::pair<double, double>(a, b > a ? b : a + step);
+    };
+    double step = 1.0;
+    const auto [tightLo, tightHi] = nice(lo, hi, step);
+    // Hysteresis: a change of range lays out and repaints the whole chart, so the range stays
+    // while it holds the data and is at most twice the tight one; when it must grow, it grows
+    // with headroom, so that a slowly rising maximum moves it a few times per run, not per frame.
+    const double curLo = axis->min();
+    const double curHi = axis->max();
+    const bool holds = curLo <= lo && hi <= curHi && (fit != ValueFit::FromZero || curLo == tightLo);
+    if (holds && curHi - curLo <= 2.0 * (tightHi - tightLo) * (1.0 + 1e-9))
+        return false;
+    const double span = hi - lo;
+    const double paddedLo = fit == ValueFit::FromZero ? lo : lo - 0.1 * span;
+    const double paddedHi = hi + (fit == ValueFit::FromZero ? 0.25 : 0.1) * span;
+    const auto [newLo, newHi] = nice(paddedLo, paddedHi, step);
+    setTicks(axis, newLo, newHi, step);
     return false;
 }
 

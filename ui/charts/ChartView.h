@@ -60,6 +60,9 @@ public:
     static constexpr int kBuckets = 1024;
     static constexpr int kPieceSize = 128;
     static constexpr int kMaxPieces = 512; // past this many gaps, a line is joined across gaps
+    // Pieces created with a line, empty, for it to grow into: adding a series to a chart lays the
+    // whole chart out again (and repaints all of it), taking a spare only changes its points.
+    static constexpr int kSparePieces = 2 * kBuckets / kPieceSize + 2;
     static constexpr int kMaxLogDecades = 6;
 
     explicit ChartView(QWidget *parent = nullptr);
@@ -114,8 +117,8 @@ protected:
     // [0, maxS] s. True when the display buckets changed: the caller must append every point again.
     bool setTimeRange(double maxS);
     void setFixedValueRange(double lo, double hi, double tickInterval);
-    // Swaps the value axis for a QLogValueAxis (or back) and re-attaches every piece; the caller
-    // must append every point again (values are clamped differently).
+    // Swaps the value axis for a QLogValueAxis (or back) and re-attaches every piece, emptied: the
+    // caller appends every point again (values are clamped differently).
     void setValueAxisLog(bool log);
     // Fits the value axis to `extent`. True when the log axis's floor moved: the points drawn at
     // the floor (clamped) must be appended again.
@@ -127,7 +130,8 @@ protected:
 private:
     struct Line {
         LineStyle style;
-        std::vector<QLineSeries *> pieces;
+        std::vector<QLineSeries *> pieces; // in use, in order
+        std::vector<QLineSeries *> spares; // empty, attached, out of the legend
         QList<QPointF> committed; // the last piece's points of closed buckets
         bool breakPending = false;
         bool dirty = false;
@@ -136,7 +140,8 @@ private:
         QPointF low, high;
         int bucketPoints = 0;
     };
-    QLineSeries *addPiece(int line);
+    QLineSeries *addPiece(int line);   // the next piece: a spare, or a new series
+    QLineSeries *createSeries(int line, bool inLegend);
     void commitBucket(Line &line);
     void closePiece(int line, bool joined);
     void styleAxis(QAbstractAxis *axis, const QString &title);

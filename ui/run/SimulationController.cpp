@@ -120,7 +120,7 @@ void SimulationController::reset()
         m_error = QString::fromStdString(e.what());
     }
     m_worker.load(std::move(simulation), m_generation);
-    m_batch.records.clear(); // what was left of the old run's last batch
+    m_batch.count = 0; // what was left of the old run's last batch
     m_batchNext = 0;
     m_rateSamples.clear();
     m_stepsPerSecond = 0.0;
@@ -149,15 +149,15 @@ void SimulationController::drain()
 {
     QElapsedTimer drainClock;
     drainClock.start();
-    if (m_batchNext >= m_batch.records.size()) {
+    if (m_batchNext >= m_batch.count) {
         m_worker.take(m_batch);
         m_batchNext = 0;
         if (m_batch.generation != m_generation)
-            m_batch.records.clear(); // a batch of a run replaced since: never shown
+            m_batch.count = 0; // a batch of a run replaced since: never shown
     }
     const std::size_t first = m_batchNext;
     const qint64 budgetNs = static_cast<qint64>(kDrainBudgetMs * 1e6);
-    while (m_batchNext < m_batch.records.size()) {
+    while (m_batchNext < m_batch.count) {
         const StepRecord &record = m_batch.records[m_batchNext++];
         m_history.append(record);
         if (record.step > 0) {
@@ -172,7 +172,7 @@ void SimulationController::drain()
             break;
     }
     const int appended = static_cast<int>(m_batchNext - first);
-    const bool drained = m_batchNext >= m_batch.records.size();
+    const bool drained = m_batchNext >= m_batch.count;
     const double drainMs = drainClock.nsecsElapsed() / 1e6;
 
     if (appended > 0) {

@@ -1,7 +1,6 @@
 #include "SimulationWorker.h"
 
 #include <exception>
-#include <iterator>
 #include <utility>
 
 namespace msts::ui {
@@ -24,7 +23,6 @@ void SimulationWorker::command()
 void SimulationWorker::load(std::unique_ptr<Simulation> simulation, std::uint64_t generation)
 {
     std::unique_ptr<Simulation> notAdopted; // an earlier load the worker has not picked up yet
-    std::vector<StepRecord> stale;
     {
         std::lock_guard lock(m_mutex);
         notAdopted = std::move(m_next);
@@ -35,14 +33,14 @@ void SimulationWorker::load(std::unique_ptr<Simulation> simulation, std::uint64_
         m_running = false;
         m_stepsRequested = 0;
         m_reanchor = true;
-        stale.swap(m_pending);
+        m_pendingCount = 0; // stale: kept as spares
         m_finished = false;
         m_failed = false;
         m_error.clear();
         command();
     }
     m_wake.notify_one();
-    // `notAdopted` and `stale` are freed here, outside the lock.
+    // `notAdopted` is freed here, outside the lock.
 }
 
 void SimulationWorker::setRunning(bool running)
@@ -99,12 +97,13 @@ void SimulationWorker::stop()
 void SimulationWorker::take(WorkerBatch &batch)
 {
     bool wasFull = false;
-    batch.records.clear();
     {
         std::lock_guard lock(m_mutex);
-        wasFull = m_pending.size() >= kMaxPendingRecords;
+        wasFull = m_pendingCount >= kMaxPendingRecords;
         batch.generation = m_generation;
-        batch.records.swap(m_pending); // the batch's old capacity is reused by the worker
+        batch.records.swap(m_pending); // the batch's old records become the worker's spares
+        batch.count = m_pendingCount;
+        m_pendingCount = 0;
         batch.finished = m_finished;
         batch.failed = m_failed;
         batch.error = m_error;
@@ -122,7 +121,8 @@ void SimulationWorker::threadMain()
     // Worker-local: the run being computed and its pacing.
     std::unique_ptr<Simulation> simulation;
     std::uint64_t generation = 0;
-    std::vector<StepRecord> chunk;
+    std::vector<StepRecord> chunk; // [0, chunkCount) this chunk's records, the rest spare
+    std::size_t chunkCount = 0;
     Clock::time_point anchor{}; // when step `anchorStep` was due
     int anchorStep = 0;
 
@@ -143,7 +143,7 @@ void SimulationWorker::threadMain()
         if (!canStep)
             m_stepsRequested = 0;
         const bool stepping = m_stepsRequested > 0;
-        if (!canStep || (!m_running && !stepping) || m_pending.size() >= kMaxPendingRecords) {
+        if (!canStep || (!m_running && !stepping) || m_pendingCount >= kMaxPendingRecords) {
             m_wake.wait(lock); // a command, or take() making room
             continue;
         }
@@ -171,20 +171,22 @@ void SimulationWorker::threadMain()
 
         if (stepping)
             --m_stepsRequested;
-        const std::size_t room = kMaxPendingRecords - m_pending.size(); // > 0, checked above
+        const std::size_t room = kMaxPendingRecords - m_pendingCount; // > 0, checked above
         const std::uint64_t serial = m_serial.load(std::memory_order_acquire);
         m_inFlight = true;
         lock.unlock();
 
         // One chunk: at most kChunkBudgetMs of work, cut short by any command.
-        chunk.clear();
+        chunkCount = 0;
         bool failed = false;
         std::string error;
         const auto started = Clock::now();
         try {
             for (;;) {
-                chunk.push_back(simulation->step());
-                if (stepping || simulation->finished() || chunk.size() >= room)
+                if (chunkCount == chunk.size())
+                    chunk.emplace_back();
+                chunk[chunkCount++] = simulation->step(); // copy-assigned: reuses the spare's vectors
+                if (stepping || simulation->finished() || chunkCount >= room)
                     break;
                 if (m_serial.load(std::memory_order_acquire) != serial)
                     break;
@@ -206,7 +208,11 @@ void SimulationWorker::threadMain()
         m_inFlight = false;
         if (m_loaded || generation != m_generation)
             continue; // the run was replaced while this chunk ran: it is stale, drop it
-        m_pending.insert(m_pending.end(), std::make_move_iterator(chunk.begin()), std::make_move_iterator(chunk.end()));
+        for (std::size_t i = 0; i < chunkCount; ++i) { // O(1) each: the spares go back to the chunk
+            if (m_pendingCount == m_pending.size())
+                m_pending.emplace_back();
+            std::swap(m_pending[m_pendingCount++], chunk[i]);
+        }
         if (failed) {
             m_failed = true;
             m_error = error;

@@ -26,10 +26,13 @@
 
 namespace msts::ui {
 
-// What the worker produced since the last take().
+// What the worker produced since the last take(). The records are recycled: take() hands the
+// previous batch's records back to the worker, which copies new steps into them (their vectors
+// keep their capacity), so that a run allocates and frees nothing per step in either thread.
 struct WorkerBatch {
     std::uint64_t generation = 0;    // of the run the records belong to (the last load())
-    std::vector<StepRecord> records; // in step order, none skipped
+    std::vector<StepRecord> records; // [0, count): in step order, none skipped; the rest are spare
+    std::size_t count = 0;
     bool finished = false;           // the run has reached its last step; no record is left behind
     bool failed = false;             // Simulation::step threw: `error` says why; the run stops
     std::string error;
@@ -60,7 +63,7 @@ public:
     // Ends the thread: returns once the worker has finished its current step (if any) and exited.
     void stop();
 
-    // Moves the pending records into `batch` (whose previous records are discarded).
+    // Moves the pending records into `batch`; its previous records go back to the worker as spares.
     void take(WorkerBatch &batch);
 
 private:
@@ -83,7 +86,8 @@ private:
     bool m_reanchor = true;               // pacing starts afresh (run started, speed changed)
 
     // Results (worker -> GUI), guarded by m_mutex.
-    std::vector<StepRecord> m_pending;
+    std::vector<StepRecord> m_pending;    // [0, m_pendingCount) pending, the rest spare
+    std::size_t m_pendingCount = 0;
     bool m_inFlight = false;              // the worker is computing a chunk
     bool m_hasRun = false;                // a simulation is loaded
     bool m_finished = false;
