@@ -36,6 +36,13 @@ ChannelEvaluation evaluateChannel(const ChannelRadar &radar, const Vec4 &x, cons
 // The channel's information H^T R^-1 H (4x4), one term of Phi (eq. 22).
 Mat4 channelInformation(const ChannelEvaluation &channel);
 
+// Adds H^T R^-1 H of the channel at x to phi, or returns false (phi untouched) where the channel
+// is excluded; the same matrix as channelInformation(evaluateChannel(...)) to rounding. This is
+// what a policy evaluates for every candidate heading, so it forms neither h, the SNR nor H:
+// with H = [s^T 0; g^T s^T] (s = e_t + e_r, g = d(range rate)/dp, eq. 34) and R^-1 = diag(a, b),
+// H^T R^-1 H = [a s s^T + b g g^T, b g s^T; b s g^T, b s s^T], written out element by element.
+bool addChannelInformation(const ChannelRadar &radar, const Vec4 &x, const ChannelGeometry &geometry, Mat4 &phi);
+
 // How H and diag R change along a move of the receiver (dr, dv): the derivative of the channel
 // with respect to a scalar parameter (a heading) whose position and velocity derivatives are given.
 struct ChannelSensitivity {

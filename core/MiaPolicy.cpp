@@ -140,7 +140,8 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
                 if (j != i)
                     others += m_previousInformation[t * N + j];
             for (int l = 0; l < L; ++l) {
-                const Mat4 phi = others + context.receiverInformation(t, i, m_fit.sampleUnit(l));
+                Mat4 phi = others;
+                context.addReceiverInformation(t, i, m_fit.sampleUnit(l), phi);
                 m_samples[l] = positiveDeterminant(phi);
             }
             m_fit.fit(m_samples, m_coefficients.col(t)); // the harmonic model of eq. (37)

@@ -48,15 +48,20 @@ Mat4 PolicyContext::receiverInformation(int target, int receiver, double heading
 Mat4 PolicyContext::receiverInformation(int target, int receiver, const Vec2 &headingUnit, Mat4 *dPhi,
                                         int *usableChannels) const
 {
+    Mat4 phi = Mat4::Zero();
+    if (!dPhi) {
+        const int usable = addReceiverInformation(target, receiver, headingUnit, phi);
+        if (usableChannels)
+            *usableChannels = usable;
+        return phi;
+    }
     const ReceiverKinematics &previous = receivers[receiver];
     Vec2 position;
     Vec2 velocity;
     moveAlong(receiver, headingUnit, position, velocity);
     const Vec4 &x = targets[target].x;
-    Mat4 phi = Mat4::Zero();
-    if (dPhi)
-        dPhi->setZero();
     int usable = 0;
+    dPhi->setZero();
     for (int j = 0; j < transmitterCount(); ++j) {
         const ChannelGeometry geometry{transmitters[j].positionM, transmitters[j].velocityMps, position, velocity};
         const ChannelRadar &r = channelRadar(target, j, receiver);
@@ -65,7 +70,7 @@ Mat4 PolicyContext::receiverInformation(int target, int receiver, const Vec2 &he
             continue;
         ++usable;
         phi += channelInformation(ch);
-        if (dPhi && previous.mobile) {
+        if (previous.mobile) {
             // d r/d theta = V dt [-sin, cos], d v/d theta = V [-sin, cos].
             const Vec2 perpendicular = previous.speedMps * Vec2(-headingUnit.y(), headingUnit.x());
             const ChannelSensitivity s = channelSensitivity(r, x, geometry, ch, stepS * perpendicular, perpendicular);
@@ -75,6 +80,20 @@ Mat4 PolicyContext::receiverInformation(int target, int receiver, const Vec2 &he
     if (usableChannels)
         *usableChannels = usable;
     return phi;
+}
+
+int PolicyContext::addReceiverInformation(int target, int receiver, const Vec2 &headingUnit, Mat4 &phi) const
+{
+    ChannelGeometry geometry;
+    moveAlong(receiver, headingUnit, geometry.receiverPositionM, geometry.receiverVelocityMps);
+    const Vec4 &x = targets[target].x;
+    int usable = 0;
+    for (int j = 0; j < transmitterCount(); ++j) {
+        geometry.transmitterPositionM = transmitters[j].positionM;
+        geometry.transmitterVelocityMps = transmitters[j].velocityMps;
+        usable += addChannelInformation(channelRadar(target, j, receiver), x, geometry, phi) ? 1 : 0;
+    }
+    return usable;
 }
 
 HeadingInterval PolicyContext::turnBox(int receiver) const

@@ -75,6 +75,10 @@ public:
     Mat4 receiverInformation(int target, int receiver, const Vec2 &headingUnit, Mat4 *dPhi = nullptr,
                              int *usableChannels = nullptr) const;
 
+    // Adds Phi_i for the heading along headingUnit to phi, in place (MIA's inner loop adds it to
+    // the other receivers' sum); returns the number of usable channels.
+    int addReceiverInformation(int target, int receiver, const Vec2 &headingUnit, Mat4 &phi) const;
+
     // The turn box of receiver i: [theta_prev - C_i, theta_prev + C_i].
     HeadingInterval turnBox(int receiver) const;
 

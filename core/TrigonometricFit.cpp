@@ -14,6 +14,12 @@ constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 // lowers the degree instead of sending roots to infinity.
 constexpr double kNegligibleCoefficient = 1e-13;
 constexpr int kAberthIterations = 80;
+constexpr double kSettledStep = 1e-6;
+constexpr int kCircleIterations = 60;
+// Below this (rad) a rotation's cosine and sine come from their series to rounding.
+constexpr double kSmallRotation = 1e-3;
+// Safety factor on the stationary-point exclusion of maximise() against rounding in J'.
+constexpr double kRootFreeMargin = 1.0 + 1e-9;
 constexpr double kStartPhase = 0.4; // rad, off the symmetric positions
 
 // a / b without the library's overflow-guarded path (the polynomials are scaled to max |p_k| = 1).
@@ -102,6 +108,98 @@ ArcMaximiser::ArcMaximiser(int harmonics, RootFinder rootFinder)
     m_unitRoots.resize(n);
     for (int k = 0; k < n; ++k)
         m_startDirections[k] = std::polar(1.0, 2.0 * kPi * k / n + kStartPhase);
+    const int scan = kScanPerHarmonic * m_harmonics;
+    for (int s = 0; s < scan; ++s) {
+        const double theta = 2.0 * kPi * s / scan;
+        m_scanCos.push_back(std::cos(theta));
+        m_scanSin.push_back(std::sin(theta));
+        for (int m = 1; m <= m_harmonics; ++m) {
+            m_scanSlopeTable.push_back(m * std::cos(m * theta));
+            m_scanSlopeTable.push_back(m * std::sin(m * theta));
+        }
+    }
+    m_scanSlopes.resize(scan);
+}
+
+int ArcMaximiser::circleRoots(const Eigen::Ref<const Eigen::VectorXd> &coefficients)
+{
+    const int n = 2 * m_harmonics;
+    const int scan = static_cast<int>(m_scanSlopes.size());
+    // J'(theta_s) = sum_m m (b_m cos m theta_s - a_m sin m theta_s), from the table.
+    const double *table = m_scanSlopeTable.data();
+    for (int s = 0; s < scan; ++s, table += n) {
+        double slope = 0.0;
+        for (int m = 1; m <= m_harmonics; ++m)
+            slope += coefficients[2 * m] * table[2 * m - 2] - coefficients[2 * m - 1] * table[2 * m - 1];
+        m_scanSlopes[s] = slope;
+    }
+    auto changesSign = [&](int s) { return (m_scanSlopes[s] > 0.0) != (m_scanSlopes[(s + 1) % scan] > 0.0); };
+    int changes = 0;
+    for (int s = 0; s < scan; ++s)
+        changes += changesSign(s) ? 1 : 0;
+    if (changes == 0 || changes > n)
+        return 0; // nothing to win, or rounding noise: the iteration takes the whole polynomial
+
+    const double width = 2.0 * kPi / scan;
+    int degree = n;
+    int count = 0;
+    for (int s = 0; s < scan; ++s) {
+        if (!changesSign(s))
+            continue;
+        // Safeguarded Newton on J' in the bracket [lo, hi] (offsets from the scan heading s),
+        // from its secant point. The point is carried as (cos, sin): a small step rotates it by
+        // a short series instead of a sine and cosine.
+        const double left = m_scanSlopes[s];
+        const double right = m_scanSlopes[(s + 1) % scan];
+        const bool leftPositive = left > 0.0;
+        double lo = 0.0;
+        double hi = width;
+        double offset = std::clamp(width * left / (left - right), 0.0, width);
+        if (!std::isfinite(offset))
+            offset = 0.5 * width;
+        double c = std::cos(offset);
+        double sn = std::sin(offset);
+        double cosTheta = m_scanCos[s] * c - m_scanSin[s] * sn;
+        double sinTheta = m_scanSin[s] * c + m_scanCos[s] * sn;
+        for (int iteration = 0; iteration < kCircleIterations; ++iteration) {
+            const SeriesPoint p = seriesPointOnCircle(coefficients, cosTheta, sinTheta);
+            if (p.slope == 0.0)
+                break;
+            ((p.slope > 0.0) == leftPositive ? lo : hi) = offset;
+            double step = p.curvature != 0.0 ? -p.slope / p.curvature : kPi;
+            if (!(offset + step > lo && offset + step < hi))
+                step = 0.5 * (lo + hi) - offset; // Newton left the bracket: bisect
+            offset += step;
+            if (std::abs(step) <= kSmallRotation) {
+                const double step2 = step * step; // cos and sin of the step to rounding
+                c = 1.0 - step2 * (0.5 - step2 / 24.0);
+                sn = step * (1.0 - step2 * (1.0 / 6.0 - step2 / 120.0));
+            } else {
+                c = std::cos(step);
+                sn = std::sin(step);
+            }
+            const double nextCos = cosTheta * c - sinTheta * sn;
+            sinTheta = sinTheta * c + cosTheta * sn;
+            cosTheta = nextCos;
+            // Quadratic convergence: the point just taken is accurate to rounding.
+            if (std::abs(step) <= kSettledStep || hi - lo <= 4.0 * kEps)
+                break;
+        }
+        const double norm = std::sqrt(cosTheta * cosTheta + sinTheta * sinTheta);
+        const Complex u(cosTheta / norm, sinTheta / norm);
+        m_unitRoots[count] = u;
+        m_angles[count++] = std::atan2(u.imag(), u.real());
+        // Deflation by (z - u) from the top, q_{k-1} = p_k + u q_k: m_polynomial[0..degree-1]
+        // becomes the quotient (the remainder p_0 + u q_0 vanishes to rounding).
+        Complex carry = m_polynomial[degree];
+        for (int k = degree - 1; k >= 0; --k) {
+            const Complex next = m_polynomial[k] + multiply(u, carry);
+            m_polynomial[k] = carry;
+            carry = next;
+        }
+        --degree;
+    }
+    return count;
 }
 
 std::span<const double> ArcMaximiser::stationaryHeadings(const Eigen::Ref<const Eigen::VectorXd> &coefficients)
@@ -134,13 +232,19 @@ std::span<const double> ArcMaximiser::stationaryHeadings(const Eigen::Ref<const 
     int lo = 0;
     while (lo < hi && std::norm(m_polynomial[lo]) <= negligible)
         ++lo;
-    const int degree = hi - lo;
+    int degree = hi - lo;
     if (degree < 1)
         return {};
     if (lo > 0)
         std::copy(m_polynomial.begin() + lo, m_polynomial.begin() + hi + 1, m_polynomial.begin());
-    findRoots(degree);
     int count = 0;
+    if (m_rootFinder == RootFinder::Aberth && degree == 2 * K) {
+        count = circleRoots(coefficients);
+        degree -= count;
+        if (degree == 0)
+            return {m_angles.data(), static_cast<std::size_t>(count)};
+    }
+    findRoots(degree);
     for (int k = 0; k < degree; ++k) {
         const Complex z = m_roots[k];
         const double modulus = std::sqrt(std::norm(z));
@@ -157,6 +261,20 @@ void ArcMaximiser::findRoots(int degree)
     if (degree == 1) {
         m_roots[0] = -divide(m_polynomial[0], m_polynomial[1]);
         return;
+    }
+    if (degree == 2 && m_rootFinder == RootFinder::Aberth) {
+        // The quadratic formula without cancellation: q = -(b + sign b sqrt(b^2 - 4ac)) / 2,
+        // roots q / a and c / q (sign taken along b so that the sum does not cancel).
+        const Complex a = m_polynomial[2], b = m_polynomial[1], c = m_polynomial[0];
+        Complex root = std::sqrt(multiply(b, b) - 4.0 * multiply(a, c));
+        if (b.real() * root.real() + b.imag() * root.imag() < 0.0)
+            root = -root;
+        const Complex q = -0.5 * (b + root);
+        if (q != Complex(0.0)) {
+            m_roots[0] = divide(q, a);
+            m_roots[1] = divide(c, q);
+            return;
+        }
     }
     if (m_rootFinder == RootFinder::Companion || !aberth(m_polynomial.data(), degree))
         companionRoots(m_polynomial.data(), degree);
@@ -223,7 +341,11 @@ bool ArcMaximiser::aberth(const Complex *p, int n)
             if (!std::isfinite(next.real()) || !std::isfinite(next.imag()))
                 return false;
             m_roots[k] = next;
-            if (std::norm(w) <= 4.0 * kEps * kEps * std::norm(next))
+            // The iteration converges cubically to a simple root: once a correction is below
+            // kSettledStep of |z|, the root just taken is accurate to rounding, and one more
+            // Horner pass to confirm it would only cost. (A multiple root converges linearly and
+            // stops within about kSettledStep; maximise() polishes the candidates on the fit.)
+            if (std::norm(w) <= kSettledStep * kSettledStep * std::norm(next))
                 m_converged[k] = 1;
         }
         if (all)
@@ -257,10 +379,25 @@ ArcMaximum ArcMaximiser::maximise(const Eigen::Ref<const Eigen::VectorXd> &coeff
             best = {true, theta, value};
         }
     };
+    // |J''| <= sum_m m^2 |(a_m, b_m)| = curvatureBound. An arc holds no stationary point when
+    // |J'| at its ends sums to more than its width times that bound (a zero x inside would give
+    // |J'(lo)| <= (x - lo) bound and |J'(hi)| <= (hi - x) bound): its ends are then its only
+    // candidates, and when that holds for every arc the roots need not be found at all.
+    double curvatureBound = 0.0;
+    for (int m = 1; 2 * m < coefficients.size(); ++m)
+        curvatureBound += m * m * std::sqrt(coefficients[2 * m - 1] * coefficients[2 * m - 1] + coefficients[2 * m] * coefficients[2 * m]);
+    bool stationaryFree = true;
     for (const HeadingInterval &arc : arcs) {
-        consider(arc.loRad, seriesValue(coefficients, arc.loRad));
-        consider(arc.hiRad, seriesValue(coefficients, arc.hiRad));
+        const SeriesPoint lo = seriesPoint(coefficients, arc.loRad);
+        const SeriesPoint hi = seriesPoint(coefficients, arc.hiRad);
+        consider(arc.loRad, lo.value);
+        consider(arc.hiRad, hi.value);
+        const bool oneSign = (lo.slope > 0.0 && hi.slope > 0.0) || (lo.slope < 0.0 && hi.slope < 0.0);
+        stationaryFree = stationaryFree && oneSign
+            && std::abs(lo.slope) + std::abs(hi.slope) > kRootFreeMargin * (arc.hiRad - arc.loRad) * curvatureBound;
     }
+    if (stationaryFree)
+        return best.found && !std::isfinite(best.value) ? ArcMaximum{true, best.headingRad, kNegInf} : best;
     const std::span<const double> stationary = stationaryHeadings(coefficients);
     for (std::size_t r = 0; r < stationary.size(); ++r) {
         // The fit at the root, from its point on the unit circle (no trigonometric call).

@@ -67,9 +67,15 @@ struct ArcMaximum {
 // allocate in the policy's per-step loop.
 class ArcMaximiser {
 public:
-    // How the polynomial's roots are found: the Aberth-Ehrlich iteration (fast; it falls back on
-    // the companion matrix if it does not converge), or the companion matrix's eigenvalues always.
+    // How the polynomial's roots are found. Aberth: first the roots on the unit circle that a sign
+    // change of J' at kScanPerHarmonic * K equally spaced headings brackets, each polished by a
+    // safeguarded Newton iteration in theta and deflated from the polynomial; then the rest
+    // (roots off the circle, and pairs closer than the scan spacing) by the quadratic formula when
+    // two remain, or else by the Aberth-Ehrlich iteration, which falls back on the companion
+    // matrix if it does not converge. Companion: the companion matrix's eigenvalues of the whole
+    // polynomial, always (the tests' independent reference).
     enum class RootFinder { Aberth, Companion };
+    static constexpr int kScanPerHarmonic = 8;
 
     explicit ArcMaximiser(int harmonics, RootFinder rootFinder = RootFinder::Aberth);
 
@@ -110,6 +116,11 @@ private:
     // Roots of sum_k m_polynomial[k] z^k for k = 0..degree (degree >= 1, leading coefficient non
     // zero) into m_roots, by the chosen root finder.
     void findRoots(int degree);
+    // RootFinder::Aberth's first pass, on the untrimmed polynomial of degree 2K in m_polynomial:
+    // the bracketed circle roots into m_angles and m_unitRoots, deflated (m_polynomial then holds
+    // the quotient, of degree 2K - count); their count, or 0 with nothing changed when the scan
+    // finds no sign change or more than 2K.
+    int circleRoots(const Eigen::Ref<const Eigen::VectorXd> &coefficients);
     bool aberth(const Complex *p, int degree);
     void companionRoots(const Complex *p, int degree);
     void fillHarmonicTable(double thetaRad);
@@ -127,6 +138,9 @@ private:
     std::vector<Complex> m_unitRoots;       // the roots projected onto the unit circle
     std::vector<Complex> m_startDirections; // Aberth's starting directions for degree 2K
     std::vector<double> m_harmonicTable; // cos m theta, sin m theta, m = 1..K
+    std::vector<double> m_scanCos, m_scanSin; // of the scan headings
+    std::vector<double> m_scanSlopeTable;     // m cos m theta_s, m sin m theta_s, m = 1..K, per scan heading
+    std::vector<double> m_scanSlopes;         // J' at the scan headings
     std::vector<double> m_scan;          // the dense scan's values
     Eigen::MatrixXcd m_companion;
     Eigen::ComplexEigenSolver<Eigen::MatrixXcd> m_eigenSolver;

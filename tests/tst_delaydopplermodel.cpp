@@ -162,6 +162,7 @@ private slots:
     void sensitivityMatchesFiniteDifferences_data();
     void sensitivityMatchesFiniteDifferences();
     void channelInformationIsHtRinvH();
+    void addedInformationIsHtRinvH();
     void channelsCloserThanOneMetreAreExcluded_data();
     void channelsCloserThanOneMetreAreExcluded();
 
@@ -488,6 +489,31 @@ void TestDelayDopplerModel::channelInformationIsHtRinvH()
     }
 }
 
+void TestDelayDopplerModel::addedInformationIsHtRinvH()
+{
+    // The policies' lean path, with and without accuracy floors, against the sum of the rows'
+    // h_k h_k^T / R_k formed from evaluateChannel, added onto an arbitrary symmetric matrix.
+    for (const ChannelRadar &radar : {paperRadar(), paperRadar(20e-9, 0.1)}) {
+        TestRng rng(43);
+        for (int trial = 0; trial < 100; ++trial) {
+            const GeometrySpec spec = randomGeometry(rng, true);
+            const ChannelEvaluation ch = evaluateChannel(radar, targetOf(spec), channelGeometryOf(spec));
+            QVERIFY(ch.usable);
+            Mat4 base = Mat4::Zero();
+            for (int r = 0; r < 4; ++r)
+                for (int c = 0; c <= r; ++c)
+                    base(r, c) = base(c, r) = 1e-6 * (r + 1) * (c + 2);
+            Mat4 expected = base;
+            for (int k = 0; k < 2; ++k)
+                expected += ch.H.row(k).transpose() * ch.H.row(k) / ch.rDiag(k);
+            Mat4 phi = base;
+            QVERIFY(addChannelInformation(radar, targetOf(spec), channelGeometryOf(spec), phi));
+            MSTS_COMPARE_MATRIX(phi, expected, 1e-12, 1e-12 * test::maxAbs(expected));
+            QCOMPARE(phi, phi.transpose().eval()); // exactly symmetric
+        }
+    }
+}
+
 void TestDelayDopplerModel::channelsCloserThanOneMetreAreExcluded_data()
 {
     QTest::addColumn<GeometrySpec>("spec");
@@ -541,6 +567,10 @@ void TestDelayDopplerModel::channelsCloserThanOneMetreAreExcluded()
     for (MeasurementKind kind : {MeasurementKind::Delay, MeasurementKind::Tdoa}) {
         const ChannelEvaluation ch = evaluateChannel(radar, x, geometry, kind);
         QCOMPARE(ch.usable, usable);
+        Mat4 phi = Mat4::Identity();
+        QCOMPARE(addChannelInformation(radar, x, geometry, phi), usable);
+        if (!usable)
+            QCOMPARE(phi, Mat4::Identity().eval()); // untouched
         if (usable) {
             QVERIFY(ch.z.allFinite() && ch.H.allFinite() && ch.rDiag.allFinite());
             QVERIFY(ch.rDiag.minCoeff() > 0.0);

@@ -12,6 +12,7 @@
 #include "TestSupport.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <QtTest>
 
@@ -199,9 +200,27 @@ std::vector<double> independentCandidates(const PolicyContext &c, int i, int G)
 struct BruteForce {
     std::vector<double> headings;
     double best = kInfinity; // ECM: smallest cost; MII: largest (as the cost is)
+    double tolerance = 0.0;  // kSameCost and, for MII, the rounding of log det at the best
     bool nearTie = false;    // another combination within kSameCost of the best
     std::vector<char> forms; // MII: the forms used
 };
+
+// The largest condition number of the targets' Phi at the given headings, scaled to a unit
+// diagonal: what limits the accuracy of log det (diagonal scaling only shifts it).
+double informationCondition(const PolicyContext &c, const std::vector<double> &headings)
+{
+    double worst = 1.0;
+    for (int t = 0; t < c.targetCount(); ++t) {
+        Mat4 phi = Mat4::Zero();
+        for (int i = 0; i < c.receiverCount(); ++i)
+            phi += c.receiverInformation(t, i, headings[i]);
+        const Vec4 scale = phi.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
+        const Eigen::SelfAdjointEigenSolver<Mat4> eigen(scale.asDiagonal() * phi * scale.asDiagonal());
+        const Vec4 lambda = eigen.eigenvalues().cwiseAbs();
+        worst = std::max(worst, lambda.maxCoeff() / std::max(lambda.minCoeff(), 1e-300));
+    }
+    return worst;
+}
 
 // Every combination in row-major order (first mobile receiver slowest), the first strict optimum.
 BruteForce bruteForce(const PolicyContext &c, int G, bool ecm)
@@ -245,9 +264,15 @@ BruteForce bruteForce(const PolicyContext &c, int G, bool ecm)
         }
         result.headings = points[bestIndex];
         result.best = values[bestIndex];
+        const double same = kSameCost * std::max(1.0, std::abs(result.best));
+        // MII's log det is evaluated to about eps cond(Phi) (scaled; a pair of channels can
+        // give 1e9), so the grid's table sums and miiCost's sums, added in other orders, may rank
+        // two combinations that close either way.
+        result.tolerance = same;
+        if (!ecm)
+            result.tolerance += 16.0 * std::numeric_limits<double>::epsilon() * informationCondition(c, result.headings);
         for (std::size_t n = 0; n < values.size(); ++n)
-            if (n != bestIndex && points[n] != points[bestIndex]
-                && std::abs(values[n] - result.best) <= kSameCost * std::max(1.0, std::abs(result.best)))
+            if (n != bestIndex && points[n] != points[bestIndex] && std::abs(values[n] - result.best) <= same)
                 result.nearTie = true;
         break;
     }
@@ -456,12 +481,14 @@ void TestEcmMii::gridMatchesBruteForce()
 
         QString why;
         QVERIFY2(insideTurnBoxes(context, d.headingsRad, &why), qPrintable(why));
-        QVERIFY2(std::abs(d.cost - expected.best) <= kSameCost * std::max(1.0, std::abs(expected.best)),
+        QVERIFY2(std::abs(d.cost - expected.best) <= expected.tolerance,
                  qPrintable(QStringLiteral("case %1: grid cost %2, brute force %3")
                                 .arg(n)
                                 .arg(d.cost, 0, 'g', 15)
                                 .arg(expected.best, 0, 'g', 15)));
-        if (!expected.nearTie) {
+        // Another combination within the rounding of log det: the headings may differ.
+        const bool roundingTie = std::abs(d.cost - expected.best) > kSameCost * std::max(1.0, std::abs(expected.best));
+        if (!expected.nearTie && !roundingTie) {
             for (int i = 0; i < context.receiverCount(); ++i)
                 QVERIFY2(std::abs(d.headingsRad[i] - expected.headings[i]) <= 1e-12,
                          qPrintable(QStringLiteral("case %1 receiver %2: %3 deg, brute force %4 deg")

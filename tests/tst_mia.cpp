@@ -324,6 +324,7 @@ private slots:
     void stationaryHeadingsAreTheDerivativesZeros_data();
     void stationaryHeadingsAreTheDerivativesZeros();
     void multipleStationaryPointsAreFound();
+    void stationaryPointsCloserThanTheScanAreFound();
     void arcMaximiserMatchesDenseSearch_data();
     void arcMaximiserMatchesDenseSearch();
     void logSumMaximiserMatchesDenseSearch_data();
@@ -541,6 +542,35 @@ void TestMia::multipleStationaryPointsAreFound()
             QVERIFY(insideArcs(best.headingRad, arcs));
             QVERIFY(seriesAt(c, best.headingRad) >= 2.0 / 3.0 - 1e-12);
             QVERIFY(std::abs(wrapAngle(best.headingRad - kPi)) <= 1e-3);
+        }
+    }
+}
+
+void TestMia::stationaryPointsCloserThanTheScanAreFound()
+{
+    // J'(theta) = sin x (cos x - cos d), x = theta - alpha: zeros at alpha, alpha +- d and
+    // alpha + pi. With d = 2 deg and alpha between two of the root finder's scan headings, three
+    // zeros share one scan interval (one sign change); the quadratic left after deflating the two
+    // bracketed roots must give the other two. J = -cos(2x)/4 + cos d cos x, in harmonics of theta.
+    const double d = 2.0 * kPi / 180.0;
+    for (double alpha : {0.5 * 2.0 * kPi / 16.0, 1.3, -2.9}) {
+        Eigen::VectorXd c = Eigen::VectorXd::Zero(5);
+        c[1] = std::cos(d) * std::cos(alpha);
+        c[2] = std::cos(d) * std::sin(alpha);
+        c[3] = -0.25 * std::cos(2.0 * alpha);
+        c[4] = -0.25 * std::sin(2.0 * alpha);
+        for (double t : {alpha, alpha - d, alpha + d, alpha + kPi})
+            QVERIFY(std::abs(seriesSlopeAt(c, t)) <= 1e-14); // the construction is right
+        for (const auto finder : {ArcMaximiser::RootFinder::Aberth, ArcMaximiser::RootFinder::Companion}) {
+            ArcMaximiser maximiser(2, finder);
+            const std::span<const double> stationary = maximiser.stationaryHeadings(c);
+            for (double expected : {alpha, alpha - d, alpha + d, alpha + kPi}) {
+                double nearest = kPi;
+                for (double h : stationary)
+                    nearest = std::min(nearest, std::abs(wrapAngle(h - expected)));
+                QVERIFY2(nearest <= 1e-9, qPrintable(QString::asprintf("alpha %.3f: no heading near %.6f (nearest %.3g away)",
+                                                                       alpha, expected, nearest)));
+            }
         }
     }
 }
