@@ -1,6 +1,8 @@
 file(GLOB MSTS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h)
 add_executable(msts ${MSTS_CLI_SOURCES})
-target_link_libraries(msts PRIVATE msts_core msts_warnings)
+# msts_ui for `msts figures` only, which renders the app's map and charts offscreen; every other
+# command runs under a QCoreApplication and needs no display.
+target_link_libraries(msts PRIVATE msts_core msts_ui msts_warnings)
 
 file(GLOB MSTS_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studio/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio/*.h)
 qt_add_executable(msts-studio ${MSTS_STUDIO_SOURCES})

@@ -150,10 +150,7 @@ int benchCommand(const std::vector<std::string> &arguments)
     }
     const ScenarioLoadResult loaded = loadScenarioFile(path, args.all("set"));
     if (!loaded.ok()) {
-        for (const ScenarioError &e : loaded.errors)
-            printErr(e.message + "\n");
-        if (loaded.errors.empty())
-            printErr(path + ": invalid scenario\n");
+        printScenarioErrors(path, loaded);
         return kExitUsage;
     }
     try {

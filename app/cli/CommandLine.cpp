@@ -1,5 +1,8 @@
 #include "CommandLine.h"
 
+#include "PolicyRegistry.h"
+#include "ScenarioIo.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cstdarg>
@@ -127,6 +130,77 @@ bool parseNumber(const std::string &text, double &value)
     const char *end = text.data() + text.size();
     const auto result = std::from_chars(text.data(), end, value);
     return !text.empty() && result.ec == std::errc{} && result.ptr == end;
+}
+
+bool parsePolicyList(const std::string &text, std::vector<std::string> &policies, std::string &error)
+{
+    policies.clear();
+    std::size_t begin = 0;
+    while (true) {
+        const std::size_t comma = text.find(',', begin);
+        const std::string name = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+        if (name.empty()) {
+            error = "--policies: an empty policy name in '" + text + "'";
+            return false;
+        }
+        if (!isPolicyName(name)) {
+            std::string known;
+            for (const std::string &n : policyNames())
+                known += (known.empty() ? "" : ", ") + n;
+            error = "--policies: unknown policy '" + name + "' (known: " + known + ")";
+            return false;
+        }
+        for (const std::string &p : policies)
+            if (p == name) {
+                error = "--policies: '" + name + "' given twice";
+                return false;
+            }
+        policies.push_back(name);
+        if (comma == std::string::npos)
+            return true;
+        begin = comma + 1;
+    }
+}
+
+bool parseThreadCount(const std::string &text, int &threads, std::string &error)
+{
+    long long value = 0;
+    if (!parseInteger(text, value) || value < 1 || value > 4096) {
+        error = "--threads: must be an integer from 1 to 4096 (got '" + text + "')";
+        return false;
+    }
+    threads = static_cast<int>(value);
+    return true;
+}
+
+bool collectScenarioOverrides(const ParsedArguments &args, std::vector<std::string> &overrides, std::string &error)
+{
+    overrides = args.all("set");
+    if (args.isSet("seed")) {
+        long long seed = 0;
+        if (!parseInteger(args.value("seed"), seed) || seed < 0) {
+            error = "--seed: must be a non-negative integer (got '" + args.value("seed") + "')";
+            return false;
+        }
+        overrides.push_back("seed=" + args.value("seed"));
+    }
+    if (args.isSet("duration-s")) {
+        double duration = 0.0;
+        if (!parseNumber(args.value("duration-s"), duration)) {
+            error = "--duration-s: must be a number of seconds (got '" + args.value("duration-s") + "')";
+            return false;
+        }
+        overrides.push_back("time.duration_s=" + args.value("duration-s"));
+    }
+    return true;
+}
+
+void printScenarioErrors(const std::string &path, const ScenarioLoadResult &result)
+{
+    for (const ScenarioError &e : result.errors)
+        printErr(e.message + "\n");
+    if (result.errors.empty())
+        printErr(path + ": invalid scenario\n");
 }
 
 void printOut(const std::string &text) { std::cout << text << std::flush; }

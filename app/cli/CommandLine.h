@@ -5,6 +5,10 @@
 #include <string>
 #include <vector>
 
+namespace msts {
+struct ScenarioLoadResult;
+}
+
 namespace msts::cli {
 
 // Exit codes of every command.
@@ -47,6 +51,20 @@ std::string format(const char *pattern, ...) __attribute__((format(printf, 1, 2)
 // Whole-string parses: false unless the text is exactly a number of that kind.
 bool parseInteger(const std::string &text, long long &value);
 bool parseNumber(const std::string &text, double &value);
+
+// "--policies ecm,mia": registered names, none twice, in the order given. False with an error
+// naming the option and the bad name.
+bool parsePolicyList(const std::string &text, std::vector<std::string> &policies, std::string &error);
+// "--threads K": 1 to 4096. False with an error naming the option.
+bool parseThreadCount(const std::string &text, int &threads, std::string &error);
+
+// The scenario overrides of a command: its --set KEY=VALUE options, then --seed N and
+// --duration-s S (when the command has them) as seed=N and time.duration_s=S, each checked
+// first with an error naming the option.
+bool collectScenarioOverrides(const ParsedArguments &args, std::vector<std::string> &overrides, std::string &error);
+
+// A scenario that did not load: every error (each names the file and the key) on stderr.
+void printScenarioErrors(const std::string &path, const ScenarioLoadResult &result);
 
 void printOut(const std::string &text);
 void printErr(const std::string &text);

@@ -25,6 +25,11 @@ std::string monteCarloHelp();
 int mergeCommand(const std::vector<std::string> &arguments);
 std::string mergeHelp();
 
+// Renders the paper's figures offscreen; the only command that makes a (GUI) application of its
+// own, so every other command stays headless.
+int figuresCommand(const std::vector<std::string> &arguments);
+std::string figuresHelp();
+
 // The table of summary.csv that montecarlo and merge print.
 std::string monteCarloSummaryTable(const MonteCarloSummary &summary);
 

@@ -3,20 +3,16 @@
 // --shard I/N, the shard's block sums for msts merge).
 #include "CommandLine.h"
 #include "Commands.h"
+#include "InterruptGuard.h"
+#include "ProgressReporter.h"
 
 #include "MonteCarlo.h"
 #include "MonteCarloWriter.h"
 #include "PolicyRegistry.h"
 #include "ScenarioIo.h"
 
-#include <atomic>
-#include <chrono>
-#include <cmath>
-#include <csignal>
 #include <exception>
 #include <thread>
-
-#include <unistd.h>
 
 namespace msts::cli {
 namespace {
@@ -35,139 +31,6 @@ const std::vector<OptionSpec> &monteCarloOptions()
         {"version", "", "Show the version and exit.", false},
     };
     return options;
-}
-
-// Set by SIGINT or SIGTERM; the workers check it between steps.
-std::atomic<bool> g_interrupted{false};
-volatile std::sig_atomic_t g_signal = 0;
-
-void onInterrupt(int signal)
-{
-    if (g_interrupted.load()) { // a second Ctrl-C: stop at once
-        std::signal(signal, SIG_DFL);
-        std::raise(signal);
-        return;
-    }
-    g_signal = signal;
-    g_interrupted.store(true);
-}
-
-// Installs the handlers for its lifetime.
-class InterruptGuard {
-public:
-    InterruptGuard()
-    {
-        g_interrupted = false;
-        g_signal = 0;
-        struct sigaction action = {};
-        action.sa_handler = onInterrupt;
-        sigemptyset(&action.sa_mask);
-        sigaction(SIGINT, &action, &m_previousInt);
-        sigaction(SIGTERM, &action, &m_previousTerm);
-    }
-    ~InterruptGuard()
-    {
-        sigaction(SIGINT, &m_previousInt, nullptr);
-        sigaction(SIGTERM, &m_previousTerm, nullptr);
-    }
-    InterruptGuard(const InterruptGuard &) = delete;
-    InterruptGuard &operator=(const InterruptGuard &) = delete;
-
-    // 128 + the signal, as a shell reports a process killed by it.
-    static int exitCode() { return 128 + (g_signal != 0 ? static_cast<int>(g_signal) : SIGINT); }
-
-private:
-    struct sigaction m_previousInt = {};
-    struct sigaction m_previousTerm = {};
-};
-
-std::string durationText(double seconds)
-{
-    if (!std::isfinite(seconds) || seconds < 0.0)
-        return "?";
-    const long long s = std::llround(seconds);
-    if (s < 60)
-        return format("%llds", s);
-    if (s < 3600)
-        return format("%lldm%02llds", s / 60, s % 60);
-    return format("%lldh%02lldm", s / 3600, (s / 60) % 60);
-}
-
-// Progress on stderr: a bar redrawn in place on a terminal, else a line at every 10%.
-class ProgressReporter {
-public:
-    ProgressReporter() : m_terminal(::isatty(2) == 1), m_started(std::chrono::steady_clock::now()) {}
-
-    void update(std::int64_t done, std::int64_t total)
-    {
-        if (total <= 0)
-            return;
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_started).count();
-        const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
-        const double eta = rate > 0.0 ? (total - done) / rate : -1.0;
-        const int percent = static_cast<int>(done * 100 / total);
-        if (m_terminal) {
-            constexpr int kWidth = 30;
-            const int filled = static_cast<int>(done * kWidth / total);
-            std::string bar(static_cast<std::size_t>(filled), '#');
-            bar += std::string(static_cast<std::size_t>(kWidth - filled), '.');
-            printErr(format("\r[%s] %lld/%lld runs %3d%%  %.1f runs/s  ETA %s\033[K", bar.c_str(),
-                            static_cast<long long>(done), static_cast<long long>(total), percent, rate,
-                            done >= total ? "0s" : durationText(eta).c_str()));
-            m_drawn = true;
-            return;
-        }
-        const int decile = static_cast<int>(done * 10 / total);
-        if (decile > m_decile) {
-            m_decile = decile;
-            printErr(format("msts montecarlo: %d%% (%lld/%lld runs, %s elapsed, ETA %s)\n", decile * 10,
-                            static_cast<long long>(done), static_cast<long long>(total), durationText(elapsed).c_str(),
-                            done >= total ? "0s" : durationText(eta).c_str()));
-        }
-    }
-    // Ends the bar's line.
-    void finish()
-    {
-        if (m_drawn)
-            printErr("\n");
-        m_drawn = false;
-    }
-
-private:
-    bool m_terminal;
-    std::chrono::steady_clock::time_point m_started;
-    bool m_drawn = false;
-    int m_decile = 0;
-};
-
-bool parsePolicies(const std::string &text, std::vector<std::string> &policies, std::string &error)
-{
-    policies.clear();
-    std::size_t begin = 0;
-    while (true) {
-        const std::size_t comma = text.find(',', begin);
-        const std::string name = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
-        if (name.empty()) {
-            error = "--policies: an empty policy name in '" + text + "'";
-            return false;
-        }
-        if (!isPolicyName(name)) {
-            std::string known;
-            for (const std::string &n : policyNames())
-                known += (known.empty() ? "" : ", ") + n;
-            error = "--policies: unknown policy '" + name + "' (known: " + known + ")";
-            return false;
-        }
-        for (const std::string &p : policies)
-            if (p == name) {
-                error = "--policies: '" + name + "' given twice";
-                return false;
-            }
-        policies.push_back(name);
-        if (comma == std::string::npos)
-            return true;
-        begin = comma + 1;
-    }
 }
 
 bool parseShard(const std::string &text, MonteCarloShard &shard, std::string &error)
@@ -261,16 +124,14 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
     options.runs = runs;
     std::string error;
     if (args.isSet("policies")) {
-        if (!parsePolicies(args.value("policies"), options.policies, error))
+        if (!parsePolicyList(args.value("policies"), options.policies, error))
             return usage(error);
     } else {
         options.policies = policyNames();
     }
     if (args.isSet("threads")) {
-        long long threads = 0;
-        if (!parseInteger(args.value("threads"), threads) || threads < 1 || threads > 4096)
-            return usage("--threads: must be an integer from 1 to 4096 (got '" + args.value("threads") + "')");
-        options.threads = static_cast<int>(threads);
+        if (!parseThreadCount(args.value("threads"), options.threads, error))
+            return usage(error);
     } else {
         options.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     }
@@ -279,26 +140,13 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
         return usage(error);
     options.keepBlockSums = sharded; // a shard folder holds its block sums
 
-    std::vector<std::string> overrides = args.all("set");
-    if (args.isSet("seed")) {
-        long long seed = 0;
-        if (!parseInteger(args.value("seed"), seed) || seed < 0)
-            return usage("--seed: must be a non-negative integer (got '" + args.value("seed") + "')");
-        overrides.push_back("seed=" + args.value("seed"));
-    }
-    if (args.isSet("duration-s")) {
-        double duration = 0.0;
-        if (!parseNumber(args.value("duration-s"), duration))
-            return usage("--duration-s: must be a number of seconds (got '" + args.value("duration-s") + "')");
-        overrides.push_back("time.duration_s=" + args.value("duration-s"));
-    }
+    std::vector<std::string> overrides;
+    if (!collectScenarioOverrides(args, overrides, error))
+        return usage(error);
     const std::string &path = args.positional.front();
     const ScenarioLoadResult loaded = loadScenarioFile(path, overrides);
     if (!loaded.ok()) {
-        for (const ScenarioError &e : loaded.errors)
-            printErr(e.message + "\n");
-        if (loaded.errors.empty())
-            printErr(path + ": invalid scenario\n");
+        printScenarioErrors(path, loaded);
         return kExitUsage;
     }
     const Scenario &scenario = *loaded.scenario;
@@ -321,8 +169,8 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
                         options.policies.size(), options.policies.size() == 1 ? "policy" : "policies",
                         shardText.c_str(), scenario.time.steps(), options.threads));
     }
-    ProgressReporter progress;
-    options.cancel = &g_interrupted;
+    ProgressReporter progress("msts montecarlo");
+    options.cancel = InterruptGuard::flag();
     options.progress = [&progress](std::int64_t done, std::int64_t total) { progress.update(done, total); };
     MonteCarloOutcome outcome;
     try {
@@ -333,7 +181,7 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
         return kExitFailure;
     }
     progress.finish();
-    if (outcome.cancelled || g_interrupted.load()) {
+    if (outcome.cancelled || InterruptGuard::interrupted()) {
         printErr("msts montecarlo: interrupted; no output written\n");
         return InterruptGuard::exitCode();
     }
@@ -353,12 +201,12 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
     bool written = false;
     MonteCarloSummary summary;
     if (sharded) {
-        written = writeMonteCarloShard(out, outcome.data, provenance, error, &target, &g_interrupted);
+        written = writeMonteCarloShard(out, outcome.data, provenance, error, &target, InterruptGuard::flag());
     } else {
         summary = summarizeMonteCarlo(outcome.data);
-        written = writeMonteCarloStudy(out, outcome.data, summary, provenance, error, &target, &g_interrupted);
+        written = writeMonteCarloStudy(out, outcome.data, summary, provenance, error, &target, InterruptGuard::flag());
     }
-    if (g_interrupted.load()) {
+    if (InterruptGuard::interrupted()) {
         printErr("msts montecarlo: interrupted; no output written\n");
         return InterruptGuard::exitCode();
     }

@@ -37,7 +37,8 @@ std::string joinedPolicyNames()
 // --policy, --seed and --duration-s become --set overrides, after a check that names the option.
 bool collectOverrides(const ParsedArguments &args, std::vector<std::string> &overrides, std::string &error)
 {
-    overrides = args.all("set");
+    if (!collectScenarioOverrides(args, overrides, error))
+        return false;
     if (args.isSet("policy")) {
         const std::string name = args.value("policy");
         if (!isPolicyName(name)) {
@@ -45,22 +46,6 @@ bool collectOverrides(const ParsedArguments &args, std::vector<std::string> &ove
             return false;
         }
         overrides.push_back("policy.name=" + name);
-    }
-    if (args.isSet("seed")) {
-        long long seed = 0;
-        if (!parseInteger(args.value("seed"), seed) || seed < 0) {
-            error = "--seed: must be a non-negative integer (got '" + args.value("seed") + "')";
-            return false;
-        }
-        overrides.push_back("seed=" + args.value("seed"));
-    }
-    if (args.isSet("duration-s")) {
-        double duration = 0.0;
-        if (!parseNumber(args.value("duration-s"), duration)) {
-            error = "--duration-s: must be a number of seconds (got '" + args.value("duration-s") + "')";
-            return false;
-        }
-        overrides.push_back("time.duration_s=" + args.value("duration-s"));
     }
     return true;
 }
@@ -135,10 +120,7 @@ int runCommand(const std::vector<std::string> &arguments)
     const std::string &path = args.positional.front();
     const ScenarioLoadResult loaded = loadScenarioFile(path, overrides);
     if (!loaded.ok()) {
-        for (const ScenarioError &e : loaded.errors)
-            printErr(e.message + "\n");
-        if (loaded.errors.empty())
-            printErr(path + ": invalid scenario\n");
+        printScenarioErrors(path, loaded);
         return kExitUsage;
     }
 

@@ -54,10 +54,7 @@ int validateCommand(const std::vector<std::string> &arguments)
             continue;
         }
         allValid = false;
-        for (const ScenarioError &e : result.errors)
-            printErr(e.message + "\n");
-        if (result.errors.empty())
-            printErr(path + ": invalid scenario\n");
+        printScenarioErrors(path, result);
     }
     return allValid ? kExitOk : kExitUsage;
 }

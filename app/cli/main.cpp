@@ -5,6 +5,7 @@
 #include <QCoreApplication>
 
 #include <functional>
+#include <optional>
 
 namespace {
 
@@ -15,6 +16,9 @@ struct Command {
     const char *summary;
     std::function<int(const std::vector<std::string> &)> run;
     std::function<std::string()> help;
+    // The command creates its own application object (a QApplication for rendering); the others
+    // run under a QCoreApplication, so they need no display.
+    bool ownsApplication = false;
 };
 
 const std::vector<Command> &commands()
@@ -26,6 +30,8 @@ const std::vector<Command> &commands()
         {"montecarlo", "Run paired Monte Carlo studies of policies (threads, shards) and their statistics.",
          monteCarloCommand, monteCarloHelp},
         {"merge", "Combine the shard folders of a Monte Carlo study into its summary.", mergeCommand, mergeHelp},
+        {"figures", "Render the paper's figures (trajectories, headings, errors, RMSE of every policy).",
+         figuresCommand, figuresHelp, true},
     };
     return table;
 }
@@ -59,14 +65,18 @@ const Command *findCommand(const std::string &name)
 
 int main(int argc, char *argv[])
 {
-    QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("msts"));
     QCoreApplication::setApplicationVersion(QStringLiteral(MSTS_VERSION));
 
+    // Decoded as QCoreApplication::arguments() does, before any application object exists: the
+    // command decides which one it needs.
     std::vector<std::string> arguments;
-    const QStringList all = QCoreApplication::arguments();
-    for (qsizetype a = 1; a < all.size(); ++a)
-        arguments.push_back(all[a].toStdString());
+    for (int a = 1; a < argc; ++a)
+        arguments.push_back(QString::fromLocal8Bit(argv[a]).toStdString());
+    const Command *command = arguments.empty() ? nullptr : findCommand(arguments.front());
+    std::optional<QCoreApplication> app;
+    if (!command || !command->ownsApplication)
+        app.emplace(argc, argv);
 
     if (arguments.empty()) {
         printErr(topHelp());
@@ -91,7 +101,6 @@ int main(int argc, char *argv[])
         printOut(versionText() + "\n");
         return kExitOk;
     }
-    const Command *command = findCommand(first);
     if (!command) {
         if (first.rfind("-", 0) == 0)
             printErr("msts: unknown option '" + first + "' (see msts --help)\n");

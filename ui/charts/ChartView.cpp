@@ -483,19 +483,42 @@ void ChartView::showHover(const QLineSeries *series, const QPointF &point, bool 
 
 // --- Export ------------------------------------------------------------------------------------
 
-void ChartView::renderTo(QPainter &painter, QSize size)
+void ChartView::renderTo(QPainter &painter, QSize size, double plotLeft)
 {
     QChart *c = chart();
     const QSizeF oldSize = c->size();
+    const QMargins oldMargins = c->margins();
     c->resize(QSizeF(size)); // lays the chart out at once for the new size
     if (c->layout())
         c->layout()->activate();
+    const int indent = plotLeft > c->plotArea().left() ? qRound(plotLeft - c->plotArea().left()) : 0;
+    if (indent > 0) { // a wider left margin moves the plot and its axes (QChart::setPlotArea leaves the axes behind)
+        c->setMargins(oldMargins + QMargins(indent, 0, 0, 0));
+        if (c->layout())
+            c->layout()->activate();
+    }
     painter.setRenderHint(QPainter::Antialiasing);
     painter.setRenderHint(QPainter::TextAntialiasing);
     scene()->render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), QRectF(c->pos(), QSizeF(size)), Qt::IgnoreAspectRatio);
+    if (indent > 0)
+        c->setMargins(oldMargins);
     c->resize(oldSize);
     if (c->layout())
         c->layout()->activate();
+}
+
+QRectF ChartView::plotAreaAt(QSize size)
+{
+    QChart *c = chart();
+    const QSizeF oldSize = c->size();
+    c->resize(QSizeF(size));
+    if (c->layout())
+        c->layout()->activate();
+    const QRectF area = c->plotArea();
+    c->resize(oldSize);
+    if (c->layout())
+        c->layout()->activate();
+    return area;
 }
 
 bool ChartView::exportPng(const QString &path, QSize size, QString *error)

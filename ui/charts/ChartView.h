@@ -72,8 +72,12 @@ public:
     // the view itself is left as it was. False with `error` set when the file cannot be written.
     bool exportPng(const QString &path, QSize size, QString *error = nullptr);
     bool exportSvg(const QString &path, QSize size, QString *error = nullptr);
-    // Paints the chart laid out at `size` on `painter` (for composite figures).
-    void renderTo(QPainter &painter, QSize size);
+    // Paints the chart laid out at `size` on `painter` (for composite figures); with plotLeft, the
+    // plot area's left edge moved right to x = plotLeft if it lies left of it.
+    void renderTo(QPainter &painter, QSize size, double plotLeft = 0.0);
+    // The plot area when the chart is laid out at `size` (the view is left as it was): stacked
+    // charts can then be given plots of the same height and the same left edge.
+    QRectF plotAreaAt(QSize size);
 
     // --- What is drawn (for tests and for the tooltips). ---
     int lineCount() const { return static_cast<int>(m_lines.size()); }

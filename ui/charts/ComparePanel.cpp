@@ -14,19 +14,8 @@
 #include <QtConcurrent/QtConcurrentMap>
 
 #include <algorithm>
-#include <array>
 
 namespace msts::ui {
-namespace {
-
-int policyIndex(const std::string &name)
-{
-    const auto &names = policyNames();
-    const auto it = std::find(names.begin(), names.end(), name);
-    return it == names.end() ? static_cast<int>(names.size()) : static_cast<int>(it - names.begin());
-}
-
-} // namespace
 
 // --- CompareChart ------------------------------------------------------------------------------
 
@@ -92,7 +81,6 @@ void CompareChart::rebuild()
     }
     fitValueAxis(extent, ValueFit::FromZero);
 
-    static const std::array<Qt::PenStyle, 3> targetStyles{Qt::SolidLine, Qt::DashDotLine, Qt::DotLine};
     const auto targetLabel = [this](int t) {
         return t < m_targetNames.size() ? m_targetNames[t] : tr("Target %1").arg(t + 1);
     };
@@ -107,8 +95,8 @@ void CompareChart::rebuild()
         for (int t = 0; t < h.targetCount(); ++t) {
             LineStyle style;
             style.name = several ? QStringLiteral("%1 \u00B7 %2").arg(policy, targetLabel(t)) : policy;
-            style.color = policyColor(policyIndex(run.policyName));
-            style.penStyle = targetStyles[t % targetStyles.size()];
+            style.color = policyColor(run.policyName);
+            style.penStyle = targetPenStyle(t);
             style.quantity = tr("position error");
             style.unit = QStringLiteral("m");
             style.decimals = 2;
@@ -380,7 +368,7 @@ void ComparePanel::updateTable()
             m_table->setItem(i, column, item);
         };
         auto *name = new QTableWidgetItem(QString::fromStdString(r.policyName));
-        name->setForeground(policyColor(policyIndex(r.policyName)));
+        name->setForeground(policyColor(r.policyName));
         m_table->setItem(i, 0, name);
         const QString dash = QStringLiteral("\u2013");
         if (!done) {

@@ -8,6 +8,9 @@
 #include <QPainter>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <cmath>
+
 namespace msts::ui {
 
 ErrorNormChart::ErrorNormChart(Quantity quantity, QWidget *parent)
@@ -151,11 +154,21 @@ void ErrorChart::setLogScale(bool log)
 
 void ErrorChart::renderTo(QPainter &painter, QSize size)
 {
-    const int top = size.height() / 2;
-    m_position->renderTo(painter, QSize(size.width(), top));
+    // Plots of the same height (the position chart gives its legend's room out of its half) and
+    // with the same left edge (the value labels differ in width), so that the time axes line up.
+    const int width = size.width();
+    const int half = size.height() / 2;
+    const double positionOverhead = half - m_position->plotAreaAt(QSize(width, half)).height();
+    const double velocityOverhead = (size.height() - half) - m_velocity->plotAreaAt(QSize(width, size.height() - half)).height();
+    const int top = std::clamp(static_cast<int>(std::lround((size.height() + positionOverhead - velocityOverhead) / 2.0)),
+                               size.height() / 4, size.height() * 3 / 4);
+    const QSize positionSize(width, top);
+    const QSize velocitySize(width, size.height() - top);
+    const double left = std::max(m_position->plotAreaAt(positionSize).left(), m_velocity->plotAreaAt(velocitySize).left());
+    m_position->renderTo(painter, positionSize, left);
     painter.save();
     painter.translate(0, top);
-    m_velocity->renderTo(painter, QSize(size.width(), size.height() - top));
+    m_velocity->renderTo(painter, velocitySize, left);
     painter.restore();
 }
 

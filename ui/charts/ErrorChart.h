@@ -58,8 +58,10 @@ public:
     void setLogScale(bool log);
     bool logScale() const { return m_position->logScale(); }
 
-private:
+    // Paints both, laid out at `size` (position above velocity), for exports and composite figures.
     void renderTo(QPainter &painter, QSize size);
+
+private:
 
     ErrorNormChart *m_position = nullptr;
     ErrorNormChart *m_velocity = nullptr;

@@ -2,9 +2,13 @@
 // The app's colours, one place for the charts and the map: UAV i has the same colour in every
 // view. Based on the Okabe-Ito palette (distinguishable with the common colour-vision
 // deficiencies), calm on a white background.
+#include "PolicyRegistry.h"
+
 #include <QColor>
 
+#include <algorithm>
 #include <array>
+#include <string>
 
 namespace msts::ui {
 
@@ -54,6 +58,20 @@ inline QColor transmitterColor(int j)
 
 // Policy number i of policyNames() (so a policy keeps its colour whichever are compared).
 inline QColor policyColor(int i) { return seriesColor(i); }
+// A policy by name (an unregistered name gets the colour after the registered ones).
+inline QColor policyColor(const std::string &name)
+{
+    const auto &names = policyNames();
+    return policyColor(static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin()));
+}
+
+// Target t's line where policies are compared (one colour per policy): solid, dash-dot, dotted.
+// Dashed is kept for the bounds.
+inline Qt::PenStyle targetPenStyle(int t)
+{
+    static const std::array<Qt::PenStyle, 3> styles{Qt::SolidLine, Qt::DashDotLine, Qt::DotLine};
+    return styles[static_cast<std::size_t>(((t % 3) + 3) % 3)];
+}
 
 // Secondary marks (a bound, a reference), drawn dashed: a lighter tone of the main colour, and
 // for the app's dark neutral tones a mid grey (lighter() barely changes them).
