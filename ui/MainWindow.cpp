@@ -28,6 +28,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -320,6 +321,10 @@ void MainWindow::createDocks()
     m_errorChart = new ErrorChart;
     m_errorChart->setHistory(&m_controller->history());
     m_errorChart->setLogScale(true);
+    // Two charts stacked in a third of the window's height: let each shrink below the single
+    // charts' minimum, so that the docks do not push the map into half the window.
+    m_errorChart->positionChart()->setMinimumHeight(120);
+    m_errorChart->velocityChart()->setMinimumHeight(120);
     connect(m_logScaleAction, &QAction::toggled, m_errorChart, &ErrorChart::setLogScale);
     m_snrChart = new SnrChart;
     m_snrChart->setHistory(&m_controller->history());
@@ -331,14 +336,23 @@ void MainWindow::createDocks()
     headings->raise();
 
     m_comparePanel = new ComparePanel;
-    QDockWidget *compare = dock(m_comparePanel, tr("Compare Policies"), QStringLiteral("compareDock"), Qt::BottomDockWidgetArea);
+    // Its controls and chart need more height than the charts' third of the window: it scrolls
+    // instead of pushing the whole bottom area (and its tab neighbours) up into the map.
+    auto *compareScroll = new QScrollArea;
+    compareScroll->setWidget(m_comparePanel);
+    compareScroll->setWidgetResizable(true);
+    compareScroll->setFrameShape(QFrame::NoFrame);
+    QDockWidget *compare = dock(compareScroll, tr("Compare Policies"), QStringLiteral("compareDock"), Qt::BottomDockWidgetArea);
     tabifyDockWidget(snr, compare);
     headings->raise();
-    m_defaultDockSizes = [this, errors, headings, treeDock] {
-        // The map is the main view: the charts get a third of the height, split evenly.
+    m_defaultDockSizes = [this, errors, headings, treeDock, propertyDock] {
+        // The map is the main view: the charts get a third of the height, split evenly. The
+        // property editor's form needs more room than the tree of a few entities.
         resizeDocks({errors}, {height() / 3}, Qt::Vertical);
         resizeDocks({errors, headings}, {width() / 2, width() / 2}, Qt::Horizontal);
-        resizeDocks({treeDock, findChild<QDockWidget *>(QStringLiteral("policyDock"))}, {290, 360}, Qt::Horizontal);
+        resizeDocks({treeDock, findChild<QDockWidget *>(QStringLiteral("policyDock"))}, {330, 360}, Qt::Horizontal);
+        resizeDocks({treeDock, propertyDock}, {1, 2}, Qt::Vertical);
+        QTimer::singleShot(0, m_mapView, &MapView::fitAll); // the map's viewport has changed
     };
 }
 

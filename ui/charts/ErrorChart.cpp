@@ -6,7 +6,8 @@
 #include <QChart>
 #include <QLegend>
 #include <QPainter>
-#include <QVBoxLayout>
+#include <QBoxLayout>
+#include <QResizeEvent>
 
 #include <algorithm>
 #include <cmath>
@@ -121,11 +122,19 @@ ErrorChart::ErrorChart(QWidget *parent)
     , m_position(new ErrorNormChart(ErrorNormChart::Quantity::Position, this))
     , m_velocity(new ErrorNormChart(ErrorNormChart::Quantity::Velocity, this))
 {
-    auto *layout = new QVBoxLayout(this);
-    layout->setContentsMargins(0, 0, 0, 0);
-    layout->setSpacing(0);
-    layout->addWidget(m_position, 1);
-    layout->addWidget(m_velocity, 1);
+    m_layout = new QBoxLayout(QBoxLayout::TopToBottom, this);
+    m_layout->setContentsMargins(0, 0, 0, 0);
+    m_layout->setSpacing(0);
+    m_layout->addWidget(m_position, 1);
+    m_layout->addWidget(m_velocity, 1);
+}
+
+void ErrorChart::resizeEvent(QResizeEvent *event)
+{
+    // Stacked, each chart would get less than half of a wide, low dock (the app's bottom third):
+    // its axis titles and tick labels are then elided. Side by side they keep the full height.
+    m_layout->setDirection(width() > kSideBySideAspect * height() ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+    QWidget::resizeEvent(event);
 }
 
 void ErrorChart::setHistory(const RunHistory *history)

@@ -6,6 +6,8 @@
 
 #include <QWidget>
 
+class QBoxLayout;
+
 namespace msts::ui {
 
 // One of the two: the position error (with the PCRLB) or the velocity error, per target.
@@ -38,7 +40,8 @@ private:
     int m_targets = 0;
 };
 
-// The two stacked, as one dock widget and one exported figure (position above velocity).
+// The two as one dock widget (stacked, or side by side in a wide dock) and one exported figure
+// (position above velocity).
 class ErrorChart : public QWidget, public RunChartView {
     Q_OBJECT
 
@@ -61,8 +64,13 @@ public:
     // Paints both, laid out at `size` (position above velocity), for exports and composite figures.
     void renderTo(QPainter &painter, QSize size);
 
-private:
+protected:
+    void resizeEvent(QResizeEvent *event) override;
 
+private:
+    static constexpr double kSideBySideAspect = 1.6; // width / height above which the two sit side by side
+
+    QBoxLayout *m_layout = nullptr;
     ErrorNormChart *m_position = nullptr;
     ErrorNormChart *m_velocity = nullptr;
 };
