@@ -7,38 +7,16 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include "CliProcess.h"
+
 #include <QtTest>
 
 namespace {
 
-struct Result {
-    bool finished = false; // exited normally within the timeout
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
+using msts::test::CliResult;
+using msts::test::describe;
+using msts::test::runMsts;
 
-Result runMsts(const QStringList &arguments, int timeoutMs = 120000)
-{
-    QProcess process;
-    process.start(QStringLiteral(MSTS_CLI_PATH), arguments);
-    Result r;
-    if (!process.waitForStarted(10000))
-        return r;
-    const bool done = process.waitForFinished(timeoutMs);
-    if (!done)
-        process.kill();
-    r.finished = done && process.exitStatus() == QProcess::NormalExit;
-    r.exitCode = process.exitCode();
-    r.out = QString::fromUtf8(process.readAllStandardOutput());
-    r.err = QString::fromUtf8(process.readAllStandardError());
-    return r;
-}
-
-QString describe(const Result &r)
-{
-    return QStringLiteral("exit %1\nstdout:\n%2\nstderr:\n%3").arg(r.exitCode).arg(r.out, r.err);
-}
 
 QStringList scenarioFiles()
 {
@@ -130,7 +108,7 @@ void TestCli::helpOnEveryCommand()
 {
     QFETCH(QStringList, arguments);
     QFETCH(QString, usage);
-    const Result r = runMsts(arguments);
+    const CliResult r = runMsts(arguments);
     QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
     QVERIFY2(r.out.startsWith(usage), qPrintable(describe(r)));
     QVERIFY(r.err.isEmpty());
@@ -141,7 +119,7 @@ void TestCli::helpOnEveryCommand()
 
 void TestCli::version()
 {
-    const Result r = runMsts({QStringLiteral("--version")});
+    const CliResult r = runMsts({QStringLiteral("--version")});
     QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
     QCOMPARE(r.out, QStringLiteral("msts " MSTS_VERSION "\n"));
     QCOMPARE(r.out, QStringLiteral("msts 0.1.0\n"));
@@ -154,7 +132,7 @@ void TestCli::validateEveryScenario()
     QFETCH(QString, path);
     if (path.isEmpty())
         QSKIP("scenarios/ holds no *.msts.json yet");
-    const Result r = runMsts({QStringLiteral("validate"), path});
+    const CliResult r = runMsts({QStringLiteral("validate"), path});
     QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
     QCOMPARE(r.out, path + QStringLiteral(": ok\n"));
 }
@@ -165,7 +143,7 @@ void TestCli::validateReportsTheFileAndKey()
     bad.replace("[10000, 10000] }", "[10000, 10000], \"speed_mps\": -3 }");
     const QString badPath = m_dir.filePath(QStringLiteral("bad-speed.msts.json"));
     QVERIFY(writeFile(badPath, bad));
-    const Result r = runMsts({QStringLiteral("validate"), m_minimal, badPath});
+    const CliResult r = runMsts({QStringLiteral("validate"), m_minimal, badPath});
     QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
     QVERIFY2(r.err.contains(QStringLiteral("bad-speed.msts.json")), qPrintable(describe(r)));
     QVERIFY2(r.err.contains(QStringLiteral("receivers[1].speed_mps")), qPrintable(describe(r)));
@@ -177,7 +155,7 @@ void TestCli::validateReportsSyntaxErrorsWithLineAndColumn()
 {
     const QString badPath = m_dir.filePath(QStringLiteral("bad-syntax.msts.json"));
     QVERIFY(writeFile(badPath, "{\n  \"format\": \"msts-scenario\",\n  \"version\": 1,,\n}\n"));
-    const Result r = runMsts({QStringLiteral("validate"), badPath});
+    const CliResult r = runMsts({QStringLiteral("validate"), badPath});
     QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
     const QRegularExpression location(QRegularExpression::escape(badPath) + QStringLiteral(":\\d+:\\d+: "));
     QVERIFY2(location.match(r.err).hasMatch(), qPrintable(describe(r)));
@@ -191,7 +169,7 @@ void TestCli::runEveryScenario()
     if (path.isEmpty())
         QSKIP("scenarios/ holds no *.msts.json yet");
     const QString out = m_dir.filePath(QStringLiteral("runs/") + QFileInfo(path).fileName());
-    const Result r = runMsts({QStringLiteral("run"), path, QStringLiteral("--duration-s"), QStringLiteral("30"),
+    const CliResult r = runMsts({QStringLiteral("run"), path, QStringLiteral("--duration-s"), QStringLiteral("30"),
                               QStringLiteral("--out"), out},
                              300000);
     QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
@@ -213,7 +191,7 @@ void TestCli::runEveryScenario()
 void TestCli::runPrintsASummary()
 {
     const QString out = m_dir.filePath(QStringLiteral("summary-run"));
-    const Result r = runMsts({QStringLiteral("run"), m_minimal, QStringLiteral("--duration-s"), QStringLiteral("20"),
+    const CliResult r = runMsts({QStringLiteral("run"), m_minimal, QStringLiteral("--duration-s"), QStringLiteral("20"),
                               QStringLiteral("--policy"), QStringLiteral("random"), QStringLiteral("--seed"),
                               QStringLiteral("7"), QStringLiteral("--out"), out});
     QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
@@ -225,7 +203,7 @@ void TestCli::runPrintsASummary()
     QVERIFY(decisions.open(QIODevice::ReadOnly));
     QCOMPARE(decisions.readAll().count('\n'), 21);
     // Running again into the same folder replaces the run.
-    const Result again = runMsts({QStringLiteral("run"), m_minimal, QStringLiteral("--duration-s"),
+    const CliResult again = runMsts({QStringLiteral("run"), m_minimal, QStringLiteral("--duration-s"),
                                   QStringLiteral("10"), QStringLiteral("--out"), out});
     QVERIFY2(again.finished && again.exitCode == 0, qPrintable(describe(again)));
     decisions.close();
@@ -236,7 +214,7 @@ void TestCli::runPrintsASummary()
 void TestCli::runWithABadSetFails()
 {
     const QString out = m_dir.filePath(QStringLiteral("bad-set-run"));
-    const Result r = runMsts({QStringLiteral("run"), m_minimal, QStringLiteral("--set"),
+    const CliResult r = runMsts({QStringLiteral("run"), m_minimal, QStringLiteral("--set"),
                               QStringLiteral("receivers[1].speed_mps=-3"), QStringLiteral("--out"), out});
     QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
     QVERIFY2(r.err.contains(QStringLiteral("--set")), qPrintable(describe(r)));
@@ -264,7 +242,7 @@ void TestCli::runWithBadUsageFails()
     QFETCH(QString, named);
     const QString out = m_dir.filePath(QStringLiteral("x"));
     extra.replaceInStrings(QRegularExpression(QStringLiteral("^x$")), out);
-    const Result r = runMsts(QStringList{QStringLiteral("run"), m_minimal} + extra);
+    const CliResult r = runMsts(QStringList{QStringLiteral("run"), m_minimal} + extra);
     QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
     QVERIFY2(r.err.contains(named), qPrintable(describe(r)));
     QVERIFY(!QFileInfo::exists(out));
@@ -272,7 +250,7 @@ void TestCli::runWithBadUsageFails()
 
 void TestCli::unknownCommandOrOptionFails()
 {
-    Result r = runMsts({QStringLiteral("frobnicate")});
+    CliResult r = runMsts({QStringLiteral("frobnicate")});
     QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
     QVERIFY(r.err.contains(QStringLiteral("frobnicate")));
     r = runMsts({QStringLiteral("--frobnicate")});
@@ -294,7 +272,7 @@ void TestCli::benchPrintsTheTableAndRatios()
     // The default scenario is the source tree's paper-2010; until it exists, the minimal one.
     if (!QFileInfo::exists(QStringLiteral(MSTS_SOURCE_DIR "/scenarios/paper-2010.msts.json")))
         arguments << m_minimal;
-    const Result r = runMsts(arguments, 500000);
+    const CliResult r = runMsts(arguments, 500000);
     QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
     for (const char *text : {"median us", "p95 us", "quasi-newton", "grid", "mia", "random", "fixed", "Ekf::update",
                              "steps/s", "ratio MII grid / MIA", "ratio ECM grid / ECM quasi-Newton",

@@ -9,6 +9,8 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include "CliProcess.h"
+
 #include <QtTest>
 
 #include <csignal>
@@ -16,36 +18,13 @@
 
 namespace {
 
-struct Result {
-    bool finished = false; // exited normally within the timeout
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
+using msts::test::CliResult;
+using msts::test::describe;
 
-Result runMsts(const QStringList &arguments, int timeoutMs = 300000)
-{
-    QProcess process;
-    process.start(QStringLiteral(MSTS_CLI_PATH), arguments);
-    Result r;
-    if (!process.waitForStarted(10000))
-        return r;
-    const bool done = process.waitForFinished(timeoutMs);
-    if (!done)
-        process.kill();
-    r.finished = done && process.exitStatus() == QProcess::NormalExit;
-    r.exitCode = process.exitCode();
-    r.out = QString::fromUtf8(process.readAllStandardOutput());
-    r.err = QString::fromUtf8(process.readAllStandardError());
-    return r;
-}
+CliResult runMsts(const QStringList &arguments, int timeoutMs = 300000) { return msts::test::runMsts(arguments, timeoutMs); }
 
-QString describe(const Result &r)
-{
-    return QStringLiteral("exit %1\nstdout:\n%2\nstderr:\n%3").arg(r.exitCode).arg(r.out, r.err);
-}
 
-QString paperScenario() { return QStringLiteral(MSTS_SOURCE_DIR "/scenarios/paper-2010.msts.json"); }
+QString paperScenario() { return msts::test::paperScenarioPath(); }
 
 QByteArray readAll(const QString &path)
 {
@@ -88,16 +67,16 @@ private slots:
 
 void TestCliMonteCarlo::help()
 {
-    const Result top = runMsts({"--help"});
+    const CliResult top = runMsts({"--help"});
     QVERIFY2(top.finished && top.exitCode == 0, qPrintable(describe(top)));
     QVERIFY(top.out.contains("montecarlo"));
     QVERIFY(top.out.contains("merge"));
-    const Result mc = runMsts({"montecarlo", "--help"});
+    const CliResult mc = runMsts({"montecarlo", "--help"});
     QVERIFY2(mc.finished && mc.exitCode == 0, qPrintable(describe(mc)));
     QVERIFY(mc.out.startsWith("Usage: msts montecarlo"));
     QVERIFY(mc.out.contains("--shard I/N"));
     QVERIFY(mc.out.contains("--threads K"));
-    const Result merge = runMsts({"help", "merge"});
+    const CliResult merge = runMsts({"help", "merge"});
     QVERIFY2(merge.finished && merge.exitCode == 0, qPrintable(describe(merge)));
     QVERIFY(merge.out.startsWith("Usage: msts merge"));
 }
@@ -128,7 +107,7 @@ void TestCliMonteCarlo::badUsage()
 {
     QFETCH(QStringList, arguments);
     QFETCH(QString, message);
-    const Result r = runMsts(arguments);
+    const CliResult r = runMsts(arguments);
     QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
     QVERIFY2(r.err.contains(message), qPrintable(describe(r)));
     QVERIFY(!QFileInfo::exists(QDir::temp().filePath(QStringLiteral("msts-never-written"))));
@@ -143,7 +122,7 @@ void TestCliMonteCarlo::refusesAnUnrelatedFolder()
     QFile keep(dir + "/notes.txt");
     QVERIFY(keep.open(QIODevice::WriteOnly));
     keep.close();
-    const Result r = runMsts({"montecarlo", paperScenario(), "--runs", "2", "--duration-s", "5", "--out", dir});
+    const CliResult r = runMsts({"montecarlo", paperScenario(), "--runs", "2", "--duration-s", "5", "--out", dir});
     QVERIFY2(r.finished && r.exitCode == 1, qPrintable(describe(r)));
     QVERIFY2(r.err.contains(dir), qPrintable(describe(r)));
     QCOMPARE(entries(dir), QStringList{QStringLiteral("notes.txt")});
@@ -154,7 +133,7 @@ void TestCliMonteCarlo::shortStudy()
     QTemporaryDir parent;
     QVERIFY(parent.isValid());
     const QString dir = parent.filePath(QStringLiteral("study"));
-    const Result r = runMsts({"montecarlo", paperScenario(), "--runs", "4", "--policies", "mia,fixed", "--seed", "7",
+    const CliResult r = runMsts({"montecarlo", paperScenario(), "--runs", "4", "--policies", "mia,fixed", "--seed", "7",
                               "--set", "time.duration_s=20", "--threads", "2", "--out", dir});
     QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
     QCOMPARE(entries(parent.path()), QStringList{QStringLiteral("study")});
@@ -183,7 +162,7 @@ void TestCliMonteCarlo::shardsAndMerge()
     const QStringList common{"montecarlo", paperScenario(), "--runs", "130", "--policies", "mia,random",
                              "--duration-s", "20"};
     const QString whole = parent.filePath(QStringLiteral("whole"));
-    Result r = runMsts(common + QStringList{"--threads", "2", "--out", whole});
+    CliResult r = runMsts(common + QStringList{"--threads", "2", "--out", whole});
     QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
     QStringList shardDirs;
     for (int i = 0; i < 2; ++i) {
@@ -211,7 +190,7 @@ void TestCliMonteCarlo::mergeRejectsMismatchedShards()
     const QString a = parent.filePath(QStringLiteral("seed-1"));
     const QString b = parent.filePath(QStringLiteral("seed-2"));
     const QStringList common{"montecarlo", paperScenario(), "--runs", "70", "--policies", "fixed", "--duration-s", "5"};
-    Result r = runMsts(common + QStringList{"--seed", "1", "--shard", "0/2", "--out", a});
+    CliResult r = runMsts(common + QStringList{"--seed", "1", "--shard", "0/2", "--out", a});
     QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
     r = runMsts(common + QStringList{"--seed", "2", "--shard", "1/2", "--out", b});
     QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));

@@ -23,6 +23,8 @@
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
+#include "CliProcess.h"
+
 #include <QtTest>
 
 #include <cmath>
@@ -34,42 +36,21 @@ using namespace msts::ui;
 
 namespace {
 
-struct Result {
-    bool finished = false; // exited normally within the timeout
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
+using msts::test::CliResult;
+using msts::test::describe;
 
-Result runMsts(const QStringList &arguments, int timeoutMs = 120000)
+// As on a machine without a display: the command must choose the offscreen platform itself.
+CliResult runMsts(const QStringList &arguments, int timeoutMs = 120000)
 {
-    QProcess process;
-    // As on a machine without a display: the command must choose the offscreen platform itself.
     QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
     environment.remove(QStringLiteral("QT_QPA_PLATFORM"));
     environment.remove(QStringLiteral("DISPLAY"));
     environment.remove(QStringLiteral("WAYLAND_DISPLAY"));
-    process.setProcessEnvironment(environment);
-    process.start(QStringLiteral(MSTS_CLI_PATH), arguments);
-    Result r;
-    if (!process.waitForStarted(10000))
-        return r;
-    const bool done = process.waitForFinished(timeoutMs);
-    if (!done)
-        process.kill();
-    r.finished = done && process.exitStatus() == QProcess::NormalExit;
-    r.exitCode = process.exitCode();
-    r.out = QString::fromUtf8(process.readAllStandardOutput());
-    r.err = QString::fromUtf8(process.readAllStandardError());
-    return r;
+    return msts::test::runMsts(arguments, timeoutMs, environment);
 }
 
-QString describe(const Result &r)
-{
-    return QStringLiteral("exit %1\nstdout:\n%2\nstderr:\n%3").arg(r.exitCode).arg(r.out, r.err);
-}
 
-QString paperScenario() { return QStringLiteral(MSTS_SOURCE_DIR "/scenarios/paper-2010.msts.json"); }
+QString paperScenario() { return msts::test::paperScenarioPath(); }
 
 // A short study: two policies, one minute, three runs.
 QStringList shortFigures(const QString &out, const QString &format, const QString &size)
@@ -164,10 +145,10 @@ private slots:
 
 void TestUiFigures::help()
 {
-    const Result top = runMsts({"--help"});
+    const CliResult top = runMsts({"--help"});
     QVERIFY2(top.finished && top.exitCode == 0, qPrintable(describe(top)));
     QVERIFY(top.out.contains("figures"));
-    const Result figures = runMsts({"figures", "--help"});
+    const CliResult figures = runMsts({"figures", "--help"});
     QVERIFY2(figures.finished && figures.exitCode == 0, qPrintable(describe(figures)));
     QVERIFY(figures.out.startsWith("Usage: msts figures"));
     for (const char *option : {"--policies LIST", "--runs N", "--format png|svg", "--size WxH", "--out DIR", "--set KEY=VALUE"})
@@ -180,7 +161,7 @@ void TestUiFigures::pngAndSvgFigures()
     QVERIFY(dir.isValid());
     const QString out = dir.filePath(QStringLiteral("figures"));
 
-    const Result png = runMsts(shortFigures(out, QStringLiteral("png"), QStringLiteral("900x600")));
+    const CliResult png = runMsts(shortFigures(out, QStringLiteral("png"), QStringLiteral("900x600")));
     QVERIFY2(png.finished && png.exitCode == 0, qPrintable(describe(png)));
     QCOMPARE(entries(out), expectedFiles(QStringLiteral("png")));
     QCOMPARE(entries(dir.path()), QStringList{QStringLiteral("figures")}); // no temporary folder left
@@ -204,7 +185,7 @@ void TestUiFigures::pngAndSvgFigures()
     QCOMPARE(run.value("scenario").toObject().value("time").toObject().value("duration_s").toDouble(), 60.0);
 
     // Again as SVG into the same folder: an earlier figures folder is replaced whole.
-    const Result svg = runMsts(shortFigures(out, QStringLiteral("svg"), QStringLiteral("800x500")));
+    const CliResult svg = runMsts(shortFigures(out, QStringLiteral("svg"), QStringLiteral("800x500")));
     QVERIFY2(svg.finished && svg.exitCode == 0, qPrintable(describe(svg)));
     QCOMPARE(entries(out), expectedFiles(QStringLiteral("svg")));
     QCOMPARE(entries(dir.path()), QStringList{QStringLiteral("figures")});
@@ -250,7 +231,7 @@ void TestUiFigures::badInput()
     QVERIFY(dir.isValid());
     if (arguments.last() == QLatin1String("--out"))
         arguments << dir.filePath(QStringLiteral("figures"));
-    const Result r = runMsts(arguments);
+    const CliResult r = runMsts(arguments);
     QVERIFY2(r.finished, qPrintable(describe(r)));
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.contains(message), qPrintable(describe(r)));
