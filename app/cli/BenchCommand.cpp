@@ -114,18 +114,8 @@ std::string benchHelp()
 int benchCommand(const std::vector<std::string> &arguments)
 {
     const ParsedArguments args = parseArguments(arguments, benchOptions());
-    if (!args.error.empty()) {
-        printErr("msts bench: " + args.error + " (see msts bench --help)\n");
-        return kExitUsage;
-    }
-    if (args.isSet("help")) {
-        printOut(benchHelp());
-        return kExitOk;
-    }
-    if (args.isSet("version")) {
-        printOut(versionText() + "\n");
-        return kExitOk;
-    }
+    if (const int done = answerStandardOptions(args, "bench", benchHelp()); done >= 0)
+        return done;
     if (args.positional.size() > 1) {
         printErr("msts bench: expected at most one SCENARIO file (see msts bench --help)\n");
         return kExitUsage;

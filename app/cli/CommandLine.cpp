@@ -206,4 +206,21 @@ void printScenarioErrors(const std::string &path, const ScenarioLoadResult &resu
 void printOut(const std::string &text) { std::cout << text << std::flush; }
 void printErr(const std::string &text) { std::cerr << text << std::flush; }
 
+int answerStandardOptions(const ParsedArguments &args, const std::string &command, const std::string &help)
+{
+    if (!args.error.empty()) {
+        printErr("msts " + command + ": " + args.error + " (see msts " + command + " --help)\n");
+        return kExitUsage;
+    }
+    if (args.isSet("help")) {
+        printOut(help);
+        return kExitOk;
+    }
+    if (args.isSet("version")) {
+        printOut(versionText() + "\n");
+        return kExitOk;
+    }
+    return -1;
+}
+
 } // namespace msts::cli

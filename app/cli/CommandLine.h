@@ -39,6 +39,11 @@ struct ParsedArguments {
 // --help is always accepted (and -h); --version too.
 ParsedArguments parseArguments(const std::vector<std::string> &arguments, const std::vector<OptionSpec> &options);
 
+// What every command does first with its parsed arguments: a parse error is reported as
+// "msts COMMAND: ERROR (see msts COMMAND --help)" (kExitUsage); --help prints help and --version
+// the version (kExitOk). Returns that exit code, or -1 when the command goes on.
+int answerStandardOptions(const ParsedArguments &args, const std::string &command, const std::string &help);
+
 // "  --out DIR      Write the run here." lines, aligned.
 std::string optionsHelp(const std::vector<OptionSpec> &options);
 

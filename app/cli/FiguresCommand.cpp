@@ -109,16 +109,8 @@ int figuresCommand(const std::vector<std::string> &arguments)
         printErr("msts figures: " + message + "\n");
         return static_cast<int>(kExitUsage);
     };
-    if (!args.error.empty())
-        return usage(args.error + " (see msts figures --help)");
-    if (args.isSet("help")) {
-        printOut(figuresHelp());
-        return kExitOk;
-    }
-    if (args.isSet("version")) {
-        printOut(versionText() + "\n");
-        return kExitOk;
-    }
+    if (const int done = answerStandardOptions(args, "figures", figuresHelp()); done >= 0)
+        return done;
     if (args.positional.size() != 1)
         return usage(format("expected one SCENARIO file, got %zu (see msts figures --help)", args.positional.size()));
     if (!args.isSet("out") || args.value("out").empty())

@@ -40,18 +40,8 @@ std::string mergeHelp()
 int mergeCommand(const std::vector<std::string> &arguments)
 {
     const ParsedArguments args = parseArguments(arguments, mergeOptions());
-    if (!args.error.empty()) {
-        printErr("msts merge: " + args.error + " (see msts merge --help)\n");
-        return kExitUsage;
-    }
-    if (args.isSet("help")) {
-        printOut(mergeHelp());
-        return kExitOk;
-    }
-    if (args.isSet("version")) {
-        printOut(versionText() + "\n");
-        return kExitOk;
-    }
+    if (const int done = answerStandardOptions(args, "merge", mergeHelp()); done >= 0)
+        return done;
     if (args.positional.empty()) {
         printErr("msts merge: expected one or more SHARD_DIR folders (see msts merge --help)\n");
         return kExitUsage;

@@ -100,16 +100,8 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
         printErr("msts montecarlo: " + message + "\n");
         return static_cast<int>(kExitUsage);
     };
-    if (!args.error.empty())
-        return usage(args.error + " (see msts montecarlo --help)");
-    if (args.isSet("help")) {
-        printOut(monteCarloHelp());
-        return kExitOk;
-    }
-    if (args.isSet("version")) {
-        printOut(versionText() + "\n");
-        return kExitOk;
-    }
+    if (const int done = answerStandardOptions(args, "montecarlo", monteCarloHelp()); done >= 0)
+        return done;
     if (args.positional.size() != 1)
         return usage(format("expected one SCENARIO file, got %zu (see msts montecarlo --help)", args.positional.size()));
     if (!args.isSet("out") || args.value("out").empty())

@@ -91,18 +91,8 @@ std::string runHelp()
 int runCommand(const std::vector<std::string> &arguments)
 {
     const ParsedArguments args = parseArguments(arguments, runOptions());
-    if (!args.error.empty()) {
-        printErr("msts run: " + args.error + " (see msts run --help)\n");
-        return kExitUsage;
-    }
-    if (args.isSet("help")) {
-        printOut(runHelp());
-        return kExitOk;
-    }
-    if (args.isSet("version")) {
-        printOut(versionText() + "\n");
-        return kExitOk;
-    }
+    if (const int done = answerStandardOptions(args, "run", runHelp()); done >= 0)
+        return done;
     if (args.positional.size() != 1) {
         printErr(format("msts run: expected one SCENARIO file, got %zu (see msts run --help)\n", args.positional.size()));
         return kExitUsage;

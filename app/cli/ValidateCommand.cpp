@@ -30,18 +30,8 @@ std::string validateHelp()
 int validateCommand(const std::vector<std::string> &arguments)
 {
     const ParsedArguments args = parseArguments(arguments, validateOptions());
-    if (!args.error.empty()) {
-        printErr("msts validate: " + args.error + " (see msts validate --help)\n");
-        return kExitUsage;
-    }
-    if (args.isSet("help")) {
-        printOut(validateHelp());
-        return kExitOk;
-    }
-    if (args.isSet("version")) {
-        printOut(versionText() + "\n");
-        return kExitOk;
-    }
+    if (const int done = answerStandardOptions(args, "validate", validateHelp()); done >= 0)
+        return done;
     if (args.positional.empty()) {
         printErr("msts validate: expected at least one SCENARIO file (see msts validate --help)\n");
         return kExitUsage;
