@@ -1,20 +1,31 @@
 // msts-studio-bench: drives the real main window offscreen on the paper scenario at "as fast as
-// possible" and measures what a user feels: redraws per second, the longest event-loop stall,
-// and the memory of a long run. A benchmark, not a test: it prints numbers and judges nothing
-// except, with --check, the targets of the desktop-app issue.
-//   QT_QPA_PLATFORM=offscreen msts-studio-bench [--steps 100000] [--check]
+// possible" and measures what a user feels: redraws per second, event-loop stalls, where the GUI
+// thread's time goes per frame, and the memory of a long run. A benchmark, not a test: it prints
+// numbers and judges nothing except, with --check, the targets of the desktop-app issue.
+//   QT_QPA_PLATFORM=offscreen msts-studio-bench [--steps 100000] [--repeat 5] [--check]
+//
+// Redraws are repaints of the map's viewport while the run is live, counted from the end of a
+// warm-up (the first frames fill the caches and the layout settles) to the end of the run. Stalls
+// are the gaps of a 1 ms ticker in the same window: the longest one and the 99th percentile.
+// Memory is the resident set at the start of the first run, at the end of the last and at its
+// peak: with --repeat > 1 it shows that a long run's memory does not grow run after run.
 #include "MainWindow.h"
 #include "ScenarioIo.h"
+#include "map/MapView.h"
 #include "run/SimulationController.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
+#include <QEvent>
 #include <QFile>
+#include <QPixmap>
 #include <QTimer>
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
+#include <vector>
 
 namespace {
 
@@ -29,18 +40,121 @@ double residentMiB()
     return 0.0;
 }
 
+// GUI-thread time of one kind of event: count, total and longest, in ms.
+// The CPU time is the GUI thread's own, which other processes on a busy machine do not inflate.
+struct EventCost {
+    int count = 0;
+    double totalMs = 0.0;
+    double maxMs = 0.0;
+    double cpuMs = 0.0;
+    void add(double ms, double cpu)
+    {
+        ++count;
+        totalMs += ms;
+        cpuMs += cpu;
+        maxMs = std::max(maxMs, ms);
+    }
+    double meanMs() const { return count > 0 ? totalMs / count : 0.0; }
+    double meanCpuMs() const { return count > 0 ? cpuMs / count : 0.0; }
+};
+
+double threadCpuMs()
+{
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
+// Times the delivery of every event to the GUI thread, by kind: the frame timer (draining the
+// worker's records and refreshing the map and charts), the repaint of the window (UpdateRequest)
+// and, within it, the paint of the map's viewport and of every other widget (the charts).
+class BenchApplication final : public QApplication {
+public:
+    using QApplication::QApplication;
+
+    bool notify(QObject *receiver, QEvent *event) override
+    {
+        if (!measuring)
+            return QApplication::notify(receiver, event);
+        QElapsedTimer timer;
+        timer.start();
+        const double cpuStart = threadCpuMs();
+        const bool result = QApplication::notify(receiver, event);
+        const double ms = timer.nsecsElapsed() / 1e6;
+        const double cpu = threadCpuMs() - cpuStart;
+        switch (event->type()) {
+        case QEvent::Timer:
+            if (!ignoredTimers.contains(receiver))
+                frameTimer.add(ms, cpu);
+            break;
+        case QEvent::UpdateRequest:
+            repaint.add(ms, cpu);
+            break;
+        case QEvent::Paint:
+            (receiver == mapViewport ? mapPaint : otherPaint).add(ms, cpu);
+            break;
+        default:
+            break;
+        }
+        return result;
+    }
+
+    bool measuring = false;
+    QObject *mapViewport = nullptr;
+    QList<QObject *> ignoredTimers; // the benchmark's own
+    EventCost frameTimer, repaint, mapPaint, otherPaint;
+};
+
+// Counts the map's repaints.
+class PaintCounter final : public QObject {
+public:
+    using QObject::QObject;
+    bool eventFilter(QObject *watched, QEvent *event) override
+    {
+        if (event->type() == QEvent::Paint && counting)
+            ++paints;
+        return QObject::eventFilter(watched, event);
+    }
+    bool counting = false;
+    int paints = 0;
+};
+
+double percentile(std::vector<qint64> values, double p)
+{
+    if (values.empty())
+        return 0.0;
+    const std::size_t k = std::min(values.size() - 1, static_cast<std::size_t>(p * static_cast<double>(values.size())));
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+    return static_cast<double>(values[k]);
+}
+
 } // namespace
 
 int main(int argc, char **argv)
 {
-    QApplication app(argc, argv);
+    BenchApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("msts-studio-bench"));
     QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Redraw rate, event-loop stalls and memory of msts-studio on a long run."));
     parser.addHelpOption();
-    parser.addOption({QStringLiteral("steps"), QStringLiteral("Steps of the run."), QStringLiteral("N"), QStringLiteral("100000")});
+    parser.addOption({QStringLiteral("steps"), QStringLiteral("Steps of the run (default 100000)."), QStringLiteral("N"),
+                      QStringLiteral("100000")});
+    parser.addOption({QStringLiteral("repeat"), QStringLiteral("Runs, one after another (default 5)."),
+                      QStringLiteral("N"), QStringLiteral("5")});
+    parser.addOption({QStringLiteral("warmup-ms"),
+                      QStringLiteral("Time at the start of each run left out of the rates (default 200)."),
+                      QStringLiteral("MS"), QStringLiteral("200")});
+    parser.addOption({QStringLiteral("screenshot"), QStringLiteral("Saves the window at the end of the last run."),
+                      QStringLiteral("PNG")});
     parser.addOption({QStringLiteral("check"), QStringLiteral("Exit 1 unless the targets hold.")});
     parser.process(app);
     const int steps = parser.value(QStringLiteral("steps")).toInt();
+    const int repeat = std::max(1, parser.value(QStringLiteral("repeat")).toInt());
+    const qint64 warmupMs = std::max(0, parser.value(QStringLiteral("warmup-ms")).toInt());
+    if (steps < 1) {
+        std::fprintf(stderr, "msts-studio-bench: --steps must be at least 1\n");
+        return 2;
+    }
 
     msts::ui::MainWindow window;
     window.setInteractive(false);
@@ -49,49 +163,120 @@ int main(int argc, char **argv)
     msts::Scenario scenario = window.document()->scenario();
     scenario.time.durationS = steps * scenario.time.stepS;
     window.document()->reset(scenario);
-
     auto *controller = window.controller();
-    int redraws = 0;
-    QObject::connect(controller, &msts::ui::SimulationController::progressed, [&] { ++redraws; });
+    controller->setSpeed(0);
 
-    // A 1 ms ticker measures the event loop's responsiveness: its longest gap is the worst stall.
+    PaintCounter paints;
+    window.mapView()->viewport()->installEventFilter(&paints);
+    app.mapViewport = window.mapView()->viewport();
+
+    // A 1 ms ticker measures the event loop's responsiveness: its gaps are the stalls.
     QElapsedTimer clock;
+    clock.start();
     qint64 lastTick = 0;
+    double lastTickCpuMs = 0.0;
+    std::vector<qint64> gapsMs;
     qint64 worstStallMs = 0;
-    double peakMiB = 0.0;
-    double startMiB = residentMiB();
+    double worstStallCpuMs = 0.0; // how much of it the GUI thread was working (the rest: waiting for a core)
     QTimer ticker;
     ticker.setInterval(1);
+    ticker.setTimerType(Qt::PreciseTimer);
     QObject::connect(&ticker, &QTimer::timeout, [&] {
         const qint64 now = clock.elapsed();
-        worstStallMs = std::max(worstStallMs, now - lastTick);
+        const double cpu = threadCpuMs();
+        if (paints.counting) {
+            gapsMs.push_back(now - lastTick);
+            if (now - lastTick > worstStallMs) {
+                worstStallMs = now - lastTick;
+                worstStallCpuMs = cpu - lastTickCpuMs;
+            }
+        }
         lastTick = now;
+        lastTickCpuMs = cpu;
     });
+    double peakMiB = 0.0;
     QTimer memory;
-    memory.setInterval(250);
+    memory.setInterval(100);
     QObject::connect(&memory, &QTimer::timeout, [&] { peakMiB = std::max(peakMiB, residentMiB()); });
+    app.ignoredTimers = {&ticker, &memory};
 
-    QObject::connect(controller, &msts::ui::SimulationController::stateChanged, &app, [&](auto state) {
-        if (state == msts::ui::SimulationController::State::Finished)
-            QTimer::singleShot(100, &app, &QApplication::quit);
+    // Each run: start, let the warm-up pass, measure until Finished, then the next run (a reset).
+    int run = 0;
+    int framesMeasured = 0;
+    int stepsDone = 0;
+    qint64 runStartMs = 0;
+    qint64 measuredMs = 0;
+    double startMiB = 0.0;
+    QTimer warmup;
+    warmup.setSingleShot(true);
+    app.ignoredTimers.push_back(&warmup);
+    QObject::connect(&warmup, &QTimer::timeout, [&] {
+        paints.counting = true;
+        app.measuring = true;
+        runStartMs = clock.elapsed();
+        lastTick = runStartMs;
+        lastTickCpuMs = threadCpuMs();
     });
-    controller->setSpeed(0);
-    clock.start();
+    QObject::connect(controller, &msts::ui::SimulationController::progressed, [&] {
+        if (paints.counting)
+            ++framesMeasured;
+    });
+    auto startRun = [&] {
+        controller->reset();
+        if (run == 0)
+            startMiB = residentMiB();
+        controller->run();
+        warmup.start(static_cast<int>(warmupMs));
+    };
+    QObject::connect(controller, &msts::ui::SimulationController::stateChanged, &app, [&](auto state) {
+        if (state != msts::ui::SimulationController::State::Finished)
+            return;
+        if (paints.counting)
+            measuredMs += clock.elapsed() - runStartMs;
+        paints.counting = false;
+        app.measuring = false;
+        warmup.stop();
+        stepsDone = controller->currentStep();
+        // Let the last frame paint, then go on.
+        QTimer::singleShot(100, &app, [&] {
+            if (++run < repeat)
+                startRun();
+            else
+                QApplication::quit();
+        });
+    });
     ticker.start();
     memory.start();
-    QTimer::singleShot(0, controller, &msts::ui::SimulationController::run);
+    QTimer::singleShot(200, &app, startRun); // after the initial fit and layout
     QTimer::singleShot(600000, &app, &QApplication::quit); // a hung run must not hang the benchmark
     app.exec();
-    const double seconds = clock.elapsed() / 1000.0;
-    peakMiB = std::max(peakMiB, residentMiB());
+    const double endMiB = residentMiB();
+    peakMiB = std::max({peakMiB, endMiB, startMiB});
+    if (parser.isSet(QStringLiteral("screenshot")))
+        window.grab().save(parser.value(QStringLiteral("screenshot")));
 
-    const double redrawRate = redraws / seconds;
-    std::printf("msts-studio-bench: %d steps in %.2f s (%.0f steps/s), %d redraws (%.1f per second)\n",
-                controller->currentStep(), seconds, controller->currentStep() / seconds, redraws, redrawRate);
-    std::printf("longest event-loop stall: %lld ms\n", static_cast<long long>(worstStallMs));
-    std::printf("resident memory: %.1f MiB at start, %.1f MiB peak\n", startMiB, peakMiB);
+    const double seconds = measuredMs / 1000.0;
+    const double redrawRate = seconds > 0.0 ? paints.paints / seconds : 0.0;
+    const double p99StallMs = percentile(gapsMs, 0.99);
+    std::printf("msts-studio-bench: %d run(s) of %d steps, %s\n", run, steps,
+                stepsDone == steps ? "all steps done" : "INCOMPLETE");
+    std::printf("measured %.2f s (each run after a %lld ms warm-up): %d map redraws (%.1f per second), %d frames\n",
+                seconds, static_cast<long long>(warmupMs), paints.paints, redrawRate, framesMeasured);
+    std::printf("event-loop stalls: longest %lld ms (the GUI thread computing %.0f ms of it), 99th percentile %.0f ms\n",
+                static_cast<long long>(worstStallMs), worstStallCpuMs, p99StallMs);
+    auto cost = [](const char *name, const EventCost &c) {
+        std::printf("  %-34s %5d x %6.2f ms mean (CPU %5.2f ms), %6.2f ms max\n", name, c.count, c.meanMs(),
+                    c.meanCpuMs(), c.maxMs);
+    };
+    std::printf("GUI thread per event:\n");
+    cost("frame timer (drain, map, charts)", app.frameTimer);
+    cost("window repaint (all widgets)", app.repaint);
+    cost("  map viewport paint", app.mapPaint);
+    cost("  other widget paints", app.otherPaint);
+    std::printf("resident memory: %.1f MiB at the start, %.1f MiB at the end, %.1f MiB peak\n", startMiB, endMiB,
+                peakMiB);
     if (parser.isSet(QStringLiteral("check"))) {
-        const bool ok = controller->currentStep() == steps && redrawRate >= 30.0 && worstStallMs <= 50;
+        const bool ok = stepsDone == steps && redrawRate >= 30.0 && worstStallMs <= 50;
         std::printf("targets (all steps, >= 30 redraws/s, stalls <= 50 ms): %s\n", ok ? "met" : "NOT met");
         return ok ? 0 : 1;
     }

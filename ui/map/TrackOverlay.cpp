@@ -6,6 +6,11 @@
 #include <Eigen/Eigenvalues>
 
 #include <QGraphicsScene>
+#include <QHash>
+#include <QImage>
+#include <QLineF>
+#include <QPaintDevice>
+#include <QPaintEngine>
 #include <QPainter>
 #include <QPolygonF>
 
@@ -25,6 +30,89 @@ QPen cosmeticPen(const QColor &color, double widthPx, Qt::PenStyle style = Qt::S
     QPen pen(color, widthPx, style, Qt::FlatCap, Qt::BevelJoin); // round joins cost per vertex
     pen.setCosmetic(true);
     return pen;
+}
+
+// The painter's device, within its clip, in device coordinates; empty when unknown (e.g. an SVG
+// generator without a size), and then nothing is clipped.
+QRectF deviceBounds(QPainter *painter)
+{
+    const QPaintDevice *d = painter->device();
+    QRectF r = d && d->width() > 0 && d->height() > 0 ? QRectF(0, 0, d->width(), d->height()) : QRectF();
+    if (painter->hasClipping() && !r.isEmpty())
+        r = r.intersected(painter->worldTransform().mapRect(painter->clipBoundingRect()));
+    return r;
+}
+
+// Liang-Barsky: clips the segment to `r`; false if nothing of it is inside.
+bool clipSegment(QPointF &a, QPointF &b, const QRectF &r)
+{
+    const QPointF d = b - a;
+    double t0 = 0.0;
+    double t1 = 1.0;
+    const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+    const double q[4] = {a.x() - r.left(), r.right() - a.x(), a.y() - r.top(), r.bottom() - a.y()};
+    for (int i = 0; i < 4; ++i) {
+        if (p[i] == 0.0) {
+            if (q[i] < 0.0)
+                return false;
+            continue;
+        }
+        const double t = q[i] / p[i];
+        if (p[i] < 0.0)
+            t0 = std::max(t0, t);
+        else
+            t1 = std::min(t1, t);
+        if (t0 > t1)
+            return false;
+    }
+    const QPointF start = a;
+    if (t0 > 0.0)
+        a = start + t0 * d;
+    if (t1 < 1.0)
+        b = start + t1 * d;
+    return true;
+}
+
+// Sutherland-Hodgman: the part of the polygon inside `r` (the same area, drawn inside r).
+QPolygonF clipPolygon(const QPolygonF &polygon, const QRectF &r)
+{
+    QPolygonF in = polygon;
+    QPolygonF out;
+    for (int edge = 0; edge < 4 && !in.isEmpty(); ++edge) {
+        auto inside = [&](const QPointF &p) {
+            switch (edge) {
+            case 0: return p.x() >= r.left();
+            case 1: return p.x() <= r.right();
+            case 2: return p.y() >= r.top();
+            default: return p.y() <= r.bottom();
+            }
+        };
+        auto cut = [&](const QPointF &p, const QPointF &q) {
+            const QPointF d = q - p;
+            double t = 0.0;
+            switch (edge) {
+            case 0: t = (r.left() - p.x()) / d.x(); break;
+            case 1: t = (r.right() - p.x()) / d.x(); break;
+            case 2: t = (r.top() - p.y()) / d.y(); break;
+            default: t = (r.bottom() - p.y()) / d.y(); break;
+            }
+            return p + t * d;
+        };
+        out.clear();
+        for (qsizetype k = 0; k < in.size(); ++k) {
+            const QPointF &cur = in[k];
+            const QPointF &prev = in[(k + in.size() - 1) % in.size()];
+            if (inside(cur)) {
+                if (!inside(prev))
+                    out.push_back(cut(prev, cur));
+                out.push_back(cur);
+            } else if (inside(prev)) {
+                out.push_back(cut(prev, cur));
+            }
+        }
+        std::swap(in, out);
+    }
+    return in;
 }
 
 template <typename T>
@@ -62,39 +150,167 @@ void OverlayPathItem::setPixelScale(double scale)
     setPen(pen);
 }
 
-void OverlayPathItem::setOverlayPath(const QPainterPath &path)
+void OverlayPathItem::setOverlayPath(const QPainterPath &path, bool extendsPrevious)
 {
     setPath(path); // calls prepareGeometryChange() while boundingRect() is still the old one
     const QRectF r = path.controlPointRect();
     // A margin so that a straight (zero-height) track still has an area.
     const double margin = 1.0 + 0.01 * std::max(r.width(), r.height());
     m_bounds = path.isEmpty() ? QRectF() : r.adjusted(-margin, -margin, margin, margin);
+    if (!extendsPrevious || m_cache.consumed > path.elementCount())
+        m_cache.valid = false;
+}
+
+int OverlayPathItem::simplifiedVertexCount() const
+{
+    return m_cache.valid ? static_cast<int>(m_cache.vertices.size()) : 0;
+}
+
+void OverlayPathItem::updateCache(const QTransform &linear)
+{
+    if (!m_cache.valid || m_cache.linear != linear) {
+        m_cache = DeviceCache{};
+        m_cache.linear = linear;
+        m_cache.valid = true;
+    }
+    const QPainterPath &p = path();
+    const int n = p.elementCount();
+    for (int k = m_cache.consumed; k < n; ++k) {
+        const QPainterPath::Element &e = p.elementAt(k);
+        addToCache(linear.map(QPointF(e.x, e.y)));
+    }
+    m_cache.consumed = n;
+}
+
+void OverlayPathItem::addToCache(const QPointF &p)
+{
+    DeviceCache &c = m_cache;
+    constexpr double eps = kSimplifyTolerancePx;
+    if (c.vertices.isEmpty()) {
+        c.vertices.push_back(p);
+        return;
+    }
+    if (c.hasLast)
+        c.vertices.removeLast(); // the provisional end: vertices.back() is the anchor again
+    const QPointF d = p - c.vertices.back();
+    const double dist = std::hypot(d.x(), d.y());
+    // The point may end the current segment if it lies in the sleeve (its direction passes within
+    // eps of every point since the anchor) and does not turn back short of the farthest one.
+    bool fits = dist >= c.reach - eps;
+    if (fits && dist > eps) {
+        const double halfWidth = std::asin(eps / dist);
+        if (!c.constrained) {
+            c.axis = d / dist;
+            c.lo = -halfWidth;
+            c.hi = halfWidth;
+            c.constrained = true;
+        } else {
+            const QPointF &u = c.axis;
+            const double angle = std::atan2(u.x() * d.y() - u.y() * d.x(), u.x() * d.x() + u.y() * d.y());
+            fits = angle >= c.lo && angle <= c.hi;
+            if (fits) {
+                c.lo = std::max(c.lo, angle - halfWidth);
+                c.hi = std::min(c.hi, angle + halfWidth);
+            }
+        }
+    }
+    if (fits) {
+        c.reach = std::max(c.reach, dist);
+        c.vertices.push_back(p);
+        c.last = p;
+        c.hasLast = true;
+        return;
+    }
+    // The previous point becomes a vertex, and the anchor of a new sleeve that `p` starts.
+    c.vertices.push_back(c.last);
+    c.hasLast = false;
+    c.constrained = false;
+    c.reach = 0.0;
+    addToCache(p); // fits now: one level deep
 }
 
 void OverlayPathItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidget *)
 {
-    const QPainterPath &p = path();
-    const int n = p.elementCount();
-    if (n < 2)
+    if (path().elementCount() < 2)
         return;
-    constexpr double kMinStepPx = 0.5;
-    const QTransform toDevice = painter->worldTransform();
-    QPolygonF device;
-    device.reserve(n);
-    for (int k = 0; k < n; ++k) {
-        const QPainterPath::Element &e = p.elementAt(k);
-        const QPointF q = toDevice.map(QPointF(e.x, e.y));
-        if (device.isEmpty() || k == n - 1 || (q - device.constLast()).manhattanLength() >= kMinStepPx)
-            device.push_back(q);
+    const QTransform world = painter->worldTransform();
+    if (!world.isAffine()) { // not on the map (its views never use a perspective): plain drawing
+        painter->setPen(pen());
+        painter->setBrush(brush());
+        painter->drawPath(path());
+        return;
     }
+    updateCache(QTransform(world.m11(), world.m12(), world.m21(), world.m22(), 0.0, 0.0));
+    const QPolygonF &line = m_cache.vertices;
+    if (line.size() < 2)
+        return;
+    const QPointF offset(world.dx(), world.dy());
+    const bool filled = brush().style() != Qt::NoBrush;
+    const QPen strokePen = pen();
+    const double unitPx = strokePen.widthF() > 0.0 ? strokePen.widthF() : 1.0;
+    const double marginPx = 2.0 * unitPx + 4.0; // caps and joins stay outside the device
+    const QRectF device = deviceBounds(painter);
+    const QRectF visible = device.adjusted(-marginPx, -marginPx, marginPx, marginPx).translated(-offset);
+
     painter->save();
-    painter->resetTransform();
-    painter->setPen(pen());
-    painter->setBrush(brush());
-    if (brush().style() == Qt::NoBrush)
-        painter->drawPolyline(device);
-    else
-        painter->drawPolygon(device);
+    painter->setWorldTransform(QTransform::fromTranslate(offset.x(), offset.y()));
+    if (device.isEmpty() || visible.contains(line.boundingRect())) {
+        painter->setPen(strokePen);
+        painter->setBrush(brush());
+        if (filled)
+            painter->drawPolygon(line);
+        else
+            painter->drawPolyline(line);
+        painter->restore();
+        return;
+    }
+    // Partly outside: fill the visible part of the area, stroke the visible runs of the outline.
+    // A run's dashes start where they would on the whole line (the offset is the length before it).
+    if (filled) {
+        const QPolygonF area = clipPolygon(line, visible);
+        if (area.size() >= 3) {
+            painter->setPen(Qt::NoPen);
+            painter->setBrush(brush());
+            painter->drawPolygon(area);
+        }
+    }
+    painter->setBrush(Qt::NoBrush);
+    const bool dashed = strokePen.style() != Qt::SolidLine;
+    QPolygonF run;
+    double alongPx = 0.0;
+    double runStartPx = 0.0;
+    auto flush = [&] {
+        if (run.size() >= 2) {
+            QPen p = strokePen;
+            if (dashed)
+                p.setDashOffset(strokePen.dashOffset() + runStartPx / unitPx);
+            painter->setPen(p);
+            painter->drawPolyline(run);
+        }
+        run.clear();
+    };
+    const qsizetype n = line.size();
+    const qsizetype segments = filled && line.front() != line.back() ? n : n - 1; // a polygon closes
+    for (qsizetype k = 0; k < segments; ++k) {
+        const QPointF a = line[k];
+        const QPointF b = line[(k + 1) % n];
+        QPointF from = a;
+        QPointF to = b;
+        if (clipSegment(from, to, visible)) {
+            if (run.isEmpty() || from != a) {
+                flush();
+                runStartPx = alongPx + QLineF(a, from).length();
+                run.push_back(from);
+            }
+            run.push_back(to);
+            if (to != b)
+                flush();
+        } else {
+            flush();
+        }
+        alongPx += QLineF(a, b).length();
+    }
+    flush();
     painter->restore();
 }
 
@@ -117,6 +333,7 @@ void TrackPathItem::appendFrom(const std::vector<Vec2> &points)
     if (n == m_pointCount)
         return;
     QPainterPath p = path();
+    setPath(QPainterPath()); // `p` now owns the elements alone: lineTo() appends without a copy
     for (int k = m_pointCount; k < n; ++k) {
         if (k == 0)
             p.moveTo(toScene(points[k]));
@@ -124,7 +341,7 @@ void TrackPathItem::appendFrom(const std::vector<Vec2> &points)
             p.lineTo(toScene(points[k]));
     }
     m_pointCount = n;
-    setOverlayPath(p);
+    setOverlayPath(p, true);
 }
 
 void TrackPathItem::rebuild(const std::vector<Vec2> &points)
@@ -215,21 +432,23 @@ MarkerItem::MarkerItem(Shape shape, const QColor &color)
 
 QRectF MarkerItem::boundingRect() const { return {-7.0, -7.0, 14.0, 14.0}; }
 
-void MarkerItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidget *)
+namespace {
+
+void drawMarker(QPainter *painter, MarkerItem::Shape shape, const QColor &color)
 {
     painter->setRenderHint(QPainter::Antialiasing);
-    switch (m_shape) {
-    case Shape::Dot:
-    case Shape::SmallDot: {
-        const double r = m_shape == Shape::Dot ? 3.6 : 2.6;
+    switch (shape) {
+    case MarkerItem::Shape::Dot:
+    case MarkerItem::Shape::SmallDot: {
+        const double r = shape == MarkerItem::Shape::Dot ? 3.6 : 2.6;
         painter->setPen(QPen(Qt::white, 1.2));
-        painter->setBrush(m_color);
+        painter->setBrush(color);
         painter->drawEllipse(QPointF(0, 0), r, r);
         break;
     }
-    case Shape::Cross: {
+    case MarkerItem::Shape::Cross: {
         QPen halo(Qt::white, 4.2, Qt::SolidLine, Qt::RoundCap);
-        QPen pen(m_color, 2.2, Qt::SolidLine, Qt::RoundCap);
+        QPen pen(color, 2.2, Qt::SolidLine, Qt::RoundCap);
         for (const QPen &p : {halo, pen}) {
             painter->setPen(p);
             painter->drawLine(QPointF(-5, -5), QPointF(5, 5));
@@ -237,14 +456,57 @@ void MarkerItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWid
         }
         break;
     }
-    case Shape::Ring:
+    case MarkerItem::Shape::Ring:
         painter->setBrush(Qt::NoBrush);
         painter->setPen(QPen(Qt::white, 3.2));
         painter->drawEllipse(QPointF(0, 0), 4.5, 4.5);
-        painter->setPen(QPen(m_color, 1.6));
+        painter->setPen(QPen(color, 1.6));
         painter->drawEllipse(QPointF(0, 0), 4.5, 4.5);
         break;
     }
+}
+
+// A marker drawn once into an image, for the screen: a run has a marker every 300 s of every
+// track (hundreds), and an antialiased ellipse each, every frame, would cost milliseconds.
+constexpr int kSpriteHalfPx = 8; // covers boundingRect()
+
+const QImage &markerSprite(MarkerItem::Shape shape, const QColor &color, double devicePixelRatio)
+{
+    // Per thread: a figure may be rendered off the GUI thread into a QImage.
+    thread_local QHash<quint64, QImage> sprites;
+    const quint64 key = (quint64(color.rgba()) << 24) | (quint64(std::lround(devicePixelRatio * 100.0)) << 4)
+        | quint64(static_cast<int>(shape));
+    auto it = sprites.find(key);
+    if (it == sprites.end()) {
+        const int side = static_cast<int>(std::ceil(2 * kSpriteHalfPx * devicePixelRatio));
+        QImage image(side, side, QImage::Format_ARGB32_Premultiplied);
+        image.setDevicePixelRatio(devicePixelRatio);
+        image.fill(Qt::transparent);
+        QPainter p(&image);
+        p.translate(kSpriteHalfPx, kSpriteHalfPx);
+        drawMarker(&p, shape, color);
+        p.end();
+        it = sprites.insert(key, image);
+    }
+    return *it;
+}
+
+} // namespace
+
+void MarkerItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidget *)
+{
+    // On a raster device at 1:1 (the map on screen), blit the sprite aligned to the device's
+    // pixels; otherwise (export at a scale, SVG) draw the vectors.
+    const QTransform world = painter->worldTransform();
+    const QPaintEngine *engine = painter->paintEngine();
+    if (world.type() <= QTransform::TxTranslate && engine && engine->type() == QPaintEngine::Raster) {
+        const QImage &sprite = markerSprite(m_shape, m_color, painter->device()->devicePixelRatio());
+        const QPointF topLeft(std::round(world.dx()) - world.dx() - kSpriteHalfPx,
+                              std::round(world.dy()) - world.dy() - kSpriteHalfPx);
+        painter->drawImage(topLeft, sprite);
+        return;
+    }
+    drawMarker(painter, m_shape, m_color);
 }
 
 // --- TrackOverlay ---
@@ -335,18 +597,42 @@ void TrackOverlay::rebuild(const RunHistory &history)
     m_generation = history.generation();
 }
 
+void TrackOverlay::retrack(const RunHistory &history)
+{
+    // The history was thinned (or reset to a run of the same shape): the tracks are redrawn from
+    // its points; the items, the markers (never thinned; updateMarkers() drops them if the run
+    // restarted) and the ellipses stay.
+    for (std::size_t j = 0; j < m_transmitterTracks.size(); ++j) {
+        const std::vector<Vec2> &track = history.transmitterTrack(static_cast<int>(j));
+        if (m_transmitterTracks[j] && (track.empty() || track.back() == track.front())) {
+            delete m_transmitterTracks[j];
+            m_transmitterTracks[j] = nullptr;
+        } else if (m_transmitterTracks[j]) {
+            m_transmitterTracks[j]->rebuild(track);
+        }
+    }
+    for (std::size_t i = 0; i < m_receiverTracks.size(); ++i)
+        m_receiverTracks[i]->rebuild(history.receiverTrack(static_cast<int>(i)));
+    for (std::size_t t = 0; t < m_trueTracks.size(); ++t) {
+        m_trueTracks[t]->rebuild(history.trueTrack(static_cast<int>(t)));
+        m_estimatedTracks[t]->rebuild(history.estimatedTrack(static_cast<int>(t)));
+    }
+    m_generation = history.generation();
+}
+
 void TrackOverlay::update(const RunHistory &history, double sigma)
 {
     if (history.isEmpty()) {
         clearRun();
         return;
     }
-    const bool fresh = history.generation() != m_generation
-        || static_cast<int>(m_trueTracks.size()) != history.targetCount()
+    const bool fresh = m_generation < 0 || static_cast<int>(m_trueTracks.size()) != history.targetCount()
         || static_cast<int>(m_receiverTracks.size()) != history.receiverCount()
         || static_cast<int>(m_transmitterTracks.size()) != history.transmitterCount();
     if (fresh)
         rebuild(history);
+    else if (history.generation() != m_generation)
+        retrack(history);
     // Incremental: only the points beyond each path's pointCount() are appended.
     for (std::size_t j = 0; j < m_transmitterTracks.size(); ++j) {
         const std::vector<Vec2> &track = history.transmitterTrack(static_cast<int>(j));

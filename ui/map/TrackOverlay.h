@@ -2,8 +2,9 @@
 // The run overlays of the map: true and estimated target tracks, each UAV's (and moving
 // transmitter's) track with its 300 s markers and start cross, the estimate's covariance ellipse
 // and the bistatic range ellipses. One QGraphicsPathItem per track, grown incrementally from
-// RunHistory::pointCount() and rebuilt when RunHistory::generation() changes (the history was
-// thinned or reset) - never one item per point.
+// RunHistory::pointCount(); when RunHistory::generation() changes (the history was thinned) the
+// same items take the thinned points and the markers stay - never one item per point, and no item
+// is recreated per frame. Markers are blitted from a shared sprite on screen.
 #include "MapStyle.h"
 
 #include "Geometry.h"
@@ -11,6 +12,8 @@
 #include <QColor>
 #include <QGraphicsPathItem>
 #include <QPen>
+#include <QPolygonF>
+#include <QTransform>
 
 #include <vector>
 
@@ -24,25 +27,59 @@ namespace msts::ui::map {
 
 // A path in scene metres drawn with a cosmetic (pixel-width) pen. Decoration only: it takes no
 // mouse input, and its bounding rect and shape are cheap (no stroking of long paths).
+//
+// Drawing a long track is the map's main cost per frame, so paint() draws the path (one polyline
+// or polygon) simplified to the device's pixels: every point left out lies within
+// kSimplifyTolerancePx of the line drawn, which the eye cannot tell apart, while a track of
+// thousands of points often shrinks to a few hundred vertices. The simplified polyline is cached
+// for the painter's scale and rotation (a pan only translates it) and extended, not recomputed,
+// when points are appended; only what lies within the device (plus a margin for the pen) is
+// stroked, so a huge covariance ellipse or a track far off screen costs next to nothing.
 class OverlayPathItem : public QGraphicsPathItem {
 public:
+    static constexpr double kSimplifyTolerancePx = 0.25;
+
     void setBasePen(const QPen &pen); // width in pixels
     void setPixelScale(double scale); // export: widths times `scale`
-    void setOverlayPath(const QPainterPath &path);
+    // `extendsPrevious`: the path is the previous one with elements appended (the cache grows).
+    void setOverlayPath(const QPainterPath &path, bool extendsPrevious = false);
 
     QRectF boundingRect() const override { return m_bounds; }
     QPainterPath shape() const override { return {}; }
-    // Draws the path (one polyline or polygon) thinned to the device's pixels: zoomed out,
-    // thousands of track points fall within a pixel, and stroking them all would dominate the frame.
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;
+
+    // Vertices paint() strokes for the last transform it drew with (before clipping): for tests.
+    int simplifiedVertexCount() const;
 
 protected:
     OverlayPathItem();
 
 private:
+    // The path's elements in "linear device" coordinates (the painter's world transform without
+    // its translation), simplified by a streaming sleeve-fitting pass: from the last vertex kept
+    // (the anchor), the directions that pass within the tolerance of every point since form an
+    // interval; a point whose direction falls outside it (or that turns back short of the farthest
+    // point) makes the previous point the next vertex.
+    struct DeviceCache {
+        QTransform linear;        // the transform the vertices are for (translation zero)
+        bool valid = false;
+        int consumed = 0;         // path elements taken in
+        QPolygonF vertices;       // in order, from the path's first point; with hasLast, the back() is
+        QPointF last;             // the latest point, the polyline's provisional end
+        bool hasLast = false;
+        // The sleeve from the anchor (vertices.back()).
+        bool constrained = false;
+        QPointF axis;             // unit direction the angles are measured from
+        double lo = 0.0, hi = 0.0; // admissible directions, radians from `axis`
+        double reach = 0.0;       // the farthest point's distance from the anchor
+    };
+    void updateCache(const QTransform &linear);
+    void addToCache(const QPointF &p);
+
     QPen m_basePen;
     double m_pixelScale = 1.0;
     QRectF m_bounds;
+    DeviceCache m_cache;
 };
 
 class TrackPathItem final : public OverlayPathItem {
@@ -137,6 +174,7 @@ public:
 
 private:
     void rebuild(const RunHistory &history);
+    void retrack(const RunHistory &history);
     void updateMarkers(const RunHistory &history);
     void updateCovariance(const RunHistory &history, double sigma);
     void add(QGraphicsItem *item);

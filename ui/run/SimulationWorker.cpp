@@ -1,9 +1,30 @@
 #include "SimulationWorker.h"
 
+#include <algorithm>
 #include <exception>
 #include <utility>
 
+#if defined(__linux__)
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 namespace msts::ui {
+namespace {
+
+// The worker yields to the GUI thread when they compete for a core (at "as fast as possible" it
+// never sleeps): a few nice levels below it. Best effort, and only this thread.
+void lowerThisThreadsPriority()
+{
+#if defined(__linux__)
+    const auto tid = static_cast<id_t>(::syscall(SYS_gettid));
+    const int current = ::getpriority(PRIO_PROCESS, tid);
+    ::setpriority(PRIO_PROCESS, tid, std::min(current + SimulationWorker::kNiceIncrement, 19)); // best effort
+#endif
+}
+
+} // namespace
 
 SimulationWorker::SimulationWorker()
     : m_thread([this] { threadMain(); })
@@ -115,6 +136,7 @@ void SimulationWorker::take(WorkerBatch &batch)
 
 void SimulationWorker::threadMain()
 {
+    lowerThisThreadsPriority();
     const auto budget = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(kChunkBudgetMs));
     const auto maxLag = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(kMaxLagMs));
 

@@ -46,6 +46,9 @@ public:
     // At 1x/10x/100x a worker that fell this far behind the wall clock starts afresh from now
     // instead of catching up in a burst.
     static constexpr double kMaxLagMs = 250.0;
+    // The worker thread runs this many nice levels below the thread that created it (Linux), so
+    // that the GUI thread wins a contended core and stays responsive at any speed.
+    static constexpr int kNiceIncrement = 5;
 
     SimulationWorker();
     ~SimulationWorker(); // stop()
