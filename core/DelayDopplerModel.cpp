@@ -49,65 +49,6 @@ Mat4 channelInformation(const ChannelEvaluation &channel)
     return H.transpose() * rInv.asDiagonal() * H;
 }
 
-bool addChannelInformation(const ChannelRadar &radar, const Vec4 &x, const ChannelGeometry &geometry, Mat4 &phi)
-{
-    const double px = x[state::X] - geometry.transmitterPositionM.x();
-    const double py = x[state::Y] - geometry.transmitterPositionM.y();
-    const double qx = x[state::X] - geometry.receiverPositionM.x();
-    const double qy = x[state::Y] - geometry.receiverPositionM.y();
-    const double dt2 = px * px + py * py;
-    const double dr2 = qx * qx + qy * qy;
-    const double dt = std::sqrt(dt2);
-    const double dr = std::sqrt(dr2);
-    if (!(dt >= kMinChannelRangeM && dr >= kMinChannelRangeM))
-        return false; // as evaluateChannel, NaN included
-    const double it = 1.0 / dt;
-    const double ir = 1.0 / dr;
-    const double etx = px * it, ety = py * it;
-    const double erx = qx * ir, ery = qy * ir;
-    const double vtx = x[state::Vx] - geometry.transmitterVelocityMps.x();
-    const double vty = x[state::Vy] - geometry.transmitterVelocityMps.y();
-    const double vrx = x[state::Vx] - geometry.receiverVelocityMps.x();
-    const double vry = x[state::Vy] - geometry.receiverVelocityMps.y();
-    // g = (I - e_t e_t^T) v_t / d_t + (I - e_r e_r^T) v_r / d_r.
-    const double ct = etx * vtx + ety * vty;
-    const double cr = erx * vrx + ery * vry;
-    const double gx = (vtx - ct * etx) * it + (vrx - cr * erx) * ir;
-    const double gy = (vty - ct * ety) * it + (vry - cr * ery) * ir;
-    const double sx = etx + erx;
-    const double sy = ety + ery;
-    // R from the radar equation and the CRB (RadarEquation.h): with u = N_0 / E_r, g(E_r) = (u^2 + u) / 2.
-    const double u = radar.noiseDensityJ * dt2 * dr2 / radar.energyConstant;
-    const double crb = 0.5 * (u * u + u);
-    const double a = 1.0 / (crb * radar.rangeVarPerG + radar.floorRangeVarM2);
-    const double b = 1.0 / (crb * radar.rateVarPerG + radar.floorRateVarM2S2);
-
-    const double bsx = b * sx, bsy = b * sy;
-    const double bgx = b * gx, bgy = b * gy;
-    const double xx = a * sx * sx + bgx * gx;
-    const double xy = a * sx * sy + bgx * gy;
-    const double yy = a * sy * sy + bgy * gy;
-    const double pvxx = bgx * sx, pvxy = bgx * sy, pvyx = bgy * sx, pvyy = bgy * sy; // b g s^T
-    const double vvxx = bsx * sx, vvxy = bsx * sy, vvyy = bsy * sy;
-    phi(0, 0) += xx;
-    phi(0, 1) += xy;
-    phi(1, 0) += xy;
-    phi(1, 1) += yy;
-    phi(0, 2) += pvxx;
-    phi(0, 3) += pvxy;
-    phi(1, 2) += pvyx;
-    phi(1, 3) += pvyy;
-    phi(2, 0) += pvxx;
-    phi(3, 0) += pvxy;
-    phi(2, 1) += pvyx;
-    phi(3, 1) += pvyy;
-    phi(2, 2) += vvxx;
-    phi(2, 3) += vvxy;
-    phi(3, 2) += vvxy;
-    phi(3, 3) += vvyy;
-    return true;
-}
-
 ChannelSensitivity channelSensitivity(const ChannelRadar &radar, const Vec4 &x, const ChannelGeometry &geometry,
                                       const ChannelEvaluation &channel, const Vec2 &dReceiverPosition,
                                       const Vec2 &dReceiverVelocity)

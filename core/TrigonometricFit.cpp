@@ -16,8 +16,23 @@ constexpr double kNegligibleCoefficient = 1e-13;
 constexpr int kAberthIterations = 80;
 constexpr double kSettledStep = 1e-6;
 constexpr int kCircleIterations = 60;
-// Below this (rad) a rotation's cosine and sine come from their series to rounding.
-constexpr double kSmallRotation = 1e-3;
+// The cosine and sine of an angle, by their Taylor series up to x^14 and x^15 where |x| <= 0.4
+// (the first omitted terms are below 1e-19: exact to rounding), else by the library. The scan
+// brackets are at most 0.4 rad wide for two or more harmonics, so the circle roots' starts and
+// Newton steps take no library call.
+inline void rotation(double x, double &c, double &s)
+{
+    if (!(std::abs(x) <= 0.4)) {
+        c = std::cos(x);
+        s = std::sin(x);
+        return;
+    }
+    const double x2 = x * x;
+    c = 1.0 + x2 * (-1.0 / 2 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 + x2 * (-1.0 / 3628800
+        + x2 * (1.0 / 479001600 + x2 * (-1.0 / 87178291200.0)))))));
+    s = x * (1.0 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 + x2 * (-1.0 / 39916800
+        + x2 * (1.0 / 6227020800.0 + x2 * (-1.0 / 1307674368000.0))))))));
+}
 // Safety factor on the stationary-point exclusion of maximise() against rounding in J'.
 constexpr double kRootFreeMargin = 1.0 + 1e-9;
 constexpr double kStartPhase = 0.4; // rad, off the symmetric positions
@@ -157,8 +172,9 @@ int ArcMaximiser::circleRoots(const Eigen::Ref<const Eigen::VectorXd> &coefficie
         double offset = std::clamp(width * left / (left - right), 0.0, width);
         if (!std::isfinite(offset))
             offset = 0.5 * width;
-        double c = std::cos(offset);
-        double sn = std::sin(offset);
+        double c = 0.0;
+        double sn = 0.0;
+        rotation(offset, c, sn);
         double cosTheta = m_scanCos[s] * c - m_scanSin[s] * sn;
         double sinTheta = m_scanSin[s] * c + m_scanCos[s] * sn;
         for (int iteration = 0; iteration < kCircleIterations; ++iteration) {
@@ -170,14 +186,7 @@ int ArcMaximiser::circleRoots(const Eigen::Ref<const Eigen::VectorXd> &coefficie
             if (!(offset + step > lo && offset + step < hi))
                 step = 0.5 * (lo + hi) - offset; // Newton left the bracket: bisect
             offset += step;
-            if (std::abs(step) <= kSmallRotation) {
-                const double step2 = step * step; // cos and sin of the step to rounding
-                c = 1.0 - step2 * (0.5 - step2 / 24.0);
-                sn = step * (1.0 - step2 * (1.0 / 6.0 - step2 / 120.0));
-            } else {
-                c = std::cos(step);
-                sn = std::sin(step);
-            }
+            rotation(step, c, sn);
             const double nextCos = cosTheta * c - sinTheta * sn;
             sinTheta = sinTheta * c + cosTheta * sn;
             cosTheta = nextCos;
@@ -188,7 +197,7 @@ int ArcMaximiser::circleRoots(const Eigen::Ref<const Eigen::VectorXd> &coefficie
         const double norm = std::sqrt(cosTheta * cosTheta + sinTheta * sinTheta);
         const Complex u(cosTheta / norm, sinTheta / norm);
         m_unitRoots[count] = u;
-        m_angles[count++] = std::atan2(u.imag(), u.real());
+        m_angles[count++] = wrapAngle(2.0 * kPi * s / scan + offset); // no atan2 needed
         // Deflation by (z - u) from the top, q_{k-1} = p_k + u q_k: m_polynomial[0..degree-1]
         // becomes the quotient (the remainder p_0 + u q_0 vanishes to rounding).
         Complex carry = m_polynomial[degree];
