@@ -402,6 +402,11 @@ void MainWindow::onScenarioChanged()
     updateStatus();
 }
 
+namespace {
+constexpr double kFollowMarginPx = 40.0; // less than the fit's margin, or every refit would trigger the next
+constexpr double kFollowHeadroom = 0.15; // of the content's size on every side: refits stay rare
+}
+
 void MainWindow::followRun()
 {
     // Checked twice a second at most: a refit is a jump, not an animation.
@@ -412,15 +417,16 @@ void MainWindow::followRun()
     if (h.isEmpty())
         return;
     const QRectF visible = m_mapView->mapToScene(m_mapView->viewport()->rect()).boundingRect();
-    const QRectF inner = visible.adjusted(visible.width() * 0.03, visible.height() * 0.03, -visible.width() * 0.03,
-                                          -visible.height() * 0.03);
+    // Far enough inside the edges that a platform's symbol, label and heading arrow stay visible.
+    const double margin = kFollowMarginPx / m_mapView->pixelsPerMetre();
+    const QRectF inner = visible.adjusted(margin, margin, -margin, -margin);
     bool outside = false;
     for (const PlatformRecord &p : h.latest().platforms)
         outside = outside || !inner.contains(MapScene::scenePointFor(p.positionM));
     for (const TrackRecord &t : h.latest().tracks)
         outside = outside || !inner.contains(MapScene::scenePointFor(positionOf(t.truth)));
     if (outside)
-        m_mapView->fitAll();
+        m_mapView->fitAllWithHeadroom(kFollowHeadroom);
 }
 
 void MainWindow::updateTitle()

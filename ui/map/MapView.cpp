@@ -84,7 +84,14 @@ void MapView::panBy(const QPointF &deltaPx)
 
 void MapView::fitAll()
 {
+    fitAllWithHeadroom(0.0);
+}
+
+void MapView::fitAllWithHeadroom(double fraction)
+{
     QRectF r = m_scene->contentBounds();
+    if (!r.isNull())
+        r.adjust(-fraction * r.width(), -fraction * r.height(), fraction * r.width(), fraction * r.height());
     if (r.isNull())
         r = QRectF(-kFitMinExtentM / 2, -kFitMinExtentM / 2, kFitMinExtentM, kFitMinExtentM);
     const QPointF centre = r.center();

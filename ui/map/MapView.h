@@ -21,6 +21,9 @@ public:
 
     // Fits every platform, target and track with a margin.
     void fitAll();
+    // fitAll() with the content grown by `fraction` of its size on every side: a followed run
+    // gets room to move into before the next refit.
+    void fitAllWithHeadroom(double fraction);
     // Zooms by `factor` (> 1: in) around the view centre, or around a viewport point.
     void zoomBy(double factor);
     void zoomAt(const QPointF &viewportPos, double factor);
