@@ -134,20 +134,77 @@ ArcMaximiser::ArcMaximiser(int harmonics, RootFinder rootFinder)
         }
     }
     m_scanSlopes.resize(scan);
+    m_scanCurvatures.resize(scan);
+}
+
+void ArcMaximiser::scanSlopes(const Eigen::Ref<const Eigen::VectorXd> &coefficients, bool withCurvature)
+{
+    const int n = 2 * m_harmonics;
+    const int scan = static_cast<int>(m_scanSlopes.size());
+    // J'(theta_s) = sum_m m (b_m cos m theta_s - a_m sin m theta_s) and
+    // J''(theta_s) = -sum_m m^2 (a_m cos m theta_s + b_m sin m theta_s), from the table.
+    const double *table = m_scanSlopeTable.data();
+    for (int s = 0; s < scan; ++s, table += n) {
+        double slope = 0.0;
+        double curvature = 0.0;
+        for (int m = 1; m <= m_harmonics; ++m) {
+            const double a = coefficients[2 * m - 1];
+            const double b = coefficients[2 * m];
+            slope += b * table[2 * m - 2] - a * table[2 * m - 1];
+            if (withCurvature)
+                curvature -= m * (a * table[2 * m - 2] + b * table[2 * m - 1]);
+        }
+        m_scanSlopes[s] = slope;
+        m_scanCurvatures[s] = curvature;
+    }
+}
+
+ArcMaximiser::BracketRoot ArcMaximiser::bracketedRoot(const Eigen::Ref<const Eigen::VectorXd> &coefficients, int s) const
+{
+    // Safeguarded Newton on J' in the bracket [lo, hi] (offsets from the scan heading s), from its
+    // secant point. The point is carried as (cos, sin): a small step rotates it by a short series
+    // instead of a sine and cosine.
+    const int scan = static_cast<int>(m_scanSlopes.size());
+    const double width = 2.0 * kPi / scan;
+    const double left = m_scanSlopes[s];
+    const double right = m_scanSlopes[(s + 1) % scan];
+    const bool leftPositive = left > 0.0;
+    double lo = 0.0;
+    double hi = width;
+    double offset = std::clamp(width * left / (left - right), 0.0, width);
+    if (!std::isfinite(offset))
+        offset = 0.5 * width;
+    double c = 0.0;
+    double sn = 0.0;
+    rotation(offset, c, sn);
+    double cosTheta = m_scanCos[s] * c - m_scanSin[s] * sn;
+    double sinTheta = m_scanSin[s] * c + m_scanCos[s] * sn;
+    for (int iteration = 0; iteration < kCircleIterations; ++iteration) {
+        const SeriesPoint p = seriesPointOnCircle(coefficients, cosTheta, sinTheta);
+        if (p.slope == 0.0)
+            break;
+        ((p.slope > 0.0) == leftPositive ? lo : hi) = offset;
+        double step = p.curvature != 0.0 ? -p.slope / p.curvature : kPi;
+        if (!(offset + step > lo && offset + step < hi))
+            step = 0.5 * (lo + hi) - offset; // Newton left the bracket: bisect
+        offset += step;
+        rotation(step, c, sn);
+        const double nextCos = cosTheta * c - sinTheta * sn;
+        sinTheta = sinTheta * c + cosTheta * sn;
+        cosTheta = nextCos;
+        // Quadratic convergence: the point just taken is accurate to rounding.
+        if (std::abs(step) <= kSettledStep || hi - lo <= 4.0 * kEps)
+            break;
+    }
+    const double norm = std::sqrt(cosTheta * cosTheta + sinTheta * sinTheta);
+    return {offset, Complex(cosTheta / norm, sinTheta / norm)};
 }
 
 int ArcMaximiser::circleRoots(const Eigen::Ref<const Eigen::VectorXd> &coefficients)
 {
     const int n = 2 * m_harmonics;
     const int scan = static_cast<int>(m_scanSlopes.size());
-    // J'(theta_s) = sum_m m (b_m cos m theta_s - a_m sin m theta_s), from the table.
-    const double *table = m_scanSlopeTable.data();
-    for (int s = 0; s < scan; ++s, table += n) {
-        double slope = 0.0;
-        for (int m = 1; m <= m_harmonics; ++m)
-            slope += coefficients[2 * m] * table[2 * m - 2] - coefficients[2 * m - 1] * table[2 * m - 1];
-        m_scanSlopes[s] = slope;
-    }
+    scanSlopes(coefficients, false);
     auto changesSign = [&](int s) { return (m_scanSlopes[s] > 0.0) != (m_scanSlopes[(s + 1) % scan] > 0.0); };
     int changes = 0;
     for (int s = 0; s < scan; ++s)
@@ -155,49 +212,15 @@ int ArcMaximiser::circleRoots(const Eigen::Ref<const Eigen::VectorXd> &coefficie
     if (changes == 0 || changes > n)
         return 0; // nothing to win, or rounding noise: the iteration takes the whole polynomial
 
-    const double width = 2.0 * kPi / scan;
     int degree = n;
     int count = 0;
     for (int s = 0; s < scan; ++s) {
         if (!changesSign(s))
             continue;
-        // Safeguarded Newton on J' in the bracket [lo, hi] (offsets from the scan heading s),
-        // from its secant point. The point is carried as (cos, sin): a small step rotates it by
-        // a short series instead of a sine and cosine.
-        const double left = m_scanSlopes[s];
-        const double right = m_scanSlopes[(s + 1) % scan];
-        const bool leftPositive = left > 0.0;
-        double lo = 0.0;
-        double hi = width;
-        double offset = std::clamp(width * left / (left - right), 0.0, width);
-        if (!std::isfinite(offset))
-            offset = 0.5 * width;
-        double c = 0.0;
-        double sn = 0.0;
-        rotation(offset, c, sn);
-        double cosTheta = m_scanCos[s] * c - m_scanSin[s] * sn;
-        double sinTheta = m_scanSin[s] * c + m_scanCos[s] * sn;
-        for (int iteration = 0; iteration < kCircleIterations; ++iteration) {
-            const SeriesPoint p = seriesPointOnCircle(coefficients, cosTheta, sinTheta);
-            if (p.slope == 0.0)
-                break;
-            ((p.slope > 0.0) == leftPositive ? lo : hi) = offset;
-            double step = p.curvature != 0.0 ? -p.slope / p.curvature : kPi;
-            if (!(offset + step > lo && offset + step < hi))
-                step = 0.5 * (lo + hi) - offset; // Newton left the bracket: bisect
-            offset += step;
-            rotation(step, c, sn);
-            const double nextCos = cosTheta * c - sinTheta * sn;
-            sinTheta = sinTheta * c + cosTheta * sn;
-            cosTheta = nextCos;
-            // Quadratic convergence: the point just taken is accurate to rounding.
-            if (std::abs(step) <= kSettledStep || hi - lo <= 4.0 * kEps)
-                break;
-        }
-        const double norm = std::sqrt(cosTheta * cosTheta + sinTheta * sinTheta);
-        const Complex u(cosTheta / norm, sinTheta / norm);
+        const BracketRoot root = bracketedRoot(coefficients, s);
+        const Complex u = root.unit;
         m_unitRoots[count] = u;
-        m_angles[count++] = wrapAngle(2.0 * kPi * s / scan + offset); // no atan2 needed
+        m_angles[count++] = wrapAngle(2.0 * kPi * s / scan + root.offset); // no atan2 needed
         // Deflation by (z - u) from the top, q_{k-1} = p_k + u q_k: m_polynomial[0..degree-1]
         // becomes the quotient (the remainder p_0 + u q_0 vanishes to rounding).
         Complex carry = m_polynomial[degree];
@@ -209,6 +232,57 @@ int ArcMaximiser::circleRoots(const Eigen::Ref<const Eigen::VectorXd> &coefficie
         --degree;
     }
     return count;
+}
+
+bool ArcMaximiser::certifiedArcCandidates(const Eigen::Ref<const Eigen::VectorXd> &coefficients,
+                                          std::span<const HeadingInterval> arcs)
+{
+    // Every scan interval that meets an arc must hold no stationary point (|J'| at its ends sums
+    // to more than its width times the bound on |J''|) or exactly one (J' changes sign and |J''|
+    // stays away from zero: |J''| at an end exceeds the width times the bound on |J'''|). Then the
+    // stationary points inside the arcs are the bracketed roots, found directly; anything less
+    // certain goes to the polynomial's roots.
+    const int scan = static_cast<int>(m_scanSlopes.size());
+    const double width = 2.0 * kPi / scan;
+    double slopeBound = 0.0;     // >= |J''|
+    double curvatureBound = 0.0; // >= |J'''|
+    for (int m = 1; m <= m_harmonics; ++m) {
+        const double a = coefficients[2 * m - 1];
+        const double b = coefficients[2 * m];
+        const double amplitude = std::sqrt(a * a + b * b);
+        slopeBound += m * m * amplitude;
+        curvatureBound += m * m * m * amplitude;
+    }
+    slopeBound *= kRootFreeMargin * width;
+    curvatureBound *= kRootFreeMargin * width;
+    scanSlopes(coefficients, true);
+    m_arcCandidates.clear();
+    for (const HeadingInterval &arc : arcs) {
+        if (!(arc.hiRad - arc.loRad < kPi))
+            return false; // a wide (or broken) arc: the roots serve it better
+        const long first = static_cast<long>(std::floor(arc.loRad / width));
+        const long last = static_cast<long>(std::ceil(arc.hiRad / width));
+        for (long k = first; k < last; ++k) {
+            const int s = static_cast<int>(((k % scan) + scan) % scan);
+            const int next = (s + 1) % scan;
+            const double left = m_scanSlopes[s];
+            const double right = m_scanSlopes[next];
+            if (left == 0.0 || right == 0.0)
+                return false;
+            if ((left > 0.0) == (right > 0.0)) {
+                if (!(std::abs(left) + std::abs(right) > slopeBound))
+                    return false;
+                continue;
+            }
+            if (!(std::max(std::abs(m_scanCurvatures[s]), std::abs(m_scanCurvatures[next])) > curvatureBound))
+                return false;
+            const BracketRoot root = bracketedRoot(coefficients, s);
+            const double theta = k * width + root.offset;
+            if (theta >= arc.loRad && theta <= arc.hiRad)
+                m_arcCandidates.push_back({theta, seriesPointOnCircle(coefficients, root.unit.real(), root.unit.imag()).value});
+        }
+    }
+    return true;
 }
 
 std::span<const double> ArcMaximiser::stationaryHeadings(const Eigen::Ref<const Eigen::VectorXd> &coefficients)
@@ -407,6 +481,11 @@ ArcMaximum ArcMaximiser::maximise(const Eigen::Ref<const Eigen::VectorXd> &coeff
     }
     if (stationaryFree)
         return best.found && !std::isfinite(best.value) ? ArcMaximum{true, best.headingRad, kNegInf} : best;
+    if (m_rootFinder == RootFinder::Aberth && m_harmonics > 0 && certifiedArcCandidates(coefficients, arcs)) {
+        for (const ArcCandidate &candidate : m_arcCandidates)
+            consider(candidate.headingRad, candidate.value);
+        return best.found && !std::isfinite(best.value) ? ArcMaximum{true, best.headingRad, kNegInf} : best;
+    }
     const std::span<const double> stationary = stationaryHeadings(coefficients);
     for (std::size_t r = 0; r < stationary.size(); ++r) {
         // The fit at the root, from its point on the unit circle (no trigonometric call).

@@ -121,6 +121,20 @@ private:
     // the quotient, of degree 2K - count); their count, or 0 with nothing changed when the scan
     // finds no sign change or more than 2K.
     int circleRoots(const Eigen::Ref<const Eigen::VectorXd> &coefficients);
+    // J' (and J'' when asked) at the scan headings into m_scanSlopes (m_scanCurvatures).
+    void scanSlopes(const Eigen::Ref<const Eigen::VectorXd> &coefficients, bool withCurvature);
+    // The root of J' in the scan bracket [theta_s, theta_s+1], where J' changes sign: its offset
+    // from theta_s and its point on the unit circle.
+    struct BracketRoot {
+        double offset = 0.0;
+        Complex unit;
+    };
+    BracketRoot bracketedRoot(const Eigen::Ref<const Eigen::VectorXd> &coefficients, int s) const;
+    // maximise()'s short way for RootFinder::Aberth: the stationary points inside the arcs into
+    // m_arcCandidates, when bounds on J''' and J'' certify that the scan brackets every one of
+    // them; false (use the roots) otherwise.
+    bool certifiedArcCandidates(const Eigen::Ref<const Eigen::VectorXd> &coefficients,
+                                std::span<const HeadingInterval> arcs);
     bool aberth(const Complex *p, int degree);
     void companionRoots(const Complex *p, int degree);
     void fillHarmonicTable(double thetaRad);
@@ -141,6 +155,12 @@ private:
     std::vector<double> m_scanCos, m_scanSin; // of the scan headings
     std::vector<double> m_scanSlopeTable;     // m cos m theta_s, m sin m theta_s, m = 1..K, per scan heading
     std::vector<double> m_scanSlopes;         // J' at the scan headings
+    std::vector<double> m_scanCurvatures;     // J'' at the scan headings (certifiedArcCandidates)
+    struct ArcCandidate {
+        double headingRad = 0.0;
+        double value = 0.0;
+    };
+    std::vector<ArcCandidate> m_arcCandidates;
     std::vector<double> m_scan;          // the dense scan's values
     Eigen::MatrixXcd m_companion;
     Eigen::ComplexEigenSolver<Eigen::MatrixXcd> m_eigenSolver;

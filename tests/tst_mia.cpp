@@ -325,6 +325,7 @@ private slots:
     void stationaryHeadingsAreTheDerivativesZeros();
     void multipleStationaryPointsAreFound();
     void stationaryPointsCloserThanTheScanAreFound();
+    void narrowArcsAgreeWithTheCompanionRoots();
     void arcMaximiserMatchesDenseSearch_data();
     void arcMaximiserMatchesDenseSearch();
     void logSumMaximiserMatchesDenseSearch_data();
@@ -573,6 +574,52 @@ void TestMia::stationaryPointsCloserThanTheScanAreFound()
             }
         }
     }
+}
+
+void TestMia::narrowArcsAgreeWithTheCompanionRoots()
+{
+    // The default maximiser takes arcs narrower than pi by a scan whose brackets bounds on J''
+    // and J''' certify (else by the roots); the companion-matrix maximiser always takes every
+    // root of the whole polynomial. Their maxima must agree, including fits with stationary
+    // points clustered inside the arc, where the certificate fails.
+    std::mt19937 rng(97);
+    std::uniform_real_distribution<double> centre(-10.0, 10.0);
+    std::uniform_real_distribution<double> halfWidth(0.01, 1.5);
+    int compared = 0;
+    for (int K : {2, 4}) {
+        ArcMaximiser fast(K);
+        ArcMaximiser reference(K, ArcMaximiser::RootFinder::Companion);
+        for (int trial = 0; trial < 400; ++trial) {
+            const Eigen::VectorXd c = randomCoefficients(rng, K, trial % 4 == 0 ? 1e-3 : 1.0);
+            const double mid = centre(rng);
+            const double half = halfWidth(rng);
+            const std::vector<HeadingInterval> arcs{{mid - half, mid + half}};
+            const ArcMaximum a = fast.maximise(c, arcs);
+            const ArcMaximum b = reference.maximise(c, arcs);
+            QVERIFY(a.found && b.found);
+            QVERIFY(insideArcs(a.headingRad, arcs));
+            const double scale = c.cwiseAbs().maxCoeff();
+            QVERIFY2(std::abs(a.value - b.value) <= 1e-11 * scale,
+                     qPrintable(QString::asprintf("K=%d trial %d: %.15g at %.9f, companion %.15g at %.9f", K, trial,
+                                                  a.value, a.headingRad, b.value, b.headingRad)));
+            ++compared;
+        }
+    }
+    // The cluster of three stationary points within 4 deg (see the test above), in a turn box.
+    const double d = 2.0 * kPi / 180.0;
+    const double alpha = 0.3;
+    Eigen::VectorXd c = Eigen::VectorXd::Zero(5);
+    c[1] = std::cos(d) * std::cos(alpha);
+    c[2] = std::cos(d) * std::sin(alpha);
+    c[3] = -0.25 * std::cos(2.0 * alpha);
+    c[4] = -0.25 * std::sin(2.0 * alpha);
+    for (double shift : {-0.2, 0.0, 0.15}) {
+        const std::vector<HeadingInterval> arcs{{alpha + shift - 0.35, alpha + shift + 0.35}};
+        ArcMaximiser fast(2);
+        ArcMaximiser reference(2, ArcMaximiser::RootFinder::Companion);
+        QVERIFY(std::abs(fast.maximise(c, arcs).value - reference.maximise(c, arcs).value) <= 1e-12);
+    }
+    QCOMPARE(compared, 800);
 }
 
 void TestMia::arcMaximiserMatchesDenseSearch_data()
