@@ -1,6 +1,10 @@
 #include "Ekf.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <limits>
 
 namespace msts {
 
@@ -48,7 +52,19 @@ bool Ekf::update(const std::vector<Observation> &observations)
 double Ekf::nees(const Vec4 &trueState) const
 {
     const Vec4 e = m_x - trueState;
-    return e.dot(m_P.ldlt().solve(e));
+    // |L^-1 e|^2 with P = L L^T: never negative, where e . (P^-1 e) can be when P is badly
+    // conditioned.
+    const Eigen::LLT<Mat4> llt(m_P);
+    if (llt.info() == Eigen::Success)
+        return llt.matrixL().solve(e).squaredNorm();
+    // P has lost positive definiteness to rounding (in a diverged run, where it spans 1e20):
+    // the nearest positive definite matrix, its eigenvalues floored at eps times the largest,
+    // gives the huge value such a filter deserves instead of a negative or NaN one.
+    const Eigen::SelfAdjointEigenSolver<Mat4> eigen(m_P);
+    const Vec4 lambda = eigen.eigenvalues();
+    const double floor = std::numeric_limits<double>::epsilon() * std::max(lambda.cwiseAbs().maxCoeff(), 1e-300);
+    const Vec4 projected = eigen.eigenvectors().transpose() * e;
+    return (projected.array().square() / lambda.array().max(floor)).sum();
 }
 
 } // namespace msts

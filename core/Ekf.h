@@ -32,7 +32,8 @@ public:
     const Vec4 &state() const { return m_x; }
     const Mat4 &covariance() const { return m_P; }
 
-    // e^T P^-1 e with e = x_hat - x_true.
+    // e^T P^-1 e with e = x_hat - x_true; >= 0 always (a P that rounding left indefinite is
+    // replaced by the nearest positive definite one).
     double nees(const Vec4 &trueState) const;
 
 private:

@@ -420,6 +420,12 @@ void TestEkf::neesMatchesDefinition()
     // Diagonal P: the sum of squared normalised errors.
     const Ekf diagonal(Vec4(3, 0, 0, 2), Vec4(9.0, 1.0, 1.0, 4.0).asDiagonal());
     QVERIFY(std::abs(diagonal.nees(Vec4::Zero()) - 2.0) <= 1e-14);
+    // An indefinite P (what rounding leaves of a diverged filter's): a huge positive NEES, never a
+    // negative or NaN one. Eigenvalues 1e10, 1, 1 and -1e-3 along the axes.
+    const Ekf broken(Vec4(0, 0, 0, 1), Vec4(1e10, 1.0, 1.0, -1e-3).asDiagonal());
+    const double value = broken.nees(Vec4::Zero());
+    QVERIFY(std::isfinite(value));
+    QVERIFY(value >= 1.0 / (1e10 * std::numeric_limits<double>::epsilon()) * 0.999); // 1 / floor
 }
 
 void TestEkf::neesIsChiSquareOnLinearGaussianProblem_data()
