@@ -14,6 +14,8 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
+#include <QGraphicsObject>
+#include <QGraphicsScene>
 #include <QImage>
 #include <QLegend>
 #include <QLegendMarker>
@@ -562,6 +564,50 @@ private slots:
             QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
             QVERIFY(paths > 0);
         }
+    }
+
+    void piecesPaintFromCachesExportsAsVectors()
+    {
+        // On screen every piece is drawn from a cached pixmap of itself (a frame strokes only the
+        // pieces that changed); an export paints them afresh, as vectors, and leaves the caches on.
+        const Scenario s = scenario(300);
+        const DirectRun run = runDirect(s);
+        ErrorChart errors;
+        errors.setScenario(s);
+        errors.setHistory(&run.history);
+        ErrorNormChart *position = errors.positionChart();
+        const auto lineItems = [position] {
+            QList<QGraphicsItem *> found;
+            for (QGraphicsItem *item : position->scene()->items())
+                if (item->toGraphicsObject() && item->toGraphicsObject()->inherits("LineChartItem"))
+                    found << item;
+            return found;
+        };
+        const auto cached = [&lineItems] {
+            int n = 0;
+            for (QGraphicsItem *item : lineItems())
+                n += item->cacheMode() == QGraphicsItem::DeviceCoordinateCache;
+            return n;
+        };
+        QVERIFY(!lineItems().isEmpty());
+        QCOMPARE(cached(), lineItems().size());
+        QCOMPARE(lineItems().size(), position->chart()->series().size());
+
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString path = dir.filePath(QStringLiteral("errors.svg"));
+        QString error;
+        QVERIFY2(errors.exportSvg(path, QSize(900, 500), &error), qPrintable(error));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QXmlStreamReader xml(&file);
+        int images = 0;
+        while (!xml.atEnd())
+            if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == QStringLiteral("image"))
+                ++images;
+        QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+        QCOMPARE(images, 0);
+        QCOMPARE(cached(), lineItems().size());
     }
 
     void compareRunsTwoPoliciesLikeTheCore()

@@ -5,11 +5,14 @@
 #include <QChart>
 #include <QCursor>
 #include <QGraphicsLayout>
+#include <QGraphicsObject>
+#include <QGraphicsScene>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QPainter>
+#include <QSet>
 #include <QToolTip>
 #include <QValueAxis>
 
@@ -150,13 +153,23 @@ QLineSeries *ChartView::createSeries(int index, bool inLegend)
     const Line &line = m_lines[index];
     auto *series = new QLineSeries;
     series->setName(line.style.name);
+    const QList<QGraphicsItem *> before = scene()->items();
+    const QSet<QGraphicsItem *> existing(before.cbegin(), before.cend());
     chart()->addSeries(series); // the chart owns it
+    for (QGraphicsItem *item : scene()->items()) {
+        QGraphicsObject *object = item->toGraphicsObject();
+        if (object && object->inherits("LineChartItem") && !existing.contains(item)) {
+            item->setCacheMode(QGraphicsItem::DeviceCoordinateCache);
+            m_itemOfSeries.insert(series, object);
+            break;
+        }
+    }
     series->attachAxis(m_timeAxis);
     series->attachAxis(m_valueAxis);
     QPen pen(line.style.color);
     pen.setWidthF(line.style.width);
     pen.setStyle(line.style.penStyle);
-    pen.setCapStyle(Qt::RoundCap);
+    pen.setCapStyle(Qt::SquareCap);
     pen.setJoinStyle(Qt::RoundJoin);
     series->setPen(pen); // after addSeries, which applies the theme's colours
     if (!inLegend) {
@@ -198,6 +211,15 @@ void ChartView::removeAllLines()
     }
     m_lines.clear();
     m_lineOfSeries.clear();
+    m_itemOfSeries.clear();
+}
+
+void ChartView::setPieceCaching(bool cached)
+{
+    const auto mode = cached ? QGraphicsItem::DeviceCoordinateCache : QGraphicsItem::NoCache;
+    for (const QPointer<QGraphicsObject> &item : std::as_const(m_itemOfSeries))
+        if (item)
+            item->setCacheMode(mode);
 }
 
 void ChartView::clearLines()
@@ -499,7 +521,9 @@ void ChartView::renderTo(QPainter &painter, QSize size, double plotLeft)
     }
     painter.setRenderHint(QPainter::Antialiasing);
     painter.setRenderHint(QPainter::TextAntialiasing);
+    setPieceCaching(false); // an SVG gets the lines as vectors, a PNG at its own resolution
     scene()->render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), QRectF(c->pos(), QSizeF(size)), Qt::IgnoreAspectRatio);
+    setPieceCaching(true);
     if (indent > 0)
         c->setMargins(oldMargins);
     c->resize(oldSize);

@@ -6,12 +6,19 @@
 //    a gap (a heading wrapping at +-180 deg, an excluded channel) starts a new piece;
 //  - Qt Charts lays out a whole series again on every change (~3 us a point), so a line is also cut
 //    every kPieceSize points: appending to a running line then re-lays out its last piece only.
+// Painting, per frame, is what a live chart costs: every piece is drawn from a cached pixmap of
+// itself (QGraphicsItem::DeviceCoordinateCache), redrawn only when its points or the axes change,
+// so that a frame strokes just the pieces that grew; and the pens have square caps (Qt Charts
+// strokes a solid series segment by segment, and a round cap costs a Bezier fan at both ends of
+// every one), which at these widths look the same. Exports paint without the caches (vectors).
 // Only a line's first piece has a legend entry. For display a line keeps at most two points (the
 // lowest and the highest, in time order) per 1/kBuckets of the time axis, so that a line never
 // has more points than the screen can show; spikes survive, and a run of up to kBuckets steps
 // over the axis keeps every point.
 #include <QChartView>
 #include <QHash>
+#include <QGraphicsObject>
+#include <QPointer>
 #include <QList>
 #include <QPointF>
 #include <QSize>
@@ -23,6 +30,7 @@
 #include <vector>
 
 class QAbstractAxis;
+class QGraphicsItem;
 class QLineSeries;
 class QValueAxis;
 
@@ -150,6 +158,8 @@ private:
     void closePiece(int line, bool joined);
     void styleAxis(QAbstractAxis *axis, const QString &title);
     void showHover(const QLineSeries *series, const QPointF &point, bool state);
+    // Caches every piece's drawing (on screen), or not (exports).
+    void setPieceCaching(bool cached);
 
     QValueAxis *m_timeAxis = nullptr;
     QAbstractAxis *m_valueAxis = nullptr;
@@ -160,6 +170,10 @@ private:
     double m_bucketWidthS = 0.0;
     std::vector<Line> m_lines;
     QHash<const QLineSeries *, int> m_lineOfSeries;
+    // The item Qt Charts draws each series with (not public API: found as the item addSeries()
+    // adds; a series whose item is not found is drawn uncached, as before).
+    // Guarded: Qt Charts owns the items and may replace them.
+    QHash<const QLineSeries *, QPointer<QGraphicsObject>> m_itemOfSeries;
     int m_rebuilds = 0;
 };
 
