@@ -1,6 +1,7 @@
 #include "MonteCarloWriter.h"
 
 #include "AtomicFolder.h"
+#include "CsvRow.h"
 #include "ScenarioIo.h"
 
 #include <QFile>
@@ -8,7 +9,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
-#include <charconv>
 #include <cmath>
 
 namespace msts {
@@ -32,73 +32,6 @@ const char *const MonteCarloFiles::kRunsHeader =
 namespace {
 
 QString qs(const std::string &s) { return QString::fromStdString(s); }
-
-// RFC 4180: a field holding a comma, a double quote or a line break is enclosed in double
-// quotes, with its double quotes doubled.
-std::string csvField(const std::string &text)
-{
-    if (text.find_first_of(",\"\r\n") == std::string::npos)
-        return text;
-    std::string quoted = "\"";
-    for (char c : text) {
-        if (c == '"')
-            quoted += '"';
-        quoted += c;
-    }
-    quoted += '"';
-    return quoted;
-}
-
-// Builds CSV rows into one string.
-class Row {
-public:
-    // exact: non-finite numbers as std::to_chars writes them ("inf", "nan"), for the shard files;
-    // otherwise an empty cell, as in every other output.
-    Row(std::string &out, bool exact = false) : m_out(out), m_exact(exact) {}
-
-    Row &integer(long long value)
-    {
-        separate();
-        char text[24];
-        const auto result = std::to_chars(text, text + sizeof text, value);
-        m_out.append(text, static_cast<std::size_t>(result.ptr - text));
-        return *this;
-    }
-    Row &number(double value)
-    {
-        separate();
-        if (!m_exact && !std::isfinite(value))
-            return *this;
-        char text[32];
-        const auto result = std::to_chars(text, text + sizeof text, value);
-        m_out.append(text, static_cast<std::size_t>(result.ptr - text));
-        return *this;
-    }
-    Row &field(const std::string &csvText)
-    {
-        separate();
-        m_out += csvText;
-        return *this;
-    }
-    Row &empty(int cells = 1)
-    {
-        for (int c = 0; c < cells; ++c)
-            separate();
-        return *this;
-    }
-    void end() { m_out += '\n'; }
-
-private:
-    void separate()
-    {
-        if (!m_first)
-            m_out += ',';
-        m_first = false;
-    }
-    std::string &m_out;
-    bool m_exact;
-    bool m_first = true;
-};
 
 std::vector<std::string> quoted(const std::vector<std::string> &names)
 {
@@ -202,7 +135,7 @@ std::string monteCarloSummaryCsv(const MonteCarloSummary &summary)
 {
     std::string out = MonteCarloFiles::kSummaryHeader;
     for (const MonteCarloSummaryRow &s : summary.rows) {
-        Row row(out);
+        CsvRow row(out);
         row.field(csvField(s.policy)).field(csvField(s.target)).integer(s.runs).number(s.positionRmseM);
         if (s.hasInterval)
             row.number(s.positionRmseLowM).number(s.positionRmseHighM);
@@ -235,7 +168,7 @@ std::string monteCarloPerStepCsv(const MonteCarloData &data, const MonteCarloSum
         for (int t = 0; t < data.targetCount(); ++t)
             for (int k = 1; k <= data.steps; ++k) {
                 const MonteCarloStepRow &s = summary.steps[data.sumIndex(p, t, k)];
-                Row row(out);
+                CsvRow row(out);
                 row.field(policies[p])
                     .field(targets[t])
                     .integer(k)
@@ -324,7 +257,7 @@ bool writeMonteCarloShard(const std::string &dir, const MonteCarloData &data, co
             for (int t = 0; t < T; ++t)
                 for (int k = 1; k <= data.steps; ++k) {
                     const MonteCarloStepSums &s = sums[data.sumIndex(p, t, k)];
-                    Row row(blocks, true);
+                    CsvRow row(blocks, nullptr, CsvRow::NonFinite::Exact);
                     row.integer(block)
                         .field(policies[p])
                         .field(targets[t])
@@ -342,7 +275,7 @@ bool writeMonteCarloShard(const std::string &dir, const MonteCarloData &data, co
             for (int p = 0; p < P; ++p)
                 for (int t = 0; t < T; ++t) {
                     const MonteCarloRunValues &v = data.runValues[data.runIndex(p, t, r)];
-                    Row row(runs, true);
+                    CsvRow row(runs, nullptr, CsvRow::NonFinite::Exact);
                     row.integer(r)
                         .field(policies[p])
                         .field(targets[t])

@@ -1,6 +1,7 @@
 #include "RunWriter.h"
 
 #include "AtomicFolder.h"
+#include "CsvRow.h"
 #include "ScenarioIo.h"
 
 #include <QFile>
@@ -9,7 +10,6 @@
 #include <QJsonObject>
 
 #include <array>
-#include <charconv>
 #include <cmath>
 
 namespace msts {
@@ -34,80 +34,12 @@ const char *const kDecisionsHeader = "step,time_s,policy,cost_kind,cost,compute_
 // A buffer is handed to its file once it holds this much.
 constexpr std::size_t kFlushBytes = 1 << 18;
 
-// RFC 4180: a field holding a comma, a double quote or a line break is enclosed in double
-// quotes, with its double quotes doubled.
-std::string csvField(const std::string &text)
-{
-    if (text.find_first_of(",\"\r\n") == std::string::npos)
-        return text;
-    std::string quoted = "\"";
-    for (char c : text) {
-        if (c == '"')
-            quoted += '"';
-        quoted += c;
-    }
-    quoted += '"';
-    return quoted;
-}
-
 QString qs(const std::string &s) { return QString::fromStdString(s); }
 
 // One output CSV: the rows of a few steps, handed to the file in large blocks.
 struct CsvFile {
     QFile file;
     std::string buffer;
-};
-
-// Builds one row; counts the numbers it had to leave empty.
-class Row {
-public:
-    Row(std::string &out, std::int64_t &nonFinite) : m_out(out), m_nonFinite(nonFinite) {}
-
-    Row &integer(long long value)
-    {
-        separate();
-        char text[24];
-        const auto result = std::to_chars(text, text + sizeof text, value);
-        m_out.append(text, result.ptr);
-        return *this;
-    }
-    // Shortest round-trip form; an empty cell (counted) when not finite.
-    Row &number(double value)
-    {
-        separate();
-        if (!std::isfinite(value)) {
-            ++m_nonFinite;
-            return *this;
-        }
-        char text[32];
-        const auto result = std::to_chars(text, text + sizeof text, value);
-        m_out.append(text, result.ptr);
-        return *this;
-    }
-    Row &field(const std::string &csvText) // already quoted as needed
-    {
-        separate();
-        m_out += csvText;
-        return *this;
-    }
-    Row &empty(int cells = 1)
-    {
-        for (int c = 0; c < cells; ++c)
-            separate();
-        return *this;
-    }
-    void end() { m_out += '\n'; }
-
-private:
-    void separate()
-    {
-        if (!m_first)
-            m_out += ',';
-        m_first = false;
-    }
-    std::string &m_out;
-    std::int64_t &m_nonFinite;
-    bool m_first = true;
 };
 
 } // namespace
@@ -230,7 +162,7 @@ bool RunWriter::writeStep(const StepRecord &record)
         std::string &out = d.tracks().buffer;
         for (std::size_t t = 0; t < T; ++t) {
             const TrackRecord &tr = record.tracks[t];
-            Row row(out, d.nonFinite);
+            CsvRow row(out, &d.nonFinite);
             row.integer(record.step).number(record.timeS).field(d.targetNames[t]);
             for (int s = 0; s < 4; ++s)
                 row.number(tr.truth[s]);
@@ -248,7 +180,7 @@ bool RunWriter::writeStep(const StepRecord &record)
         for (std::size_t p = 0; p < M + N; ++p) {
             const PlatformRecord &pr = record.platforms[p];
             const bool transmitter = p < M;
-            Row row(out, d.nonFinite);
+            CsvRow row(out, &d.nonFinite);
             row.integer(record.step)
                 .number(record.timeS)
                 .field(transmitter ? d.transmitterNames[p] : d.receiverNames[p - M])
@@ -270,7 +202,7 @@ bool RunWriter::writeStep(const StepRecord &record)
             for (std::size_t j = 0; j < M; ++j)
                 for (std::size_t i = 0; i < N; ++i) {
                     const MeasurementRecord &mr = record.measurements[(t * M + j) * N + i];
-                    Row row(out, d.nonFinite);
+                    CsvRow row(out, &d.nonFinite);
                     row.integer(record.step)
                         .number(record.timeS)
                         .field(d.targetNames[t])
@@ -288,7 +220,7 @@ bool RunWriter::writeStep(const StepRecord &record)
                     row.end();
                 }
 
-        Row row(d.decisions().buffer, d.nonFinite);
+        CsvRow row(d.decisions().buffer, &d.nonFinite);
         row.integer(record.step).number(record.timeS).field(d.policyName);
         if (record.costKind == CostKind::None)
             row.empty(2);
