@@ -3,6 +3,7 @@
 #include <QUndoCommand>
 
 #include <algorithm>
+#include <type_traits>
 
 namespace msts::ui {
 
@@ -85,34 +86,25 @@ EntityRef ScenarioDocument::addEntity(EntityKind kind, const Vec2 &positionM)
     const std::string name = uniqueName(kind).toStdString();
     EntityRef ref{kind, 0};
     QString text;
+    // Appends a default entity of the list's kind at the position, named.
+    auto append = [&](auto &list, const QString &label) {
+        typename std::decay_t<decltype(list)>::value_type entity;
+        entity.name = name;
+        entity.positionM = positionM;
+        list.push_back(entity);
+        ref.index = static_cast<int>(list.size()) - 1;
+        text = label;
+    };
     switch (kind) {
-    case EntityKind::Transmitter: {
-        Transmitter tx;
-        tx.name = name;
-        tx.positionM = positionM;
-        s.transmitters.push_back(tx);
-        ref.index = static_cast<int>(s.transmitters.size()) - 1;
-        text = tr("Add transmitter");
+    case EntityKind::Transmitter:
+        append(s.transmitters, tr("Add transmitter"));
         break;
-    }
-    case EntityKind::Receiver: {
-        Receiver rx;
-        rx.name = name;
-        rx.positionM = positionM;
-        s.receivers.push_back(rx);
-        ref.index = static_cast<int>(s.receivers.size()) - 1;
-        text = tr("Add UAV");
+    case EntityKind::Receiver:
+        append(s.receivers, tr("Add UAV"));
         break;
-    }
-    case EntityKind::Target: {
-        Target t;
-        t.name = name;
-        t.positionM = positionM;
-        s.targets.push_back(t);
-        ref.index = static_cast<int>(s.targets.size()) - 1;
-        text = tr("Add target");
+    case EntityKind::Target:
+        append(s.targets, tr("Add target"));
         break;
-    }
     }
     edit(s, text);
     setSelection({ref});
