@@ -234,8 +234,21 @@ int ArcMaximiser::circleRoots(const Eigen::Ref<const Eigen::VectorXd> &coefficie
     return count;
 }
 
+ArcMaximiser::DerivativeBounds ArcMaximiser::derivativeBounds(const Eigen::Ref<const Eigen::VectorXd> &coefficients)
+{
+    DerivativeBounds bounds;
+    for (int m = 1; 2 * m < coefficients.size(); ++m) {
+        const double a = coefficients[2 * m - 1];
+        const double b = coefficients[2 * m];
+        const double amplitude = std::sqrt(a * a + b * b);
+        bounds.secondDerivative += m * m * amplitude;
+        bounds.thirdDerivative += m * m * m * amplitude;
+    }
+    return bounds;
+}
+
 bool ArcMaximiser::certifiedArcCandidates(const Eigen::Ref<const Eigen::VectorXd> &coefficients,
-                                          std::span<const HeadingInterval> arcs)
+                                          std::span<const HeadingInterval> arcs, const DerivativeBounds &bounds)
 {
     // Every scan interval that meets an arc must hold no stationary point (|J'| at its ends sums
     // to more than its width times the bound on |J''|) or exactly one (J' changes sign and |J''|
@@ -244,17 +257,8 @@ bool ArcMaximiser::certifiedArcCandidates(const Eigen::Ref<const Eigen::VectorXd
     // certain goes to the polynomial's roots.
     const int scan = static_cast<int>(m_scanSlopes.size());
     const double width = 2.0 * kPi / scan;
-    double slopeBound = 0.0;     // >= |J''|
-    double curvatureBound = 0.0; // >= |J'''|
-    for (int m = 1; m <= m_harmonics; ++m) {
-        const double a = coefficients[2 * m - 1];
-        const double b = coefficients[2 * m];
-        const double amplitude = std::sqrt(a * a + b * b);
-        slopeBound += m * m * amplitude;
-        curvatureBound += m * m * m * amplitude;
-    }
-    slopeBound *= kRootFreeMargin * width;
-    curvatureBound *= kRootFreeMargin * width;
+    const double noRootBelow = kRootFreeMargin * width * bounds.secondDerivative;
+    const double oneRootAbove = kRootFreeMargin * width * bounds.thirdDerivative;
     scanSlopes(coefficients, true);
     m_arcCandidates.clear();
     for (const HeadingInterval &arc : arcs) {
@@ -270,11 +274,11 @@ bool ArcMaximiser::certifiedArcCandidates(const Eigen::Ref<const Eigen::VectorXd
             if (left == 0.0 || right == 0.0)
                 return false;
             if ((left > 0.0) == (right > 0.0)) {
-                if (!(std::abs(left) + std::abs(right) > slopeBound))
+                if (!(std::abs(left) + std::abs(right) > noRootBelow))
                     return false;
                 continue;
             }
-            if (!(std::max(std::abs(m_scanCurvatures[s]), std::abs(m_scanCurvatures[next])) > curvatureBound))
+            if (!(std::max(std::abs(m_scanCurvatures[s]), std::abs(m_scanCurvatures[next])) > oneRootAbove))
                 return false;
             const BracketRoot root = bracketedRoot(coefficients, s);
             const double theta = k * width + root.offset;
@@ -462,13 +466,11 @@ ArcMaximum ArcMaximiser::maximise(const Eigen::Ref<const Eigen::VectorXd> &coeff
             best = {true, theta, value};
         }
     };
-    // |J''| <= sum_m m^2 |(a_m, b_m)| = curvatureBound. An arc holds no stationary point when
+    // |J''| <= sum_m m^2 |(a_m, b_m)| (derivativeBounds). An arc holds no stationary point when
     // |J'| at its ends sums to more than its width times that bound (a zero x inside would give
     // |J'(lo)| <= (x - lo) bound and |J'(hi)| <= (hi - x) bound): its ends are then its only
     // candidates, and when that holds for every arc the roots need not be found at all.
-    double curvatureBound = 0.0;
-    for (int m = 1; 2 * m < coefficients.size(); ++m)
-        curvatureBound += m * m * std::sqrt(coefficients[2 * m - 1] * coefficients[2 * m - 1] + coefficients[2 * m] * coefficients[2 * m]);
+    const DerivativeBounds bounds = derivativeBounds(coefficients);
     bool stationaryFree = true;
     for (const HeadingInterval &arc : arcs) {
         const SeriesPoint lo = seriesPoint(coefficients, arc.loRad);
@@ -477,11 +479,11 @@ ArcMaximum ArcMaximiser::maximise(const Eigen::Ref<const Eigen::VectorXd> &coeff
         consider(arc.hiRad, hi.value);
         const bool oneSign = (lo.slope > 0.0 && hi.slope > 0.0) || (lo.slope < 0.0 && hi.slope < 0.0);
         stationaryFree = stationaryFree && oneSign
-            && std::abs(lo.slope) + std::abs(hi.slope) > kRootFreeMargin * (arc.hiRad - arc.loRad) * curvatureBound;
+            && std::abs(lo.slope) + std::abs(hi.slope) > kRootFreeMargin * (arc.hiRad - arc.loRad) * bounds.secondDerivative;
     }
     if (stationaryFree)
         return best.found && !std::isfinite(best.value) ? ArcMaximum{true, best.headingRad, kNegInf} : best;
-    if (m_rootFinder == RootFinder::Aberth && m_harmonics > 0 && certifiedArcCandidates(coefficients, arcs)) {
+    if (m_rootFinder == RootFinder::Aberth && m_harmonics > 0 && certifiedArcCandidates(coefficients, arcs, bounds)) {
         for (const ArcCandidate &candidate : m_arcCandidates)
             consider(candidate.headingRad, candidate.value);
         return best.found && !std::isfinite(best.value) ? ArcMaximum{true, best.headingRad, kNegInf} : best;

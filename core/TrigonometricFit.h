@@ -133,8 +133,13 @@ private:
     // maximise()'s short way for RootFinder::Aberth: the stationary points inside the arcs into
     // m_arcCandidates, when bounds on J''' and J'' certify that the scan brackets every one of
     // them; false (use the roots) otherwise.
+    struct DerivativeBounds {
+        double secondDerivative = 0.0; // sum_m m^2 |(a_m, b_m)| >= |J''|
+        double thirdDerivative = 0.0;  // sum_m m^3 |(a_m, b_m)| >= |J'''|
+    };
+    static DerivativeBounds derivativeBounds(const Eigen::Ref<const Eigen::VectorXd> &coefficients);
     bool certifiedArcCandidates(const Eigen::Ref<const Eigen::VectorXd> &coefficients,
-                                std::span<const HeadingInterval> arcs);
+                                std::span<const HeadingInterval> arcs, const DerivativeBounds &bounds);
     bool aberth(const Complex *p, int degree);
     void companionRoots(const Complex *p, int degree);
     void fillHarmonicTable(double thetaRad);
