@@ -10,6 +10,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include "CliProcess.h"
+#include "OutputFiles.h"
 
 #include <QtTest>
 
@@ -18,6 +19,9 @@
 
 namespace {
 
+using msts::test::readAll;
+using msts::test::withoutLastColumn;
+
 using msts::test::CliResult;
 using msts::test::describe;
 
@@ -25,24 +29,6 @@ CliResult runMsts(const QStringList &arguments, int timeoutMs = 300000) { return
 
 
 QString paperScenario() { return msts::test::paperScenarioPath(); }
-
-QByteArray readAll(const QString &path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return f.readAll();
-}
-
-// summary.csv without its last column, mean_compute_us (it measures the machine).
-QByteArray withoutLastColumn(const QByteArray &csv)
-{
-    QByteArray out;
-    for (const QByteArray &line : csv.split('\n'))
-        if (!line.isEmpty())
-            out += line.left(line.lastIndexOf(',')) + '\n';
-    return out;
-}
 
 QStringList entries(const QString &dir)
 {

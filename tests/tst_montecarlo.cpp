@@ -7,6 +7,7 @@
 #include "MonteCarloMerge.h"
 #include "MonteCarloStatistics.h"
 #include "MonteCarloWriter.h"
+#include "OutputFiles.h"
 #include "ScenarioIo.h"
 #include "Simulation.h"
 #include "TestSupport.h"
@@ -33,25 +34,8 @@ using namespace msts;
 
 namespace {
 
-QByteArray readAll(const QString &path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return f.readAll();
-}
-
-// The file without its last column (summary.csv's mean_compute_us, which measures the machine).
-QByteArray withoutLastColumn(const QByteArray &csv)
-{
-    QByteArray out;
-    for (const QByteArray &line : csv.split('\n')) {
-        if (line.isEmpty())
-            continue;
-        out += line.left(line.lastIndexOf(',')) + '\n';
-    }
-    return out;
-}
+using msts::test::readAll;
+using msts::test::withoutLastColumn;
 
 QList<QByteArray> lines(const QByteArray &csv)
 {

@@ -1,6 +1,7 @@
 // The run folder against FORMATS.md "Run output" and "Determinism": exact headers, row counts and
 // order, values equal to the StepRecords and round-tripping, RFC 4180 quoting, byte-identical
 // reruns, and publication that leaves nothing behind on failure.
+#include "OutputFiles.h"
 #include "RunWriter.h"
 #include "ScenarioIo.h"
 #include "Simulation.h"
@@ -47,13 +48,7 @@ const char *const kMeasurementsHeader =
     "step,time_s,target,transmitter,receiver,status,delay_s,doppler_hz,sigma_delay_s,sigma_doppler_hz,snr_db";
 const char *const kDecisionsHeader = "step,time_s,policy,cost_kind,cost,compute_us";
 
-QByteArray readAll(const QString &path)
-{
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return f.readAll();
-}
+using msts::test::readAll;
 
 // A strict RFC 4180 reader: `\n` record ends (a `\r` outside quotes is an error), quoted fields
 // with doubled quotes. Returns false on malformed text.
