@@ -3,7 +3,7 @@
 // wraps broken at +-180 deg, gaps, the log scale, tooltips, PNG/SVG export, parallel comparison.
 #include "RunHistory.h"
 #include "Simulation.h"
-#include "TestSupport.h"
+#include "UiTestSupport.h"
 #include "charts/ComparePanel.h"
 #include "charts/ErrorChart.h"
 #include "charts/HeadingChart.h"
@@ -39,20 +39,9 @@ using namespace msts::ui;
 
 namespace {
 
-// The functional bound on responsiveness; ThreadSanitizer (the MSTS_TSAN build) runs 5-15x slower.
-#if defined(__SANITIZE_THREAD__)
-constexpr qint64 kResponseMs = 1000;
-#else
-constexpr qint64 kResponseMs = 100;
-#endif
+using msts::test::kResponseMs;
 
-Scenario scenario(double durationS, const std::string &policy = "mia")
-{
-    Scenario s = msts::test::paperScenario();
-    s.time.durationS = durationS;
-    s.policy.name = policy;
-    return s;
-}
+using msts::test::shortPaperScenario;
 
 struct DirectRun {
     std::vector<StepRecord> records; // steps 0..K
@@ -93,7 +82,7 @@ StepRecord fabricated(int step, double headingDeg, double positionErrorM = 10.0,
 
 Scenario oneUavScenario(double durationS)
 {
-    Scenario s = scenario(durationS);
+    Scenario s = shortPaperScenario(durationS);
     s.receivers.resize(1);
     return s;
 }
@@ -136,7 +125,7 @@ class TestUiCharts : public QObject {
 private slots:
     void headingChartHoldsTheCoreValues()
     {
-        const Scenario s = scenario(200);
+        const Scenario s = shortPaperScenario(200);
         const DirectRun run = runDirect(s);
         HeadingChart chart;
         chart.setScenario(s);
@@ -219,7 +208,7 @@ private slots:
 
     void errorChartsHoldTheCoreValues()
     {
-        const Scenario s = scenario(200);
+        const Scenario s = shortPaperScenario(200);
         const DirectRun run = runDirect(s);
         ErrorChart errors;
         errors.setScenario(s);
@@ -253,7 +242,7 @@ private slots:
 
     void logScaleKeepsTheData()
     {
-        const Scenario s = scenario(200);
+        const Scenario s = shortPaperScenario(200);
         const DirectRun run = runDirect(s);
         ErrorChart errors;
         errors.setScenario(s);
@@ -294,7 +283,7 @@ private slots:
 
     void snrChartHoldsTheCoreValues()
     {
-        const Scenario s = scenario(200);
+        const Scenario s = shortPaperScenario(200);
         const DirectRun run = runDirect(s);
         SnrChart chart;
         chart.setScenario(s);
@@ -339,7 +328,7 @@ private slots:
 
     void refreshAppendsIncrementally()
     {
-        const Scenario s = scenario(3000, "fixed");
+        const Scenario s = shortPaperScenario(3000, "fixed");
         Simulation sim(s);
         RunHistory h;
         h.reset(s);
@@ -380,7 +369,7 @@ private slots:
     {
         // 10 000 steps fed 100 at a time: the history thins once (at 8192 points); the chart goes
         // on without redrawing, and still shows only values the core produced.
-        const Scenario s = scenario(10000, "fixed");
+        const Scenario s = shortPaperScenario(10000, "fixed");
         Simulation sim(s);
         RunHistory h;
         h.reset(s);
@@ -438,7 +427,7 @@ private slots:
     {
         // 12 000 steps: the history thins to every 2nd step; the chart keeps the lowest and the
         // highest point of every 1/1024 of the time axis, all of them points of the history.
-        const Scenario s = scenario(12000, "fixed");
+        const Scenario s = shortPaperScenario(12000, "fixed");
         const DirectRun run = runDirect(s);
         QCOMPARE(run.history.stride(), 2);
         ErrorChart errors;
@@ -464,7 +453,7 @@ private slots:
 
     void toolTipShowsTheValue()
     {
-        const Scenario s = scenario(100);
+        const Scenario s = shortPaperScenario(100);
         const DirectRun run = runDirect(s);
         ErrorChart errors;
         errors.setScenario(s);
@@ -488,7 +477,7 @@ private slots:
 
     void exportPngAtTheRequestedSize()
     {
-        const Scenario s = scenario(300);
+        const Scenario s = shortPaperScenario(300);
         const DirectRun run = runDirect(s);
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
@@ -534,7 +523,7 @@ private slots:
 
     void exportSvgLoads()
     {
-        const Scenario s = scenario(300);
+        const Scenario s = shortPaperScenario(300);
         const DirectRun run = runDirect(s);
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
@@ -570,7 +559,7 @@ private slots:
     {
         // On screen every piece is drawn from a cached pixmap of itself (a frame strokes only the
         // pieces that changed); an export paints them afresh, as vectors, and leaves the caches on.
-        const Scenario s = scenario(300);
+        const Scenario s = shortPaperScenario(300);
         const DirectRun run = runDirect(s);
         ErrorChart errors;
         errors.setScenario(s);
@@ -612,7 +601,7 @@ private slots:
 
     void compareRunsTwoPoliciesLikeTheCore()
     {
-        const Scenario s = scenario(200, "mia");
+        const Scenario s = shortPaperScenario(200, "mia");
         ComparePanel panel;
         panel.setScenario(s);
         panel.chart()->setLogScale(false); // values as they are (a log axis draws 0 at its floor)
@@ -664,14 +653,14 @@ private slots:
     void compareCancelsOnScenarioChange()
     {
         ComparePanel panel;
-        panel.setScenario(scenario(1e6, "mia"));
+        panel.setScenario(shortPaperScenario(1e6, "mia"));
         panel.setSelectedPolicies({QStringLiteral("mia"), QStringLiteral("ecm")});
         QSignalSpy finished(&panel, &ComparePanel::finished);
         panel.run();
         QTest::qWait(100);
         QElapsedTimer clock;
         clock.start();
-        panel.setScenario(scenario(100, "mia"));
+        panel.setScenario(shortPaperScenario(100, "mia"));
         QVERIFY2(clock.elapsed() < kResponseMs, qPrintable(QString::number(clock.elapsed())));
         QVERIFY(!panel.isRunning());
         QVERIFY(panel.results().empty());
@@ -679,7 +668,7 @@ private slots:
         QCOMPARE(finished.count(), 0);
         // And destruction mid-run returns at once too.
         auto *other = new ComparePanel;
-        other->setScenario(scenario(1e6, "mia"));
+        other->setScenario(shortPaperScenario(1e6, "mia"));
         other->run();
         QTest::qWait(50);
         clock.restart();

@@ -3,7 +3,7 @@
 // pacing at 1x/10x, the history holding exactly what the core produced, bounded memory, failures.
 #include "RunHistory.h"
 #include "Simulation.h"
-#include "TestSupport.h"
+#include "UiTestSupport.h"
 #include "run/SimulationController.h"
 #include "run/SimulationWorker.h"
 
@@ -22,21 +22,9 @@ using State = msts::ui::SimulationController::State;
 
 namespace {
 
-// The functional bound on responsiveness; ThreadSanitizer (the MSTS_TSAN build) runs 5-15x slower.
-#if defined(__SANITIZE_THREAD__)
-constexpr qint64 kResponseMs = 1000;
-#else
-constexpr qint64 kResponseMs = 100;
-#endif
+using msts::test::kResponseMs;
 
-Scenario scenario(double durationS, const std::string &policy = "mia", double stepS = 1.0)
-{
-    Scenario s = msts::test::paperScenario();
-    s.time.durationS = durationS;
-    s.time.stepS = stepS;
-    s.policy.name = policy;
-    return s;
-}
+using msts::test::shortPaperScenario;
 
 // The step shown at `ms` after now, while events are processed.
 int stepAfter(const SimulationController &c, int ms)
@@ -57,7 +45,7 @@ private slots:
     {
         SimulationController c;
         QSignalSpy progressed(&c, &SimulationController::progressed);
-        c.setScenario(scenario(1500));
+        c.setScenario(shortPaperScenario(1500));
         QCOMPARE(c.state(), State::Idle);
         QCOMPARE(c.stepCount(), 1500);
         QCOMPARE(c.currentStep(), 0);
@@ -71,7 +59,7 @@ private slots:
     void stepFromIdleAdvancesExactlyOne()
     {
         SimulationController c;
-        c.setScenario(scenario(1500));
+        c.setScenario(shortPaperScenario(1500));
         QSignalSpy states(&c, &SimulationController::stateChanged);
         c.step();
         QCOMPARE(c.state(), State::Paused);
@@ -90,7 +78,7 @@ private slots:
     void stepWhileRunningPauses()
     {
         SimulationController c;
-        c.setScenario(scenario(1e6));
+        c.setScenario(shortPaperScenario(1e6));
         c.run();
         QTRY_VERIFY_WITH_TIMEOUT(c.currentStep() > 10, 2000);
         c.step();
@@ -102,7 +90,7 @@ private slots:
     void runToFinished()
     {
         SimulationController c;
-        c.setScenario(scenario(400, "fixed"));
+        c.setScenario(shortPaperScenario(400, "fixed"));
         QSignalSpy states(&c, &SimulationController::stateChanged);
         c.run();
         QCOMPARE(c.state(), State::Running);
@@ -127,7 +115,7 @@ private slots:
     {
         SimulationController c;
         c.setSpeed(0);
-        c.setScenario(scenario(1e6));
+        c.setScenario(shortPaperScenario(1e6));
         c.run();
         QTRY_VERIFY_WITH_TIMEOUT(c.currentStep() > 100, 2000);
         QVERIFY(c.stepsPerSecond() > 0.0 || c.currentStep() > 0);
@@ -154,7 +142,7 @@ private slots:
     {
         SimulationController c;
         c.setSpeed(0);
-        c.setScenario(scenario(1e6));
+        c.setScenario(shortPaperScenario(1e6));
         c.run();
         QTRY_VERIFY_WITH_TIMEOUT(c.currentStep() > 100, 2000);
         QElapsedTimer clock;
@@ -179,10 +167,10 @@ private slots:
     void setScenarioMidRunResets()
     {
         SimulationController c;
-        c.setScenario(scenario(1e6));
+        c.setScenario(shortPaperScenario(1e6));
         c.run();
         QTRY_VERIFY_WITH_TIMEOUT(c.currentStep() > 100, 2000);
-        Scenario other = scenario(500, "fixed");
+        Scenario other = shortPaperScenario(500, "fixed");
         other.receivers.pop_back();
         c.setScenario(other);
         QCOMPARE(c.state(), State::Idle);
@@ -204,7 +192,7 @@ private slots:
         QFETCH(int, speed);
         auto c = std::make_unique<SimulationController>();
         c->setSpeed(speed);
-        c->setScenario(scenario(1e6));
+        c->setScenario(shortPaperScenario(1e6));
         c->run();
         QTRY_VERIFY_WITH_TIMEOUT(c->currentStep() >= 1, 2000);
         QTest::qWait(50);
@@ -218,7 +206,7 @@ private slots:
     {
         SimulationController c;
         c.setSpeed(1); // one step per second: the worker sleeps between steps
-        c.setScenario(scenario(1500));
+        c.setScenario(shortPaperScenario(1500));
         c.run();
         QTRY_COMPARE_WITH_TIMEOUT(c.currentStep(), 1, 1000); // the first step comes at once
         QElapsedTimer clock;
@@ -250,7 +238,7 @@ private slots:
         SimulationController c;
         c.setSpeed(speed);
         QCOMPARE(c.speed(), speed);
-        c.setScenario(scenario(1000 * stepS * 100, "fixed", stepS));
+        c.setScenario(shortPaperScenario(1000 * stepS * 100, "fixed", stepS));
         QElapsedTimer clock;
         clock.start();
         c.run();
@@ -278,7 +266,7 @@ private slots:
     {
         QFETCH(QString, policy);
         QFETCH(double, durationS);
-        const Scenario s = scenario(durationS, policy.toStdString());
+        const Scenario s = shortPaperScenario(durationS, policy.toStdString());
         SimulationController c;
         c.setScenario(s);
         c.run();
@@ -324,7 +312,7 @@ private slots:
         // 100 000 steps as fast as possible: the history decimates, the pending batch is drained
         // every frame and never exceeds its cap.
         SimulationController c;
-        c.setScenario(scenario(100000, "fixed"));
+        c.setScenario(shortPaperScenario(100000, "fixed"));
         QSignalSpy progressed(&c, &SimulationController::progressed);
         QElapsedTimer clock;
         clock.start();
@@ -353,7 +341,7 @@ private slots:
         c.setFrameIntervalMs(0);
         QCOMPARE(c.frameIntervalMs(), 1);
         c.setFrameIntervalMs(50);
-        c.setScenario(scenario(1e6));
+        c.setScenario(shortPaperScenario(1e6));
         QSignalSpy progressed(&c, &SimulationController::progressed);
         QElapsedTimer clock;
         clock.start();
@@ -369,7 +357,7 @@ private slots:
     {
         SimulationController c;
         QSignalSpy failed(&c, &SimulationController::runFailed);
-        c.setScenario(scenario(100, "no-such-policy"));
+        c.setScenario(shortPaperScenario(100, "no-such-policy"));
         QCOMPARE(c.state(), State::Idle);
         QVERIFY(c.errorString().contains(QStringLiteral("no-such-policy")));
         QVERIFY(c.history().isEmpty());
@@ -381,7 +369,7 @@ private slots:
         QCOMPARE(failed.count(), 2);
         QCOMPARE(c.state(), State::Idle);
         // A good scenario clears the error.
-        c.setScenario(scenario(100, "fixed"));
+        c.setScenario(shortPaperScenario(100, "fixed"));
         QVERIFY(c.errorString().isEmpty());
         c.step();
         QTRY_COMPARE_WITH_TIMEOUT(c.currentStep(), 1, 1000);
@@ -392,10 +380,10 @@ private slots:
     {
         // The worker on its own: a load() while a chunk is in flight drops that chunk.
         msts::ui::SimulationWorker worker;
-        worker.load(std::make_unique<Simulation>(scenario(1e6)), 1);
+        worker.load(std::make_unique<Simulation>(shortPaperScenario(1e6)), 1);
         worker.setRunning(true);
         QTest::qWait(50);
-        worker.load(std::make_unique<Simulation>(scenario(1e6)), 2);
+        worker.load(std::make_unique<Simulation>(shortPaperScenario(1e6)), 2);
         msts::ui::WorkerBatch batch;
         worker.take(batch);
         QCOMPARE(batch.generation, std::uint64_t(2));
