@@ -1,9 +1,11 @@
-# One Qt Test executable per tests/tst_*.cpp, each registered with CTest.
+# One Qt Test executable per tests/**/tst_*.cpp, each registered with CTest.
 find_package(Qt6 REQUIRED COMPONENTS Test)
-file(GLOB MSTS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tst_*.cpp)
+# The folders mirror the sources: tests/policy/ tests core/policy/, tests/ui/ the app, and so on.
+file(GLOB_RECURSE MSTS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tst_*.cpp)
 foreach(source ${MSTS_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source} ${CMAKE_CURRENT_SOURCE_DIR}/TestSupport.h)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE msts_core Qt6::Test msts_warnings)
   if(name MATCHES "^tst_ui_")
     target_link_libraries(${name} PRIVATE msts_ui)

@@ -1,7 +1,7 @@
 #pragma once
 // Small helpers shared by the tests: the paper scenario built in code (MODEL.md sec. 10, so that
 // model tests do not depend on the scenario loader) and chi-square quantiles for NEES bands.
-#include "Scenario.h"
+#include "model/Scenario.h"
 
 #include <cmath>
 

@@ -1,8 +1,8 @@
 #include "MainWindow.h"
 
 #include "MapExport.h"
-#include "ScenarioIo.h"
-#include "RunToFolder.h"
+#include "scenario/ScenarioIo.h"
+#include "output/RunToFolder.h"
 #include "charts/ComparePanel.h"
 #include "charts/ErrorChart.h"
 #include "charts/HeadingChart.h"

@@ -3,8 +3,8 @@
 // map, decimated so that memory stays bounded however long the run (the full data goes to CSV
 // through the core's RunWriter, never through this). Lives in the GUI thread; fed with the
 // StepRecords the worker produced.
-#include "Scenario.h"
-#include "StepRecord.h"
+#include "model/Scenario.h"
+#include "sim/StepRecord.h"
 
 #include <vector>
 

@@ -2,7 +2,7 @@
 // The scenario being edited in the app: one Scenario, one QUndoStack through which every edit
 // passes (from the map or from a panel), the selection, and the file it came from. Views observe
 // it; nothing else holds a second copy of the scenario.
-#include "Scenario.h"
+#include "model/Scenario.h"
 
 #include <QList>
 #include <QObject>

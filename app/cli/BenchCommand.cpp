@@ -4,7 +4,7 @@
 #include "Commands.h"
 #include "PolicyBench.h"
 
-#include "ScenarioIo.h"
+#include "scenario/ScenarioIo.h"
 
 #include <QCoreApplication>
 #include <QDir>

@@ -1,7 +1,7 @@
 #include "CommandLine.h"
 
-#include "PolicyRegistry.h"
-#include "ScenarioIo.h"
+#include "policy/PolicyRegistry.h"
+#include "scenario/ScenarioIo.h"
 
 #include <algorithm>
 #include <charconv>

@@ -6,8 +6,8 @@
 #include "InterruptGuard.h"
 #include "ProgressReporter.h"
 
-#include "PolicyRegistry.h"
-#include "ScenarioIo.h"
+#include "policy/PolicyRegistry.h"
+#include "scenario/ScenarioIo.h"
 #include "figures/PaperFigures.h"
 
 #include <QApplication>

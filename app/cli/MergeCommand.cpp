@@ -3,9 +3,9 @@
 #include "CommandLine.h"
 #include "Commands.h"
 
-#include "MonteCarlo.h"
-#include "MonteCarloMerge.h"
-#include "MonteCarloWriter.h"
+#include "sim/MonteCarlo.h"
+#include "output/MonteCarloMerge.h"
+#include "output/MonteCarloWriter.h"
 
 #include <chrono>
 #include <exception>

@@ -6,10 +6,10 @@
 #include "InterruptGuard.h"
 #include "ProgressReporter.h"
 
-#include "MonteCarlo.h"
-#include "MonteCarloWriter.h"
-#include "PolicyRegistry.h"
-#include "ScenarioIo.h"
+#include "sim/MonteCarlo.h"
+#include "output/MonteCarloWriter.h"
+#include "policy/PolicyRegistry.h"
+#include "scenario/ScenarioIo.h"
 
 #include <exception>
 #include <thread>

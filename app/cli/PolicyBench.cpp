@@ -1,9 +1,9 @@
 #include "PolicyBench.h"
 
-#include "Ekf.h"
-#include "PolicyObjectives.h"
-#include "PolicyRegistry.h"
-#include "Simulation.h"
+#include "filter/Ekf.h"
+#include "policy/PolicyObjectives.h"
+#include "policy/PolicyRegistry.h"
+#include "sim/Simulation.h"
 
 #include <algorithm>
 #include <chrono>

@@ -3,8 +3,8 @@
 // filter update, and a whole run. The predictions come from one simulation with MIA: before each
 // step the filters are copied and predicted exactly as Simulation::step does (MODEL.md sec. 6,
 // step 1), and Simulation::makePolicyContext gives the policy's view.
-#include "PolicyContext.h"
-#include "Scenario.h"
+#include "policy/PolicyContext.h"
+#include "model/Scenario.h"
 
 #include <optional>
 #include <string>

@@ -2,11 +2,11 @@
 #include "CommandLine.h"
 #include "Commands.h"
 
-#include "PolicyRegistry.h"
-#include "RunSummary.h"
-#include "RunToFolder.h"
-#include "ScenarioIo.h"
-#include "Simulation.h"
+#include "policy/PolicyRegistry.h"
+#include "sim/RunSummary.h"
+#include "output/RunToFolder.h"
+#include "scenario/ScenarioIo.h"
+#include "sim/Simulation.h"
 
 #include <exception>
 

@@ -2,7 +2,7 @@
 #include "CommandLine.h"
 #include "Commands.h"
 
-#include "ScenarioIo.h"
+#include "scenario/ScenarioIo.h"
 
 namespace msts::cli {
 namespace {

@@ -10,7 +10,7 @@
 // Memory is the resident set at the start of the first run, at the end of the last and at its
 // peak: with --repeat > 1 it shows that a long run's memory does not grow run after run.
 #include "MainWindow.h"
-#include "ScenarioIo.h"
+#include "scenario/ScenarioIo.h"
 #include "map/MapView.h"
 #include "run/SimulationController.h"
 

@@ -1,7 +1,7 @@
 #include "ComparePanel.h"
 
 #include "Palette.h"
-#include "PolicyRegistry.h"
+#include "policy/PolicyRegistry.h"
 
 #include <QCheckBox>
 #include <QHBoxLayout>

@@ -8,7 +8,7 @@
 // one step) by a scenario change, by cancel() and by destruction.
 #include "ChartView.h"
 #include "run/HeadlessRun.h"
-#include "Scenario.h"
+#include "model/Scenario.h"
 
 #include <QFutureWatcher>
 #include <QStringList>

@@ -8,7 +8,7 @@
 #include "ChartView.h"
 #include "RunChartView.h"
 #include "RunHistory.h"
-#include "Scenario.h"
+#include "model/Scenario.h"
 
 #include <QStringList>
 

@@ -2,7 +2,7 @@
 // The app's colours, one place for the charts and the map: UAV i has the same colour in every
 // view. Based on the Okabe-Ito palette (distinguishable with the common colour-vision
 // deficiencies), calm on a white background.
-#include "PolicyRegistry.h"
+#include "policy/PolicyRegistry.h"
 
 #include <QColor>
 

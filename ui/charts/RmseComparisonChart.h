@@ -7,8 +7,8 @@
 // legend names it. A policy with diverged runs says how many in the legend: one diverged run can
 // dominate an RMSE (diverged runs are included, as in summary.csv).
 #include "ChartView.h"
-#include "MonteCarlo.h"
-#include "Scenario.h"
+#include "sim/MonteCarlo.h"
+#include "model/Scenario.h"
 
 #include <QStringList>
 

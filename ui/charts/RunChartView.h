@@ -3,7 +3,7 @@
 // the scenario (names, duration), refresh it on SimulationController::progressed(), export it.
 // HeadingChart, SnrChart (one QChartView each) and ErrorChart (two stacked) implement it.
 #include "RunHistory.h"
-#include "Scenario.h"
+#include "model/Scenario.h"
 
 #include <QSize>
 #include <QString>

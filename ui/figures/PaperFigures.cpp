@@ -6,10 +6,10 @@
 #include "charts/HeadingChart.h"
 #include "charts/RmseComparisonChart.h"
 
-#include "AtomicFolder.h"
-#include "MonteCarlo.h"
-#include "ScenarioIo.h"
-#include "Simulation.h"
+#include "output/AtomicFolder.h"
+#include "sim/MonteCarlo.h"
+#include "scenario/ScenarioIo.h"
+#include "sim/Simulation.h"
 
 #include <QChart>
 #include <QElapsedTimer>

@@ -18,7 +18,7 @@
 // Text, symbols and line widths are laid out for a figure of size / scale logical pixels (about
 // a report column at 96 dpi) and drawn at `scale`, so they stay readable when the image is shrunk
 // to the page. Needs a QApplication (the map view is a widget); runs on its thread.
-#include "Scenario.h"
+#include "model/Scenario.h"
 
 #include <QSize>
 #include <QString>

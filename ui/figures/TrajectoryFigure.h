@@ -5,7 +5,7 @@
 // the platforms where the run left them), fitted to the tracks, with the grid, rulers, scale bar,
 // north arrow and legend of MapRenderer, under a title line. Needs a QApplication (widgets).
 #include "RunHistory.h"
-#include "Scenario.h"
+#include "model/Scenario.h"
 
 #include <QSize>
 #include <QString>

@@ -6,7 +6,7 @@
 // and symbols are never mirrored. Headings are degrees counter-clockwise from east (+x); in scene
 // and item coordinates the direction of heading h is (cos h, -sin h). Every conversion goes
 // through these functions.
-#include "Geometry.h"
+#include "model/Geometry.h"
 
 #include <QPointF>
 

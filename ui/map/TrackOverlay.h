@@ -7,7 +7,7 @@
 // is recreated per frame. Markers are blitted from a shared sprite on screen.
 #include "MapStyle.h"
 
-#include "Geometry.h"
+#include "model/Geometry.h"
 
 #include <QColor>
 #include <QGraphicsPathItem>

@@ -1,6 +1,6 @@
 #include "PanelSupport.h"
 
-#include "ScenarioIo.h"
+#include "scenario/ScenarioIo.h"
 
 #include <QCheckBox>
 #include <QFormLayout>

@@ -1,7 +1,7 @@
 #include "PolicyPanel.h"
 
 #include "PanelSupport.h"
-#include "PolicyRegistry.h"
+#include "policy/PolicyRegistry.h"
 
 #include <QCheckBox>
 #include <QFormLayout>

@@ -1,6 +1,6 @@
 #include "HeadlessRun.h"
 
-#include "Simulation.h"
+#include "sim/Simulation.h"
 
 #include <cmath>
 #include <exception>

@@ -2,7 +2,7 @@
 // One whole run without a view, on any thread: what the compare panel runs for each policy in
 // parallel. Cancellable between two steps.
 #include "RunHistory.h"
-#include "Scenario.h"
+#include "model/Scenario.h"
 
 #include <atomic>
 #include <cstdint>

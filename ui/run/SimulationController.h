@@ -10,7 +10,7 @@
 // the GUI thread (cheap), appends its step 0 to the history at once (the map shows the initial
 // state) and hands it to the worker; records of the old run still in flight are discarded.
 #include "RunHistory.h"
-#include "Scenario.h"
+#include "model/Scenario.h"
 #include "run/SimulationWorker.h"
 
 #include <QElapsedTimer>

@@ -10,8 +10,8 @@
 // computed for a run that has been replaced in the meantime (load) is dropped, so no record from
 // before a reset can reach the GUI. The pending batch holds at most kMaxPendingRecords: when the
 // GUI does not keep up, the worker waits (back-pressure) instead of growing memory.
-#include "Simulation.h"
-#include "StepRecord.h"
+#include "sim/Simulation.h"
+#include "sim/StepRecord.h"
 
 #include <atomic>
 #include <chrono>

@@ -1,0 +1,27 @@
+#pragma once
+// One run written as a run folder (FORMATS.md "Run output"): the loop that the command line's
+// `run` and the app's "Export run data" share.
+#include "sim/RunSummary.h"
+#include "output/RunWriter.h"
+#include "sim/Simulation.h"
+
+#include <functional>
+#include <string>
+
+namespace msts {
+
+struct RunOutcome {
+    bool ok = false;
+    std::string error;      // names the file or folder when !ok
+    std::string targetPath; // absolute
+    double wallTimeS = 0.0;
+    std::int64_t nonFiniteCells = 0;
+};
+
+// Steps `simulation` from where it is (normally step 0) to its end, or to lastStep when that is
+// >= 0, writing every record into `dir` (published atomically; nothing is left behind on failure
+// or when `cancelled` returns true). `summary`, if given, receives steps 1..K.
+RunOutcome runToFolder(Simulation &simulation, const std::string &dir, RunSummary *summary = nullptr,
+                       int lastStep = -1, const std::function<bool()> &cancelled = {});
+
+} // namespace msts

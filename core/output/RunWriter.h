@@ -1,0 +1,69 @@
+#pragma once
+// Writes one run's output folder (FORMATS.md "Run output"): tracks.csv, platforms.csv,
+// measurements.csv and decisions.csv, streamed as the steps arrive, and run.json at the end.
+//
+// Publication is atomic. open() creates a temporary folder beside the target (same parent,
+// ".NAME.tmp-XXXXXX"); every file is written there; commit() renames it into place. If the target
+// already exists it is replaced: it is first renamed aside (".NAME.old-XXXXXX"), the new folder is
+// renamed into place, then the old one is deleted (if the second rename fails the old folder is
+// put back). To keep a typo in --out from deleting unrelated data, only an empty folder or an
+// earlier run's folder (one holding run.json) is replaced; anything else is an error, reported by
+// open() before any step is written. Without a successful commit() (a failure, or destruction) the
+// temporary folder is removed and nothing is left behind.
+//
+// No NaN or infinity reaches a file: a non-finite number is written as an empty cell and counted
+// (run.json counters.nonfinite_cells).
+#include "sim/Simulation.h"
+#include "sim/StepRecord.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace msts {
+
+// What run.json records besides the scenario.
+struct RunInfo {
+    std::uint64_t runIndex = 0;
+    RunCounters counters;
+    double wallTimeS = 0.0;
+};
+
+class RunWriter {
+public:
+    // targetDir: the folder the run is published as (created with its parents if needed).
+    explicit RunWriter(const std::string &targetDir);
+    ~RunWriter();
+    RunWriter(const RunWriter &) = delete;
+    RunWriter &operator=(const RunWriter &) = delete;
+
+    // Creates the temporary folder and writes the CSV headers. scenario: as resolved (for a run,
+    // Simulation::scenario(), whose policy.name is the policy that ran). False on failure.
+    bool open(const Scenario &scenario);
+    // Appends one step's rows (step 0: tracks and platforms only). False on a write failure.
+    bool writeStep(const StepRecord &record);
+    // Writes run.json and publishes the folder. False on failure (then nothing is left behind).
+    bool commit(const RunInfo &info);
+
+    // The absolute path of the target folder.
+    const std::string &targetPath() const;
+    // Why the last call failed: names the file or folder.
+    const std::string &errorString() const;
+    // Cells written empty because the value was not finite.
+    std::int64_t nonFiniteCells() const;
+    // Steps written after step 0.
+    int stepsWritten() const;
+
+    // The file names, in the order FORMATS.md lists them.
+    static const char *const kTracksFile;
+    static const char *const kPlatformsFile;
+    static const char *const kMeasurementsFile;
+    static const char *const kDecisionsFile;
+    static const char *const kRunFile;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace msts

@@ -1,0 +1,277 @@
+#include "policy/HeadingQuasiNewton.h"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+
+namespace msts {
+namespace {
+
+constexpr int kCoarseGridBudget = 4096; // combinations of the coarse start grid
+constexpr int kMaxEvaluations = 200;
+constexpr double kRelativeXTolerance = 1e-6;
+constexpr double kAbsoluteXToleranceRad = 1e-9;
+constexpr double kStandoffToleranceM = 1e-6;
+
+struct ObjectiveData {
+    const HeadingCost *cost = nullptr;
+    const HeadingProblem *problem = nullptr;
+    std::vector<double> headings; // full vector, the held receivers at their held headings
+    std::vector<double> gradient;
+};
+
+double objective(const std::vector<double> &x, std::vector<double> &grad, void *data)
+{
+    auto *d = static_cast<ObjectiveData *>(data);
+    const std::vector<int> &free = d->problem->freeReceivers;
+    for (std::size_t k = 0; k < free.size(); ++k)
+        d->headings[free[k]] = x[k];
+    const double value = (*d->cost)(d->headings, grad.empty() ? nullptr : &d->gradient);
+    if (!std::isfinite(value)) {
+        std::fill(grad.begin(), grad.end(), 0.0);
+        return HUGE_VAL;
+    }
+    for (std::size_t k = 0; k < grad.size(); ++k) {
+        const double g = d->gradient[free[k]];
+        grad[k] = std::isfinite(g) ? g : 0.0;
+    }
+    return value;
+}
+
+struct ConstraintData {
+    const PolicyContext *context = nullptr;
+    int receiver = 0;
+    std::size_t variable = 0;
+};
+
+// -standoffMargin(i, theta_i) <= 0 (MODEL.md 7.6).
+double standoffConstraint(const std::vector<double> &x, std::vector<double> &grad, void *data)
+{
+    const auto *d = static_cast<const ConstraintData *>(data);
+    double dMargin = 0.0;
+    const double margin = d->context->standoffMargin(d->receiver, x[d->variable], &dMargin);
+    if (!grad.empty()) {
+        std::fill(grad.begin(), grad.end(), 0.0);
+        grad[d->variable] = -dMargin;
+    }
+    return -margin;
+}
+
+bool keepsStandoffAt(const PolicyContext &context, int receiver, double headingRad)
+{
+    return context.standoffM <= 0.0 || context.standoffMargin(receiver, headingRad) >= 0.0;
+}
+
+// Moves a heading that misses the standoff to the nearest point of the feasible intervals, just
+// inside; false if that does not keep it either.
+bool projectOntoStandoff(const PolicyContext &context, int receiver, double &headingRad)
+{
+    if (keepsStandoffAt(context, receiver, headingRad))
+        return true;
+    const std::vector<HeadingInterval> intervals = context.feasibleIntervals(receiver);
+    double bestDistance = std::numeric_limits<double>::infinity();
+    double best = headingRad;
+    const HeadingInterval *bestInterval = nullptr;
+    for (const HeadingInterval &a : intervals) {
+        const double nudge = std::min(1e-9, 0.5 * (a.hiRad - a.loRad));
+        const double candidate = std::clamp(headingRad, a.loRad + nudge, a.hiRad - nudge);
+        const double distance = std::abs(candidate - headingRad);
+        if (distance < bestDistance) {
+            bestDistance = distance;
+            best = candidate;
+            bestInterval = &a;
+        }
+    }
+    if (!bestInterval)
+        return false;
+    if (keepsStandoffAt(context, receiver, best)) {
+        headingRad = best;
+        return true;
+    }
+    const double middle = 0.5 * (bestInterval->loRad + bestInterval->hiRad);
+    if (keepsStandoffAt(context, receiver, middle)) {
+        headingRad = middle;
+        return true;
+    }
+    return false;
+}
+
+} // namespace
+
+HeadingProblem makeHeadingProblem(const PolicyContext &context)
+{
+    HeadingProblem problem;
+    problem.heldHeadingsRad = context.previousHeadings();
+    for (int i : context.mobileReceivers()) {
+        if (!(context.receivers[i].maxTurnRad > 0.0))
+            continue;
+        if (context.standoffM > 0.0 && context.feasibleIntervals(i).empty()) {
+            problem.heldHeadingsRad[i] = context.farthestHeading(i); // MODEL.md 7.6
+            continue;
+        }
+        problem.freeReceivers.push_back(i);
+    }
+    return problem;
+}
+
+int coarseGridPoints(int freeReceivers, int maxPoints)
+{
+    const int cap = std::max(3, maxPoints);
+    if (freeReceivers <= 0)
+        return cap;
+    auto fits = [freeReceivers](long long g) {
+        long long n = 1;
+        for (int r = 0; r < freeReceivers; ++r) {
+            n *= g;
+            if (n > kCoarseGridBudget)
+                return false;
+        }
+        return true;
+    };
+    if (!fits(3))
+        return 0;
+    int g = 3;
+    while (g < cap && fits(g + 1))
+        ++g;
+    return g;
+}
+
+HeadingGrid makeCoarseGrid(const PolicyContext &context, const HeadingProblem &problem, int pointsPerReceiver)
+{
+    HeadingGrid grid;
+    std::vector<char> free(context.receivers.size(), 0);
+    for (int i : problem.freeReceivers)
+        free[i] = 1;
+    for (int i : context.mobileReceivers()) {
+        grid.receivers.push_back(i);
+        if (!free[i]) {
+            grid.candidates.push_back({problem.heldHeadingsRad[i]});
+            continue;
+        }
+        std::vector<double> candidates;
+        for (double h : turnBoxHeadings(context, i, pointsPerReceiver))
+            if (context.keepsStandoff(i, h))
+                candidates.push_back(h);
+        if (context.standoffM > 0.0)
+            for (const HeadingInterval &a : context.feasibleIntervals(i))
+                candidates.push_back(0.5 * (a.loRad + a.hiRad));
+        if (candidates.empty())
+            candidates.push_back(problem.heldHeadingsRad[i]);
+        grid.candidates.push_back(std::move(candidates));
+    }
+    return grid;
+}
+
+std::vector<double> coordinateCoarsePass(const PolicyContext &context, const HeadingProblem &problem,
+                                         const HeadingCost &cost, const std::vector<double> &start,
+                                         int pointsPerReceiver, bool *finite)
+{
+    const HeadingGrid grid = makeCoarseGrid(context, problem, pointsPerReceiver);
+    std::vector<double> headings = start;
+    for (std::size_t l = 0; l < grid.receivers.size(); ++l)
+        headings[grid.receivers[l]] = grid.candidates[l].front();
+    bool anyFinite = false;
+    for (int sweep = 0; sweep < 2; ++sweep) {
+        for (std::size_t l = 0; l < grid.receivers.size(); ++l) {
+            if (grid.candidates[l].size() == 1)
+                continue;
+            // The receiver's current heading is one of its candidates after the first sweep, so a
+            // sweep never makes the cost worse.
+            const int i = grid.receivers[l];
+            double best = std::numeric_limits<double>::infinity();
+            double bestHeading = grid.candidates[l].front();
+            for (double h : grid.candidates[l]) {
+                headings[i] = h;
+                const double value = cost(headings, nullptr);
+                if (value < best) {
+                    best = value;
+                    bestHeading = h;
+                }
+            }
+            headings[i] = bestHeading;
+            anyFinite = anyFinite || std::isfinite(best);
+        }
+    }
+    if (finite)
+        *finite = anyFinite;
+    return headings;
+}
+
+std::vector<double> quasiNewtonHeadings(const PolicyContext &context, const HeadingProblem &problem,
+                                        const HeadingCost &cost, const std::vector<std::vector<double>> &starts)
+{
+    const std::vector<int> &free = problem.freeReceivers;
+    const std::size_t n = free.size();
+    std::vector<double> lower(n), upper(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const HeadingInterval box = context.turnBox(free[k]);
+        lower[k] = box.loRad;
+        upper[k] = box.hiRad;
+    }
+
+    std::vector<double> best = problem.heldHeadingsRad;
+    double bestValue = std::numeric_limits<double>::infinity();
+    bool haveBest = false;
+    // Accepts a point (the free receivers' headings) if it is finite, inside the boxes (after
+    // clamping) and keeps the standoff (after projection), and keeps it if it is the best so far.
+    auto consider = [&](const std::vector<double> &x) {
+        std::vector<double> headings = problem.heldHeadingsRad;
+        for (std::size_t k = 0; k < n; ++k) {
+            if (!std::isfinite(x[k]))
+                return;
+            double h = std::clamp(x[k], lower[k], upper[k]);
+            if (!projectOntoStandoff(context, free[k], h))
+                return;
+            headings[free[k]] = h;
+        }
+        double value = cost(headings, nullptr);
+        if (!std::isfinite(value))
+            value = std::numeric_limits<double>::infinity(); // valid, but any finite cost beats it
+        if (!haveBest || value < bestValue) {
+            best = headings;
+            bestValue = value;
+            haveBest = true;
+        }
+    };
+
+    if (n == 0)
+        return best;
+    const bool standoff = context.standoffM > 0.0;
+    std::vector<ConstraintData> constraints(n);
+    for (std::size_t k = 0; k < n; ++k)
+        constraints[k] = {&context, free[k], k};
+
+    for (const std::vector<double> &start : starts) {
+        std::vector<double> x(n);
+        for (std::size_t k = 0; k < n; ++k)
+            x[k] = std::isfinite(start[free[k]]) ? std::clamp(start[free[k]], lower[k], upper[k])
+                                                 : problem.heldHeadingsRad[free[k]];
+        consider(x);
+
+        ObjectiveData data{&cost, &problem, problem.heldHeadingsRad, std::vector<double>(context.receivers.size())};
+        try {
+            nlopt::opt opt(standoff ? nlopt::LD_SLSQP : nlopt::LD_LBFGS, static_cast<unsigned>(n));
+            opt.set_lower_bounds(lower);
+            opt.set_upper_bounds(upper);
+            opt.set_min_objective(objective, &data);
+            if (standoff)
+                for (ConstraintData &c : constraints)
+                    opt.add_inequality_constraint(standoffConstraint, &c, kStandoffToleranceM);
+            opt.set_xtol_rel(kRelativeXTolerance);
+            opt.set_xtol_abs(kAbsoluteXToleranceRad);
+            opt.set_maxeval(kMaxEvaluations);
+            double value = 0.0;
+            opt.optimize(x, value);
+        } catch (const std::exception &) {
+            // Roundoff-limited and forced stops still leave NLopt's best point in x; anything
+            // else leaves a point that consider() rejects or that loses to the start.
+        }
+        consider(x);
+    }
+    return best;
+}
+
+} // namespace msts

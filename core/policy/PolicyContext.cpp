@@ -1,0 +1,207 @@
+#include "policy/PolicyContext.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace msts {
+
+std::vector<int> PolicyContext::mobileReceivers() const
+{
+    std::vector<int> ids;
+    for (int i = 0; i < receiverCount(); ++i)
+        if (receivers[i].mobile)
+            ids.push_back(i);
+    return ids;
+}
+
+std::vector<double> PolicyContext::previousHeadings() const
+{
+    std::vector<double> headings;
+    headings.reserve(receivers.size());
+    for (const ReceiverKinematics &r : receivers)
+        headings.push_back(r.headingRad);
+    return headings;
+}
+
+void PolicyContext::moveAlong(int receiver, const Vec2 &headingUnit, Vec2 &positionM, Vec2 &velocityMps) const
+{
+    const ReceiverKinematics &previous = receivers[receiver];
+    velocityMps = previous.mobile ? Vec2(previous.speedMps * headingUnit) : Vec2::Zero();
+    positionM = previous.positionM + stepS * velocityMps; // eq. (15); a fixed receiver stays
+}
+
+ReceiverKinematics PolicyContext::receiverAt(int receiver, double headingRad) const
+{
+    ReceiverKinematics next = receivers[receiver];
+    moveAlong(receiver, unitVector(headingRad), next.positionM, next.velocityMps);
+    if (next.mobile)
+        next.headingRad = headingRad;
+    return next;
+}
+
+Mat4 PolicyContext::receiverInformation(int target, int receiver, double headingRad, Mat4 *dPhi,
+                                        int *usableChannels) const
+{
+    return receiverInformation(target, receiver, unitVector(headingRad), dPhi, usableChannels);
+}
+
+Mat4 PolicyContext::receiverInformation(int target, int receiver, const Vec2 &headingUnit, Mat4 *dPhi,
+                                        int *usableChannels) const
+{
+    Mat4 phi = Mat4::Zero();
+    if (!dPhi) {
+        const int usable = addReceiverInformation(target, receiver, headingUnit, phi);
+        if (usableChannels)
+            *usableChannels = usable;
+        return phi;
+    }
+    const ReceiverKinematics &previous = receivers[receiver];
+    Vec2 position;
+    Vec2 velocity;
+    moveAlong(receiver, headingUnit, position, velocity);
+    const Vec4 &x = targets[target].x;
+    int usable = 0;
+    dPhi->setZero();
+    for (int j = 0; j < transmitterCount(); ++j) {
+        const ChannelGeometry geometry{transmitters[j].positionM, transmitters[j].velocityMps, position, velocity};
+        const ChannelRadar &r = channelRadar(target, j, receiver);
+        const ChannelEvaluation ch = evaluateChannel(r, x, geometry);
+        if (!ch.usable)
+            continue;
+        ++usable;
+        phi += channelInformation(ch);
+        if (previous.mobile) {
+            // d r/d theta = V dt [-sin, cos], d v/d theta = V [-sin, cos].
+            const Vec2 perpendicular = previous.speedMps * Vec2(-headingUnit.y(), headingUnit.x());
+            const ChannelSensitivity s = channelSensitivity(r, x, geometry, ch, stepS * perpendicular, perpendicular);
+            *dPhi += channelInformationDerivative(ch, s);
+        }
+    }
+    if (usableChannels)
+        *usableChannels = usable;
+    return phi;
+}
+
+int PolicyContext::addReceiverInformation(int target, int receiver, const Vec2 &headingUnit, Mat4 &phi) const
+{
+    ChannelGeometry geometry;
+    moveAlong(receiver, headingUnit, geometry.receiverPositionM, geometry.receiverVelocityMps);
+    const Vec4 &x = targets[target].x;
+    int usable = 0;
+    for (int j = 0; j < transmitterCount(); ++j) {
+        geometry.transmitterPositionM = transmitters[j].positionM;
+        geometry.transmitterVelocityMps = transmitters[j].velocityMps;
+        usable += addChannelInformation(channelRadar(target, j, receiver), x, geometry, phi) ? 1 : 0;
+    }
+    return usable;
+}
+
+HeadingInterval PolicyContext::turnBox(int receiver) const
+{
+    const ReceiverKinematics &r = receivers[receiver];
+    return {r.headingRad - r.maxTurnRad, r.headingRad + r.maxTurnRad};
+}
+
+double PolicyContext::standoffMargin(int receiver, double headingRad, double *dMargin) const
+{
+    const ReceiverKinematics rx = receiverAt(receiver, headingRad);
+    const Vec2 dPosition = stepS * rx.speedMps * Vec2(-std::sin(headingRad), std::cos(headingRad));
+    double best = std::numeric_limits<double>::infinity();
+    double bestDerivative = 0.0;
+    for (const PredictedTarget &t : targets) {
+        const Vec2 offset = rx.positionM - positionOf(t.x);
+        const double d = offset.norm();
+        if (d < best) {
+            best = d;
+            bestDerivative = d > 0.0 ? offset.dot(dPosition) / d : 0.0;
+        }
+    }
+    if (dMargin)
+        *dMargin = rx.mobile ? bestDerivative : 0.0;
+    return best - standoffM;
+}
+
+std::vector<HeadingInterval> PolicyContext::feasibleIntervals(int receiver) const
+{
+    const HeadingInterval box = turnBox(receiver);
+    if (standoffM <= 0.0 || !receivers[receiver].mobile)
+        return {box};
+    const ReceiverKinematics &r = receivers[receiver];
+    const double s = stepS * r.speedMps;
+    // Forbidden sets: |r0 + s u(theta) - p| < d_min  <=>  cos(theta - phi) > kappa, phi the bearing
+    // of the target from r0, kappa = (D^2 + s^2 - d_min^2) / (2 s D). Collect them as intervals of
+    // theta, then subtract them from the box.
+    std::vector<HeadingInterval> forbidden;
+    for (const PredictedTarget &t : targets) {
+        const Vec2 toTarget = positionOf(t.x) - r.positionM;
+        const double D = toTarget.norm();
+        if (D <= 0.0 || s <= 0.0) {
+            if (D < standoffM)
+                return {};
+            continue;
+        }
+        const double kappa = (D * D + s * s - standoffM * standoffM) / (2.0 * s * D);
+        if (kappa >= 1.0)
+            continue; // every heading keeps it
+        if (kappa < -1.0)
+            return {}; // no heading keeps it
+        const double halfWidth = std::acos(kappa);
+        const double bearing = std::atan2(toTarget.y(), toTarget.x());
+        // Bring the forbidden arc's centre near the box centre; it may appear twice around.
+        const double centre = r.headingRad + wrapAngle(bearing - r.headingRad);
+        for (double shift : {-2.0 * kPi, 0.0, 2.0 * kPi})
+            forbidden.push_back({centre + shift - halfWidth, centre + shift + halfWidth});
+    }
+    std::vector<HeadingInterval> feasible{box};
+    for (const HeadingInterval &f : forbidden) {
+        std::vector<HeadingInterval> next;
+        for (const HeadingInterval &a : feasible) {
+            if (f.hiRad <= a.loRad || f.loRad >= a.hiRad) {
+                next.push_back(a);
+                continue;
+            }
+            if (f.loRad > a.loRad)
+                next.push_back({a.loRad, f.loRad});
+            if (f.hiRad < a.hiRad)
+                next.push_back({f.hiRad, a.hiRad});
+        }
+        feasible.swap(next);
+    }
+    std::sort(feasible.begin(), feasible.end(),
+              [](const HeadingInterval &a, const HeadingInterval &b) { return a.loRad < b.loRad; });
+    return feasible;
+}
+
+double PolicyContext::farthestHeading(int receiver) const
+{
+    // The margin is smooth and has few extrema over the box: a fine scan, then a golden-section
+    // polish around the best sample.
+    const HeadingInterval box = turnBox(receiver);
+    constexpr int kSamples = 181;
+    double bestHeading = box.loRad;
+    double bestMargin = -std::numeric_limits<double>::infinity();
+    for (int s = 0; s < kSamples; ++s) {
+        const double h = box.loRad + (box.hiRad - box.loRad) * s / (kSamples - 1);
+        const double m = standoffMargin(receiver, h);
+        if (m > bestMargin) {
+            bestMargin = m;
+            bestHeading = h;
+        }
+    }
+    const double step = (box.hiRad - box.loRad) / (kSamples - 1);
+    double lo = std::max(box.loRad, bestHeading - step);
+    double hi = std::min(box.hiRad, bestHeading + step);
+    const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+    for (int it = 0; it < 40; ++it) {
+        const double a = hi - g * (hi - lo);
+        const double b = lo + g * (hi - lo);
+        if (standoffMargin(receiver, a) >= standoffMargin(receiver, b))
+            hi = b;
+        else
+            lo = a;
+    }
+    const double polished = 0.5 * (lo + hi);
+    return standoffMargin(receiver, polished) >= bestMargin ? polished : bestHeading;
+}
+
+} // namespace msts

@@ -1,0 +1,104 @@
+#pragma once
+// What a heading policy sees at step k (MODEL.md sec. 7): the predicted targets, the receivers at
+// k-1 and the transmitters at k. A candidate heading theta_i fixes receiver i's position and
+// velocity at k, hence its channels' H and R at the prediction, and its information term
+// Phi_i(theta_i) = sum_j H_ij^T R_ij^-1 H_ij; Phi = sum_i Phi_i (eq. 22).
+#include "radar/DelayDopplerModel.h"
+
+#include <vector>
+
+namespace msts {
+
+struct ReceiverKinematics {
+    Vec2 positionM = Vec2::Zero();
+    Vec2 velocityMps = Vec2::Zero();
+    double headingRad = 0.0;
+    double speedMps = 0.0;
+    double maxTurnRad = 0.0; // C_i
+    bool mobile = true;
+};
+
+struct TransmitterKinematics {
+    Vec2 positionM = Vec2::Zero();
+    Vec2 velocityMps = Vec2::Zero();
+};
+
+struct PredictedTarget {
+    Vec4 x = Vec4::Zero();          // x_k|k-1
+    Mat4 P = Mat4::Identity();      // P_k|k-1
+    Mat4 information = Mat4::Identity(); // P_k|k-1^-1
+    double weight = 1.0;
+};
+
+// A feasible interval of headings [loRad, hiRad] (unwrapped, loRad <= hiRad, inside the turn box).
+struct HeadingInterval {
+    double loRad = 0.0;
+    double hiRad = 0.0;
+};
+
+class PolicyContext {
+public:
+    double stepS = 1.0;
+    std::vector<ReceiverKinematics> receivers;       // at k-1
+    std::vector<TransmitterKinematics> transmitters; // at k
+    std::vector<PredictedTarget> targets;
+    // radar[(t * M + j) * N + i]: the constants of channel (target t, transmitter j, receiver i).
+    std::vector<ChannelRadar> radar;
+    Mat4 A = Mat4::Identity();
+    Mat4 Q = Mat4::Zero(); // the filter's Q (ECM's tr(W Q))
+    Vec4 ecmWeights{1.0, 1.0, 1.0, 1.0};
+    double standoffM = 0.0;
+
+    int receiverCount() const { return static_cast<int>(receivers.size()); }
+    int transmitterCount() const { return static_cast<int>(transmitters.size()); }
+    int targetCount() const { return static_cast<int>(targets.size()); }
+    // Indices of the receivers a policy controls, in scenario order.
+    std::vector<int> mobileReceivers() const;
+    const ChannelRadar &channelRadar(int target, int transmitter, int receiver) const
+    {
+        return radar[(static_cast<std::size_t>(target) * transmitters.size() + transmitter) * receivers.size() + receiver];
+    }
+
+    // The headings that keep every receiver on its previous heading (the Jacobi point of MIA and
+    // the first start of the quasi-Newton solvers).
+    std::vector<double> previousHeadings() const;
+
+    // Receiver i at step k if it flies heading theta (a fixed receiver stays where it is).
+    ReceiverKinematics receiverAt(int receiver, double headingRad) const;
+
+    // Phi_i(theta) for target t. With dPhi, also dPhi_i/dtheta. usableChannels counts the channels
+    // that were not excluded (MODEL.md sec. 4).
+    Mat4 receiverInformation(int target, int receiver, double headingRad, Mat4 *dPhi = nullptr,
+                             int *usableChannels = nullptr) const;
+    // The same for the heading whose unit vector [cos, sin] is given (MIA's fixed sample headings
+    // precompute theirs: the sine and cosine are a third of the cost).
+    Mat4 receiverInformation(int target, int receiver, const Vec2 &headingUnit, Mat4 *dPhi = nullptr,
+                             int *usableChannels = nullptr) const;
+
+    // Adds Phi_i for the heading along headingUnit to phi, in place (MIA's inner loop adds it to
+    // the other receivers' sum); returns the number of usable channels.
+    int addReceiverInformation(int target, int receiver, const Vec2 &headingUnit, Mat4 &phi) const;
+
+    // The turn box of receiver i: [theta_prev - C_i, theta_prev + C_i].
+    HeadingInterval turnBox(int receiver) const;
+
+    // Standoff (MODEL.md 7.6): the distance margin min_t |r_i,k(theta) - p_t,k|k-1| - d_min, and its
+    // derivative with respect to theta. Positive or zero: the heading keeps the standoff.
+    double standoffMargin(int receiver, double headingRad, double *dMargin = nullptr) const;
+    bool keepsStandoff(int receiver, double headingRad) const
+    {
+        return standoffM <= 0.0 || standoffMargin(receiver, headingRad) >= 0.0;
+    }
+    // The parts of the turn box that keep the standoff, in increasing order; the whole box when
+    // the standoff is off; empty when no heading of the box keeps it.
+    std::vector<HeadingInterval> feasibleIntervals(int receiver) const;
+    // The heading of the box that maximises the smallest distance to the predicted targets: what a
+    // receiver takes when no feasible heading keeps the standoff.
+    double farthestHeading(int receiver) const;
+
+private:
+    // Receiver i's position and velocity at k when it flies along headingUnit (eq. 15).
+    void moveAlong(int receiver, const Vec2 &headingUnit, Vec2 &positionM, Vec2 &velocityMps) const;
+};
+
+} // namespace msts

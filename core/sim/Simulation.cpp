@@ -1,0 +1,262 @@
+#include "sim/Simulation.h"
+
+#include <Eigen/Cholesky>
+#include <chrono>
+#include <stdexcept>
+
+namespace msts {
+namespace {
+
+Vec4 drawInitialEstimate(const Scenario &scenario, int target, std::uint64_t runIndex)
+{
+    const Target &t = scenario.targets[target];
+    const InitialEstimate estimate = t.initialEstimate.value_or(scenario.filter.initialEstimate);
+    const Vec4 truth = t.initialState();
+    switch (estimate.kind) {
+    case InitialEstimateKind::Truth:
+        return truth;
+    case InitialEstimateKind::Explicit:
+        return estimate.value;
+    case InitialEstimateKind::Perturbed:
+        break;
+    }
+    RandomStream stream(scenario.seed, runIndex, StreamKind::InitialEstimate,
+                        {static_cast<std::uint32_t>(target)});
+    Vec4 x = truth;
+    for (int s = 0; s < 4; ++s)
+        x[s] += std::sqrt(scenario.filter.initialCovariance[s]) * stream.normal();
+    return x;
+}
+
+bool insideTurnBox(double headingRad, const ReceiverKinematics &r)
+{
+    return std::isfinite(headingRad) && std::abs(wrapAngle(headingRad - r.headingRad)) <= r.maxTurnRad + 1e-9;
+}
+
+} // namespace
+
+Simulation::Simulation(const Scenario &scenario, std::uint64_t runIndex, const std::string &policyName)
+    : m_scenario(scenario)
+    , m_policyName(policyName.empty() ? scenario.policy.name : policyName)
+{
+    m_scenario.policy.name = m_policyName;
+    m_policy = makePolicy(m_policyName, PolicySetup{m_scenario, runIndex});
+    if (!m_policy)
+        throw std::invalid_argument("unknown policy '" + m_policyName + "'");
+    m_receiversMove = m_policy->movesReceivers();
+
+    const double dt = m_scenario.time.stepS;
+    m_A = transitionMatrix(dt);
+    m_filterQ = m_scenario.filter.processNoise.asDiagonal();
+    const int M = static_cast<int>(m_scenario.transmitters.size());
+    const int N = static_cast<int>(m_scenario.receivers.size());
+    const int T = static_cast<int>(m_scenario.targets.size());
+
+    for (int t = 0; t < T; ++t)
+        for (int j = 0; j < M; ++j)
+            for (int i = 0; i < N; ++i)
+                m_radar.push_back(makeChannelRadar(m_scenario.transmitters[j], m_scenario.receivers[i],
+                                                   m_scenario.targets[t], m_scenario));
+
+    const Mat4 P0 = m_scenario.filter.initialCovariance.asDiagonal();
+    for (int t = 0; t < T; ++t) {
+        const Target &target = m_scenario.targets[t];
+        m_truth.push_back(target.initialState());
+        m_truthQ.push_back(target.processNoise.asDiagonal());
+        m_filters.emplace_back(drawInitialEstimate(m_scenario, t, runIndex), P0);
+        m_pcrlb.emplace_back(P0);
+        m_truthStreams.emplace_back(m_scenario.seed, runIndex, StreamKind::TargetTruth,
+                                    std::initializer_list<std::uint32_t>{static_cast<std::uint32_t>(t)});
+        for (int j = 0; j < M; ++j)
+            for (int i = 0; i < N; ++i)
+                m_noiseStreams.emplace_back(m_scenario.seed, runIndex, StreamKind::MeasurementNoise,
+                                            std::initializer_list<std::uint32_t>{static_cast<std::uint32_t>(t),
+                                                                                 static_cast<std::uint32_t>(j),
+                                                                                 static_cast<std::uint32_t>(i)});
+    }
+    for (const Receiver &r : m_scenario.receivers) {
+        ReceiverKinematics k;
+        k.positionM = r.positionM;
+        k.headingRad = degToRad(r.headingDeg);
+        k.speedMps = r.speedMps;
+        k.maxTurnRad = degToRad(r.maxTurnDegPerStep);
+        k.mobile = r.mobile && m_receiversMove;
+        k.velocityMps = k.mobile ? Vec2(k.speedMps * unitVector(k.headingRad)) : Vec2::Zero();
+        m_receivers.push_back(k);
+    }
+    m_counters.diverged.assign(T, 0);
+
+    m_initial.step = 0;
+    m_initial.timeS = 0.0;
+    recordPlatforms(m_initial);
+    recordTracks(m_initial);
+}
+
+Simulation::~Simulation() = default;
+
+std::vector<TransmitterKinematics> Simulation::transmittersAt(int k) const
+{
+    std::vector<TransmitterKinematics> txs;
+    for (const Transmitter &tx : m_scenario.transmitters)
+        txs.push_back({tx.positionM + m_scenario.time.timeAt(k) * tx.velocityMps, tx.velocityMps}); // p_j,k = p_j,0 + k dt u_j
+    return txs;
+}
+
+PolicyContext Simulation::makePolicyContext(const std::vector<Ekf> &predictedFilters, int k) const
+{
+    PolicyContext context;
+    context.stepS = m_scenario.time.stepS;
+    context.receivers = m_receivers;
+    context.transmitters = transmittersAt(k);
+    for (std::size_t t = 0; t < predictedFilters.size(); ++t) {
+        PredictedTarget target;
+        target.x = predictedFilters[t].state();
+        target.P = predictedFilters[t].covariance();
+        target.information = target.P.ldlt().solve(Mat4::Identity());
+        target.weight = m_scenario.targets[t].weight;
+        context.targets.push_back(target);
+    }
+    context.radar = m_radar;
+    context.A = m_A;
+    context.Q = m_filterQ;
+    context.ecmWeights = m_scenario.policy.ecmWeights;
+    context.standoffM = m_scenario.policy.standoffM;
+    return context;
+}
+
+const StepRecord &Simulation::step()
+{
+    if (finished())
+        return m_current;
+    const int k = ++m_k;
+    const int M = static_cast<int>(m_scenario.transmitters.size());
+    const int N = static_cast<int>(m_scenario.receivers.size());
+    const int T = static_cast<int>(m_scenario.targets.size());
+    StepRecord &record = m_current;
+    record = StepRecord{};
+    record.step = k;
+    record.timeS = m_scenario.time.timeAt(k);
+
+    // 1. predict every target's filter to k.
+    for (Ekf &filter : m_filters)
+        filter.predict(m_A, m_filterQ);
+
+    // 2. the policy chooses theta_k from the predictions and the receivers at k-1.
+    const PolicyContext context = makePolicyContext(m_filters, k);
+    const auto started = std::chrono::steady_clock::now();
+    HeadingDecision decision = m_policy->decide(context);
+    const auto stopped = std::chrono::steady_clock::now();
+    record.computeUs = std::chrono::duration<double, std::micro>(stopped - started).count();
+    record.costKind = decision.costKind;
+    record.cost = decision.cost;
+    if (record.costKind != CostKind::None && !std::isfinite(record.cost))
+        record.costKind = CostKind::None; // never a non-finite number in an output
+    m_counters.priorFallbacks += decision.priorFallbacks;
+
+    // 3. receivers move with theta_k; transmitters move to p_j,k.
+    for (int i = 0; i < N; ++i) {
+        ReceiverKinematics &r = m_receivers[i];
+        if (!r.mobile)
+            continue;
+        double heading = i < static_cast<int>(decision.headingsRad.size()) ? decision.headingsRad[i] : r.headingRad;
+        if (!insideTurnBox(heading, r)) {
+            ++m_counters.invalidHeadings;
+            heading = std::isfinite(heading)
+                ? r.headingRad + std::clamp(wrapAngle(heading - r.headingRad), -r.maxTurnRad, r.maxTurnRad)
+                : r.headingRad;
+        }
+        r = context.receiverAt(i, heading);
+    }
+    const std::vector<TransmitterKinematics> transmitters = transmittersAt(k);
+
+    // 4. the true targets move to x_k.
+    for (int t = 0; t < T; ++t) {
+        Vec4 w;
+        for (int s = 0; s < 4; ++s)
+            w[s] = std::sqrt(m_scenario.targets[t].processNoise[s]) * m_truthStreams[t].normal();
+        m_truth[t] = m_A * m_truth[t] + w;
+    }
+
+    // 5.-6. each channel measures at the true geometry; each filter updates at the predicted one.
+    const MeasurementKind kind = m_scenario.measurement.kind;
+    record.measurements.resize(static_cast<std::size_t>(T) * M * N);
+    std::vector<ChannelEvaluation> predicted(static_cast<std::size_t>(M) * N);
+    for (int t = 0; t < T; ++t) {
+        std::vector<Ekf::Observation> observations;
+        Mat4 phiAtTruth = Mat4::Zero();
+        const Vec4 xPredicted = m_filters[t].state();
+        for (int j = 0; j < M; ++j)
+            for (int i = 0; i < N; ++i) {
+                const std::size_t c = (static_cast<std::size_t>(t) * M + j) * N + i;
+                const ChannelGeometry geometry{transmitters[j].positionM, transmitters[j].velocityMps,
+                                               m_receivers[i].positionM, m_receivers[i].velocityMps};
+                // Two normals every step whether or not the channel is used: paired comparisons.
+                const Vec2 n{m_noiseStreams[c].normal(), m_noiseStreams[c].normal()};
+                const ChannelEvaluation truth = evaluateChannel(m_radar[c], m_truth[t], geometry, kind);
+                ChannelEvaluation &prediction = predicted[static_cast<std::size_t>(j) * N + i];
+                prediction = evaluateChannel(m_radar[c], xPredicted, geometry, kind);
+                MeasurementRecord &out = record.measurements[c];
+                if (!truth.usable) {
+                    ++m_counters.excludedChannels;
+                    continue;
+                }
+                phiAtTruth += channelInformation(truth);
+                const Vec2 sigma = truth.rDiag.cwiseSqrt();
+                const Vec2 z = m_scenario.measurement.noise ? Vec2(truth.z + sigma.cwiseProduct(n)) : truth.z;
+                const double lambda = m_radar[c].wavelengthM;
+                out.ok = true;
+                out.delayS = delaySFromRangeSumM(z[0]);
+                out.dopplerHz = dopplerHzFromRangeRateMps(z[1], lambda);
+                out.sigmaDelayS = delaySFromRangeSumM(sigma[0]);
+                out.sigmaDopplerHz = dopplerHzFromRangeRateMps(sigma[1], lambda);
+                out.snrDb = linearToDb(truth.snr);
+                if (!prediction.usable) {
+                    ++m_counters.excludedChannels;
+                    continue;
+                }
+                observations.push_back({&prediction, z});
+            }
+        if (!m_filters[t].update(observations))
+            ++m_counters.rejectedUpdates;
+        m_pcrlb[t].advance(m_A, m_truthQ[t], phiAtTruth);
+    }
+
+    // 7. metrics.
+    recordPlatforms(record);
+    recordTracks(record);
+    return record;
+}
+
+void Simulation::recordPlatforms(StepRecord &record) const
+{
+    record.platforms.clear();
+    for (const TransmitterKinematics &tx : transmittersAt(record.step)) {
+        PlatformRecord p{tx.positionM, tx.velocityMps, std::nullopt};
+        if (tx.velocityMps.squaredNorm() > 0.0)
+            p.headingDeg = headingDegForOutput(std::atan2(tx.velocityMps.y(), tx.velocityMps.x()));
+        record.platforms.push_back(p);
+    }
+    for (const ReceiverKinematics &r : m_receivers)
+        record.platforms.push_back({r.positionM, r.velocityMps, headingDegForOutput(r.headingRad)});
+}
+
+void Simulation::recordTracks(StepRecord &record)
+{
+    record.tracks.clear();
+    for (std::size_t t = 0; t < m_filters.size(); ++t) {
+        TrackRecord track;
+        track.truth = m_truth[t];
+        track.estimate = m_filters[t].state();
+        track.covariance = m_filters[t].covariance();
+        const Vec4 e = track.estimate - track.truth;
+        track.positionErrorM = e.head<2>().norm();
+        track.velocityErrorMps = e.tail<2>().norm();
+        track.nees = m_filters[t].nees(track.truth);
+        track.pcrlbPositionM = m_pcrlb[t].positionBoundM();
+        if (track.positionErrorM > m_scenario.divergenceM)
+            m_counters.diverged[t] = 1;
+        record.tracks.push_back(track);
+    }
+}
+
+} // namespace msts
