@@ -16,3 +16,18 @@ foreach(source ${MSTS_TEST_SOURCES})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
 endforeach()
+
+# Every relative link of the README and of docs/ resolves inside the repository
+# (check_markdown_links.cmake); and the check itself finds each kind of broken link in a fixture.
+file(GLOB MSTS_DOC_PAGES RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+list(PREPEND MSTS_DOC_PAGES README.md)
+list(JOIN MSTS_DOC_PAGES "," MSTS_DOC_PAGES)
+add_test(NAME readme_links
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DFILES=${MSTS_DOC_PAGES}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_markdown_links.cmake)
+add_test(NAME readme_links_detects_broken
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/markdown_links -DFILES=links.md
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_markdown_links.cmake)
+# Passes only if all four broken links of the fixture are reported and the check fails.
+set_tests_properties(readme_links_detects_broken PROPERTIES
+  PASS_REGULAR_EXPRESSION "links.md:12: 'does-not-exist.md' does not exist.*links.md:12: '../../outside-the-fixture.md' points outside the repository.*links.md:13: '/etc/hostname' is an absolute path.*links.md:16: 'missing-reference.md' does not exist.*4 broken link")
