@@ -1,6 +1,8 @@
 #pragma once
 // The scenario as the core uses it: every field of FORMATS.md, resolved (defaults filled in).
 // Units as in the file (degrees for angles); the core converts to radians where it computes.
+// Equality is field by field and exact (one ulp is a difference), with no tolerance: the app uses
+// it to tell whether an edit changed anything, the tests to check a save/load round trip.
 #include "model/Geometry.h"
 
 #include <algorithm>
@@ -25,6 +27,8 @@ struct Transmitter {
 
     double wavelengthM() const { return kSpeedOfLightMps / carrierHz; }
     bool isMoving() const { return velocityMps.squaredNorm() > 0.0; }
+
+    bool operator==(const Transmitter &) const = default;
 };
 
 struct Receiver {
@@ -36,6 +40,8 @@ struct Receiver {
     double gainDb = 30.0;
     double noiseFigureDb = 5.0;
     bool mobile = true;
+
+    bool operator==(const Receiver &) const = default;
 };
 
 enum class InitialEstimateKind { Truth, Perturbed, Explicit };
@@ -43,6 +49,8 @@ enum class InitialEstimateKind { Truth, Perturbed, Explicit };
 struct InitialEstimate {
     InitialEstimateKind kind = InitialEstimateKind::Truth;
     Vec4 value = Vec4::Zero(); // only for Explicit
+
+    bool operator==(const InitialEstimate &) const = default;
 };
 
 struct Target {
@@ -60,6 +68,8 @@ struct Target {
         const Vec2 v = speedMps * unitVector(degToRad(headingDeg));
         return {positionM.x(), positionM.y(), v.x(), v.y()};
     }
+
+    bool operator==(const Target &) const = default;
 };
 
 struct TimeConfig {
@@ -67,6 +77,8 @@ struct TimeConfig {
     double durationS = 1500.0;
     int steps() const { return static_cast<int>(std::llround(durationS / stepS)); }
     double timeAt(int k) const { return k * stepS; } // multiplied, never accumulated
+
+    bool operator==(const TimeConfig &) const = default;
 };
 
 enum class MeasurementKind { Delay, Tdoa };
@@ -76,12 +88,16 @@ struct MeasurementConfig {
     bool noise = true;
     double floorDelayS = 0.0;
     double floorDopplerHz = 0.0;
+
+    bool operator==(const MeasurementConfig &) const = default;
 };
 
 struct FilterConfig {
     Vec4 processNoise{50.0, 50.0, 3.0, 3.0};
     Vec4 initialCovariance{1.0, 1.0, 1.0, 1.0};
     InitialEstimate initialEstimate;
+
+    bool operator==(const FilterConfig &) const = default;
 };
 
 enum class SolverKind { Grid, QuasiNewton, Auto };
@@ -99,6 +115,8 @@ struct PolicyConfig {
     {
         return miaSamples > 0 ? miaSamples : std::max(10, 4 * transmitterCount + 2);
     }
+
+    bool operator==(const PolicyConfig &) const = default;
 };
 
 struct Scenario {
@@ -129,6 +147,8 @@ struct Scenario {
             return policy.solver;
         return mobileReceiverCount() <= 2 ? SolverKind::Grid : SolverKind::QuasiNewton;
     }
+
+    bool operator==(const Scenario &) const = default;
 };
 
 } // namespace msts
