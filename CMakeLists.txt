@@ -13,6 +13,21 @@ find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(NLopt 2.7 REQUIRED CONFIG)
 qt_standard_project_setup()
 
+# libFuzzer targets for the scenario parser (tests/fuzz/, README "Fuzzing"), in a build folder of
+# their own. libFuzzer needs clang, and every library the targets link must carry the coverage
+# instrumentation, so the flags apply to the whole build.
+option(MSTS_FUZZ "Build the libFuzzer targets (clang; instruments everything)" OFF)
+if(MSTS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MSTS_FUZZ=ON needs clang for libFuzzer, but the C++ compiler is "
+            "${CMAKE_CXX_COMPILER_ID} (${CMAKE_CXX_COMPILER}). Configure a new build folder with "
+            "-DCMAKE_CXX_COMPILER=clang++ -DMSTS_FUZZ=ON.")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(CTest)
 
 # A separate ThreadSanitizer build of the app's threading (not part of CI):

@@ -16,3 +16,6 @@ foreach(source ${MSTS_TEST_SOURCES})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
 endforeach()
+
+# Not Qt Tests: the fuzz targets' corpus replay (its sources are not named tst_*.cpp).
+add_subdirectory(fuzz)
