@@ -49,3 +49,37 @@ add_subdirectory(app)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# Installing and packaging (README "Install"). The programs install from app/; here the freedesktop
+# files (the menu entry and its icon) and the example scenarios.
+include(GNUInstallDirs)
+install(FILES resources/msts-studio.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES resources/icons/msts-studio.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+file(GLOB MSTS_SCENARIO_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.msts.json)
+install(FILES ${MSTS_SCENARIO_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/msts/scenarios)
+
+# `cpack -G DEB` in the build folder: a .deb for Debian 12 that installs under /usr. The
+# dependencies are what dpkg-shlibdeps reports for the installed msts and msts-studio (the X11
+# platform plugin is in libqt6gui6, the SVG icon engine in libqt6svg6; NLopt is its C library),
+# declared here so that making the package needs no dpkg-dev.
+set(CPACK_PACKAGE_NAME msts)
+set(CPACK_PACKAGE_VENDOR "MSTS")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Multistatic Tracking Studio: UAV headings for multistatic radar tracking")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "MSTS maintainers <maintainers@users.noreply.multistatictracking.example>")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
+    "Plans how a team of UAVs, the receivers of a multistatic radar, should
+fly to track a moving target: an extended Kalman filter fuses their delay
+and Doppler measurements and a policy (ECM, MII, MIA, random, fixed) picks
+each UAV's turn-rate-limited heading every step.
+
+msts-studio is the desktop app (map, live tracks, errors, policy
+comparison); msts is the command line for runs, Monte Carlo studies, the
+paper's figures, benchmarks and scenario validation. Example scenarios
+are in /usr/share/msts/scenarios.")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "libc6 (>= 2.35), libgcc-s1 (>= 4.0), libstdc++6 (>= 12), libqt6core6 (>= 6.4.0), libqt6gui6 (>= 6.4.0), libqt6widgets6 (>= 6.4.0), libqt6charts6 (>= 6.4.0), libqt6svg6 (>= 6.4.0), libqt6concurrent6 (>= 6.4.0), libnlopt0 (>= 2.7.0)")
+include(CPack)

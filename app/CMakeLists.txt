@@ -10,3 +10,7 @@ target_link_libraries(msts-studio PRIVATE msts_ui msts_warnings)
 
 qt_add_executable(msts-studio-bench ${CMAKE_CURRENT_SOURCE_DIR}/studio-bench/main.cpp)
 target_link_libraries(msts-studio-bench PRIVATE msts_ui msts_warnings)
+
+# `cmake --install` (README "Install"): the two programs, into bin/. The benchmark stays in the build.
+include(GNUInstallDirs)
+install(TARGETS msts msts-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

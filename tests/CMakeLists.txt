@@ -19,3 +19,6 @@ endforeach()
 
 # Not Qt Tests: the fuzz targets' corpus replay (its sources are not named tst_*.cpp).
 add_subdirectory(fuzz)
+
+# `cmake --install` into a folder of the build: the files land where README "Install" says.
+add_subdirectory(install)
