@@ -2,7 +2,9 @@
 """Writes the hand-made reproducers of corpus/scenario/ and corpus/set/ (the seeds libFuzzer
 starts from and the replay test feeds on every CTest run). Run from anywhere; it rewrites only
 the files it names, so inputs the fuzzer found and that were added by hand stay. Each is small:
-the multi-megabyte cases live in the scenario tests, which generate them."""
+the multi-megabyte cases live in the scenario tests, which generate them.
+corpus/*/found/ holds inputs the fuzzers generated that reach code the seeds do not (kept by
+libFuzzer's -merge=1), as they are."""
 import json
 import pathlib
 import shutil
