@@ -5,10 +5,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     const QByteArray json(reinterpret_cast<const char *>(data), static_cast<qsizetype>(size));
-    msts::fuzz::checkRoundTrip(msts::parseScenario(json, "fuzz.msts.json"));
+    const std::string source = "fuzz.msts.json";
+    msts::fuzz::checkRoundTrip(msts::parseScenario(json, source), source);
     return 0;
 }

@@ -47,6 +47,7 @@ std::vector<std::string> splitOverrides(const std::string &input)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     const std::string input(reinterpret_cast<const char *>(data), size);
-    msts::fuzz::checkRoundTrip(msts::parseScenario(paperScenario(), "paper-2010.msts.json", splitOverrides(input)));
+    const std::string source = "paper-2010.msts.json";
+    msts::fuzz::checkRoundTrip(msts::parseScenario(paperScenario(), source, splitOverrides(input)), source);
     return 0;
 }
