@@ -34,3 +34,9 @@ add_test(NAME readme_links_detects_broken
 # Passes only if all four broken links of the fixture are reported and the check fails.
 set_tests_properties(readme_links_detects_broken PROPERTIES
   PASS_REGULAR_EXPRESSION "links.md:12: 'does-not-exist.md' does not exist.*links.md:12: '../../outside-the-fixture.md' points outside the repository.*links.md:13: '/etc/hostname' is an absolute path.*links.md:16: 'missing-reference.md' does not exist.*4 broken link")
+
+# Not Qt Tests: the fuzz targets' corpus replay (its sources are not named tst_*.cpp).
+add_subdirectory(fuzz)
+
+# `cmake --install` into a folder of the build: the files land where README "Install" says.
+add_subdirectory(install)
