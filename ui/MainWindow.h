@@ -1,20 +1,18 @@
 #pragma once
 // The msts-studio main window: assembles the map, the panels, the charts and the run controls
 // around one ScenarioDocument and one SimulationController. It owns no model logic: edits go to
-// the document, runs to the controller, numbers come from the core.
+// the document, runs to the controller, numbers come from the core. Each part of the window has
+// its own class in window/: the scenario files, the exports, the run controls, the map tools and
+// the status bar; this class lays them out in menus, tool bars and docks.
 #include "ScenarioDocument.h"
 
-#include <QElapsedTimer>
-#include <functional>
 #include <QMainWindow>
-#include <QStringList>
+#include <QString>
+
+#include <functional>
 
 class QAction;
-class QComboBox;
-class QDockWidget;
-class QLabel;
 class QMenu;
-class QProgressBar;
 
 namespace msts::ui {
 
@@ -23,8 +21,17 @@ class MapView;
 class SimulationController;
 class HeadingChart;
 class ErrorChart;
+class RunDataExport;
 class SnrChart;
 class ComparePanel;
+
+namespace window {
+class ExportActions;
+class MapTools;
+class RunControls;
+class RunStatusBar;
+class ScenarioFiles;
+} // namespace window
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -47,9 +54,13 @@ public:
 
     // Non-interactive exports (used by the menus after asking for a path, and by tests).
     bool exportMap(const QString &path, QString *error);
-    bool exportRunData(const QString &folder, QString *error);
+    // Starts writing the run so far into `folder` on a worker thread and returns at once (false
+    // while another export runs); the result comes as runDataExport()->finished() and in the
+    // status bar (or a message box when it failed).
+    bool exportRunData(const QString &folder);
+    RunDataExport *runDataExport() const;
     // Shows errors in a dialog unless this is false (tests).
-    void setInteractive(bool interactive) { m_interactive = interactive; }
+    void setInteractive(bool interactive);
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -61,30 +72,15 @@ private:
     void createMenus();
     void createToolBars();
     void createDocks();
-    void createStatusBar();
     void readSettings();
     void writeSettings();
 
-    void newScenario();
-    void openDialog();
-    bool save();
-    bool saveAsDialog();
-    bool maybeSave();
-    void exportMapDialog();
-    void exportChartDialog(int chart);
-    void exportRunDataDialog();
     void about();
-
-    void addRecentFile(const QString &path);
-    void updateRecentMenu();
     void updateTitle();
-    void updateRunState();
-    void updateStatus();
     void onScenarioChanged();
-    void followRun();
+    void onRunProgressed();
+    void showStatus(const QString &message, int timeoutMs);
     void showErrors(const QString &title, const QString &text);
-    QString lastFolder(const QString &key) const;
-    void rememberFolder(const QString &key, const QString &path);
 
     ScenarioDocument *m_document = nullptr;
     SimulationController *m_controller = nullptr;
@@ -95,42 +91,20 @@ private:
     SnrChart *m_snrChart = nullptr;
     ComparePanel *m_comparePanel = nullptr;
 
-    QAction *m_newAction = nullptr;
-    QAction *m_openAction = nullptr;
-    QAction *m_saveAction = nullptr;
-    QAction *m_saveAsAction = nullptr;
-    QAction *m_exportMapAction = nullptr;
-    QAction *m_exportDataAction = nullptr;
+    window::ScenarioFiles *m_files = nullptr;
+    window::ExportActions *m_exports = nullptr;
+    window::RunControls *m_runControls = nullptr;
+    window::MapTools *m_mapTools = nullptr;
+    window::RunStatusBar *m_status = nullptr;
+
     QAction *m_quitAction = nullptr;
     QAction *m_undoAction = nullptr;
     QAction *m_redoAction = nullptr;
     QAction *m_deleteAction = nullptr;
-    QAction *m_selectTool = nullptr;
-    QAction *m_transmitterTool = nullptr;
-    QAction *m_receiverTool = nullptr;
-    QAction *m_targetTool = nullptr;
-    QAction *m_fitAction = nullptr;
-    QAction *m_followAction = nullptr;
-    QAction *m_rangeEllipsesAction = nullptr;
     QAction *m_logScaleAction = nullptr;
-    QAction *m_runAction = nullptr;
-    QAction *m_pauseAction = nullptr;
-    QAction *m_stepAction = nullptr;
-    QAction *m_resetAction = nullptr;
     QAction *m_aboutAction = nullptr;
-    QMenu *m_recentMenu = nullptr;
     QMenu *m_viewMenu = nullptr;
-    QComboBox *m_speedCombo = nullptr;
-    QComboBox *m_sigmaCombo = nullptr;
-    QProgressBar *m_progress = nullptr;
-    QLabel *m_timeLabel = nullptr;
-    QLabel *m_rateLabel = nullptr;
-    QLabel *m_computeLabel = nullptr;
-    QLabel *m_errorLabel = nullptr;
-    QLabel *m_cursorLabel = nullptr;
     std::function<void()> m_defaultDockSizes;
-    QElapsedTimer m_followClock;
-    QStringList m_recentFiles;
     bool m_interactive = true;
 };
 

@@ -1,7 +1,7 @@
 #include "HeadingHandle.h"
 
 #include "MapCoordinates.h"
-#include "MapScene.h"
+#include "PlatformEditor.h"
 #include "PlatformItem.h"
 
 #include <QCursor>
@@ -30,14 +30,13 @@ QString courseText(double headingDeg, double speedMps)
 
 HeadingHandle::HeadingHandle(PlatformItem *platform, double startPx)
     : QGraphicsItem(platform)
+    , m_platform(platform)
     , m_startPx(startPx)
 {
     setAcceptHoverEvents(true);
     setAcceptedMouseButtons(Qt::LeftButton);
     updateGeometry();
 }
-
-PlatformItem *HeadingHandle::platform() const { return static_cast<PlatformItem *>(parentItem()); }
 
 double HeadingHandle::lengthPxForSpeed(double speedMps)
 {
@@ -103,7 +102,7 @@ void HeadingHandle::paint(QPainter *painter, const QStyleOptionGraphicsItem *, Q
     const double length = lengthPxForSpeed(m_speedMps);
     const QPointF tip = dir * length;
     const QPointF start = dir * std::min(m_startPx, length - 4.0);
-    const bool showKnob = m_editable && !(scene() && static_cast<MapScene *>(scene())->isExporting());
+    const bool showKnob = m_editable && !(platform()->editor() && platform()->editor()->isExporting());
 
     painter->setPen(QPen(QColor(255, 255, 255, 200), 3.6, Qt::SolidLine, Qt::RoundCap));
     painter->drawLine(start, showKnob ? tip - dir * kKnobRadiusPx : tip);
@@ -153,7 +152,7 @@ void HeadingHandle::mousePressEvent(QGraphicsSceneMouseEvent *event)
 
 void HeadingHandle::mouseMoveEvent(QGraphicsSceneMouseEvent *event)
 {
-    if (!m_dragging || !scene())
+    if (!m_dragging || !platform()->editor())
         return;
     const QPointF v = event->pos(); // from the platform's centre, in pixels
     const double lengthPx = std::hypot(v.x(), v.y());
@@ -168,7 +167,7 @@ void HeadingHandle::mouseMoveEvent(QGraphicsSceneMouseEvent *event)
         speedMps = std::round(clamped / style::kHandlePxPerMps);
     }
     if (headingDeg != m_headingDeg || (speedMps && *speedMps != m_speedMps))
-        static_cast<MapScene *>(scene())->setCourseOf(platform()->entity(), headingDeg, speedMps);
+        platform()->editor()->setCourseOf(platform()->entity(), headingDeg, speedMps);
 }
 
 void HeadingHandle::mouseReleaseEvent(QGraphicsSceneMouseEvent *event)
@@ -176,16 +175,16 @@ void HeadingHandle::mouseReleaseEvent(QGraphicsSceneMouseEvent *event)
     if (m_dragging) {
         m_dragging = false;
         updateGeometry();
-        if (scene())
-            static_cast<MapScene *>(scene())->endEditBurst();
+        if (PlatformEditor *editor = platform()->editor())
+            editor->endEditBurst();
     }
     event->accept();
 }
 
 void HeadingHandle::contextMenuEvent(QGraphicsSceneContextMenuEvent *event)
 {
-    if (scene())
-        static_cast<MapScene *>(scene())->showContextMenu(platform(), event->scenePos(), event->screenPos());
+    if (PlatformEditor *editor = platform()->editor())
+        editor->showContextMenu(platform(), event->scenePos(), event->screenPos());
     event->accept();
 }
 

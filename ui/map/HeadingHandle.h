@@ -2,7 +2,8 @@
 // The heading handle of a UAV or target: a line from the symbol along the heading (course), whose
 // length shows the speed, ending in a knob. Dragging the knob sets the heading (whole degrees;
 // Ctrl: 15 degree steps); Shift+drag also sets the speed from the length. A child of its
-// PlatformItem, so it shares the item's pixel coordinates.
+// PlatformItem, so it shares the item's pixel coordinates; its edits go to the platform's
+// PlatformEditor.
 #include "MapStyle.h"
 
 #include <QColor>
@@ -38,9 +39,10 @@ protected:
     void hoverLeaveEvent(QGraphicsSceneHoverEvent *event) override;
 
 private:
-    PlatformItem *platform() const;
+    PlatformItem *platform() const { return m_platform; }
     void updateGeometry();
 
+    PlatformItem *m_platform; // the parent item, which owns this handle
     double m_startPx;
     double m_headingDeg = 0.0;
     double m_speedMps = 0.0;

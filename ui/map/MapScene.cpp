@@ -3,6 +3,7 @@
 #include "HeadingHandle.h"
 #include "MapCoordinates.h"
 #include "PlatformItem.h"
+#include "RunDisplay.h"
 #include "RunHistory.h"
 #include "TrackOverlay.h"
 
@@ -131,6 +132,7 @@ void MapScene::syncItems()
         }
         while (items.size() < n) {
             PlatformItem *item = make(static_cast<int>(items.size()));
+            item->setEditor(this);
             item->setEditable(isEditable());
             if (m_pixelScale != 1.0)
                 item->setTransform(QTransform::fromScale(m_pixelScale, m_pixelScale));
@@ -164,86 +166,21 @@ void MapScene::updatePlatformDisplays()
     if (!m_document)
         return;
     const Scenario &s = m_document->scenario();
-    const bool run = isShowingRun();
-    const StepRecord *latest = run ? &m_history->latest() : nullptr;
-    const int runTransmitters = run ? m_history->transmitterCount() : 0;
-    const int runReceivers = run ? m_history->receiverCount() : 0;
-    auto platformAt = [latest](int k) -> const PlatformRecord * {
-        return latest && k >= 0 && k < static_cast<int>(latest->platforms.size()) ? &latest->platforms[k] : nullptr;
-    };
-
-    for (std::size_t j = 0; j < m_transmitters.size(); ++j) {
-        const Transmitter &tx = s.transmitters[j];
-        PlatformDisplay d;
-        d.name = QString::fromStdString(tx.name);
-        d.positionM = tx.positionM;
-        d.color = map::style::transmitter();
-        if (const PlatformRecord *p = static_cast<int>(j) < runTransmitters ? platformAt(static_cast<int>(j)) : nullptr)
-            d.positionM = p->positionM;
-        m_transmitters[j]->setDisplay(d);
-    }
-    for (std::size_t i = 0; i < m_receivers.size(); ++i) {
-        const Receiver &rx = s.receivers[i];
-        PlatformDisplay d;
-        d.name = QString::fromStdString(rx.name);
-        d.positionM = rx.positionM;
-        d.headingDeg = rx.headingDeg;
-        d.speedMps = rx.mobile ? rx.speedMps : 0.0;
-        d.mobile = rx.mobile;
-        d.color = map::style::receiverColor(static_cast<int>(i));
-        const int k = runTransmitters + static_cast<int>(i);
-        if (const PlatformRecord *p = static_cast<int>(i) < runReceivers ? platformAt(k) : nullptr) {
-            d.positionM = p->positionM;
-            d.headingDeg = p->headingDeg.value_or(d.headingDeg);
-            d.speedMps = p->velocityMps.norm();
-        }
-        m_receivers[i]->setDisplay(d);
-    }
-    for (std::size_t t = 0; t < m_targets.size(); ++t) {
-        const Target &target = s.targets[t];
-        PlatformDisplay d;
-        d.name = QString::fromStdString(target.name);
-        d.positionM = target.positionM;
-        d.headingDeg = target.headingDeg;
-        d.speedMps = target.speedMps;
-        d.color = map::style::targetColor(static_cast<int>(t));
-        if (latest && t < latest->tracks.size() && static_cast<int>(t) < m_history->targetCount()) {
-            const Vec4 &truth = latest->tracks[t].truth;
-            d.positionM = positionOf(truth);
-            const Vec2 v = velocityOf(truth);
-            d.speedMps = v.norm();
-            if (d.speedMps > 0.0)
-                d.headingDeg = map::headingDegOf(v);
-        }
-        m_targets[t]->setDisplay(d);
-    }
+    const RunHistory *run = isShowingRun() ? m_history : nullptr;
+    const std::pair<std::vector<PlatformItem *> *, std::vector<PlatformDisplay>> kinds[] = {
+        {&m_transmitters, map::transmitterDisplays(s, run)},
+        {&m_receivers, map::receiverDisplays(s, run)},
+        {&m_targets, map::targetDisplays(s, run)}};
+    for (const auto &[items, displays] : kinds)
+        for (std::size_t i = 0; i < items->size() && i < displays.size(); ++i)
+            (*items)[i]->setDisplay(displays[i]);
 }
 
 void MapScene::updateRangeEllipses()
 {
     std::vector<map::RangeChannel> channels;
-    if (m_showRangeEllipses && m_document) {
-        const Scenario &s = m_document->scenario();
-        if (isShowingRun()) {
-            // Channels as the run has them, through the current estimate.
-            const StepRecord &latest = m_history->latest();
-            const int M = m_history->transmitterCount();
-            const int N = m_history->receiverCount();
-            const int T = std::min<int>(m_history->targetCount(), static_cast<int>(latest.tracks.size()));
-            if (static_cast<int>(latest.platforms.size()) >= M + N)
-                for (int t = 0; t < T; ++t)
-                    for (int j = 0; j < M; ++j)
-                        for (int i = 0; i < N; ++i)
-                            channels.push_back({latest.platforms[j].positionM, latest.platforms[M + i].positionM,
-                                                positionOf(latest.tracks[t].estimate), map::style::receiverColor(i)});
-        } else {
-            for (std::size_t t = 0; t < s.targets.size(); ++t)
-                for (std::size_t j = 0; j < s.transmitters.size(); ++j)
-                    for (std::size_t i = 0; i < s.receivers.size(); ++i)
-                        channels.push_back({s.transmitters[j].positionM, s.receivers[i].positionM, s.targets[t].positionM,
-                                            map::style::receiverColor(static_cast<int>(i))});
-        }
-    }
+    if (m_showRangeEllipses && m_document)
+        channels = map::rangeChannels(m_document->scenario(), isShowingRun() ? m_history : nullptr);
     m_overlay->setRangeChannels(channels);
 }
 

@@ -5,6 +5,7 @@
 // document's scenarioChanged. Selection is synced both ways with document->selection().
 // Scene units are metres, scene y = -north (MapCoordinates.h).
 #include "ScenarioDocument.h"
+#include "map/PlatformEditor.h"
 
 #include <QGraphicsScene>
 #include <QList>
@@ -25,7 +26,7 @@ class PlatformItem;
 class TrackOverlay;
 } // namespace map
 
-class MapScene : public QGraphicsScene {
+class MapScene : public QGraphicsScene, public map::PlatformEditor {
     Q_OBJECT
 
 public:
@@ -83,20 +84,19 @@ public:
     // `item` is not null, else on empty space (Add ... here, Fit all). The caller owns the menu.
     QMenu *createContextMenu(const QPointF &scenePos, map::PlatformItem *item);
 
-    // --- Used by the items ---
-    void moveSelectionBy(const Vec2 &deltaM);     // one step of a drag (merged into one undo step)
-    // One step of a heading-handle drag; no speed: keep the entity's.
-    void setCourseOf(const EntityRef &entity, double headingDeg, std::optional<double> speedMps = {});
-    void endEditBurst();                          // mouse release: the drag is one undo step
-    void refuseDrag(); // a platform dragged while a run is shown: say why nothing moves
-    void showContextMenu(map::PlatformItem *item, const QPointF &scenePos, const QPoint &screenPos);
-    void activate(const EntityRef &entity) { emit entityActivated(entity); }
+    // --- map::PlatformEditor: what the items ask for ---
+    void moveSelectionBy(const Vec2 &deltaM) override;
+    void setCourseOf(const EntityRef &entity, double headingDeg, std::optional<double> speedMps = {}) override;
+    void endEditBurst() override;
+    void refuseDrag() override; // say why nothing moves
+    void showContextMenu(map::PlatformItem *item, const QPointF &scenePos, const QPoint &screenPos) override;
+    void activate(const EntityRef &entity) override { emit entityActivated(entity); }
 
     // --- Rendering for export (MapView::renderMap) ---
     // Scales the pixel-sized symbols and line widths by `scale` and hides hover/selection marks.
     void beginExport(double scale);
     void endExport();
-    bool isExporting() const { return m_exporting; }
+    bool isExporting() const override { return m_exporting; }
     double pixelScale() const { return m_pixelScale; }
 
 signals:

@@ -2,7 +2,7 @@
 
 #include "HeadingHandle.h"
 #include "MapCoordinates.h"
-#include "MapScene.h"
+#include "PlatformEditor.h"
 
 #include <QCursor>
 #include <QFontMetricsF>
@@ -43,7 +43,6 @@ double PlatformItem::symbolRadiusForHandle(EntityKind kind)
     return kind == EntityKind::Receiver ? 13.0 : 10.0;
 }
 
-MapScene *PlatformItem::mapScene() const { return static_cast<MapScene *>(scene()); }
 
 void PlatformItem::setDisplay(const PlatformDisplay &display)
 {
@@ -123,7 +122,7 @@ void PlatformItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QW
 {
     painter->setRenderHint(QPainter::Antialiasing);
     painter->setRenderHint(QPainter::TextAntialiasing);
-    const bool exporting = scene() && mapScene()->isExporting();
+    const bool exporting = m_editor && m_editor->isExporting();
     const double halo = symbolRadius() + kSelectionPadPx;
     if (!exporting && (isSelected() || m_hovered)) {
         // A light disc under the symbol (so that a blue UAV keeps its contrast) ringed in the
@@ -165,7 +164,7 @@ void PlatformItem::mousePressEvent(QGraphicsSceneMouseEvent *event)
 
 void PlatformItem::mouseMoveEvent(QGraphicsSceneMouseEvent *event)
 {
-    if (!(event->buttons() & Qt::LeftButton) || !scene())
+    if (!(event->buttons() & Qt::LeftButton) || !m_editor)
         return;
     if (!m_dragging) {
         const QPoint moved = event->screenPos() - event->buttonDownScreenPos(Qt::LeftButton);
@@ -173,7 +172,7 @@ void PlatformItem::mouseMoveEvent(QGraphicsSceneMouseEvent *event)
             return;
         if (!m_editable) {
             if (!m_dragRefused)
-                mapScene()->refuseDrag();
+                m_editor->refuseDrag();
             m_dragRefused = true;
             return;
         }
@@ -186,22 +185,22 @@ void PlatformItem::mouseMoveEvent(QGraphicsSceneMouseEvent *event)
     const QPointF step = total - m_appliedDragM;
     m_appliedDragM = total;
     if (!step.isNull())
-        mapScene()->moveSelectionBy(sceneDeltaToEastNorth(step));
+        m_editor->moveSelectionBy(sceneDeltaToEastNorth(step));
 }
 
 void PlatformItem::mouseReleaseEvent(QGraphicsSceneMouseEvent *event)
 {
     const bool dragged = m_dragging;
     m_dragging = false;
-    if (dragged && scene())
-        mapScene()->endEditBurst();
+    if (dragged && m_editor)
+        m_editor->endEditBurst();
     QGraphicsItem::mouseReleaseEvent(event);
 }
 
 void PlatformItem::mouseDoubleClickEvent(QGraphicsSceneMouseEvent *event)
 {
-    if (event->button() == Qt::LeftButton && scene()) {
-        mapScene()->activate(m_entity);
+    if (event->button() == Qt::LeftButton && m_editor) {
+        m_editor->activate(m_entity);
         event->accept();
         return;
     }
@@ -210,9 +209,9 @@ void PlatformItem::mouseDoubleClickEvent(QGraphicsSceneMouseEvent *event)
 
 void PlatformItem::contextMenuEvent(QGraphicsSceneContextMenuEvent *event)
 {
-    if (!scene())
+    if (!m_editor)
         return;
-    mapScene()->showContextMenu(this, event->scenePos(), event->screenPos());
+    m_editor->showContextMenu(this, event->scenePos(), event->screenPos());
     event->accept();
 }
 

@@ -2,7 +2,7 @@
 // The map's symbols for transmitters, UAV receivers and targets. Each item sits at its scene
 // position (metres, MapCoordinates.h) and draws itself in pixels (ItemIgnoresTransformations), so
 // it keeps its on-screen size at any zoom. Items never change the scenario themselves: a drag
-// asks the MapScene, which edits the ScenarioDocument, whose scenarioChanged moves the item.
+// asks its PlatformEditor (the MapScene), which edits the ScenarioDocument, whose scenarioChanged moves the item.
 #include "MapStyle.h"
 #include "ScenarioDocument.h"
 
@@ -10,13 +10,10 @@
 #include <QPainterPath>
 #include <QString>
 
-namespace msts::ui {
-class MapScene;
-}
-
 namespace msts::ui::map {
 
 class HeadingHandle;
+class PlatformEditor;
 
 // What an item shows: the scenario while editing, the latest step while a run is shown.
 struct PlatformDisplay {
@@ -42,6 +39,10 @@ public:
 
     HeadingHandle *headingHandle() const { return m_handle; } // nullptr for a transmitter
 
+    // Where drags, double-clicks and context menus go (the MapScene); nullptr: nowhere.
+    void setEditor(PlatformEditor *editor) { m_editor = editor; }
+    PlatformEditor *editor() const { return m_editor; }
+
     QRectF boundingRect() const override;
     QPainterPath shape() const override;
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;
@@ -52,8 +53,6 @@ protected:
     // The symbol, centred on (0, 0), in pixels, y down.
     virtual void paintSymbol(QPainter *painter) const = 0;
     virtual double symbolRadius() const { return 11.0; }
-
-    MapScene *mapScene() const;
 
     QVariant itemChange(GraphicsItemChange change, const QVariant &value) override;
     void mousePressEvent(QGraphicsSceneMouseEvent *event) override;
@@ -72,6 +71,7 @@ private:
     EntityRef m_entity;
     PlatformDisplay m_display;
     HeadingHandle *m_handle = nullptr;
+    PlatformEditor *m_editor = nullptr;
     QRectF m_labelRect;
     QRectF m_bounds;
     QPainterPath m_shape;

@@ -31,9 +31,6 @@ public:
 
 private:
     void refresh();
-    QWidget *buildTransmitterPage();
-    QWidget *buildReceiverPage();
-    QWidget *buildTargetPage();
     Transmitter *transmitter(Scenario &s) const;
     Receiver *receiver(Scenario &s) const;
     Target *target(Scenario &s) const;

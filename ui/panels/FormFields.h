@@ -1,0 +1,63 @@
+#pragma once
+// The side panels' input fields: numbers that show their unit and accept scientific input, and
+// choices, all of which may be narrower than their content and ignore the mouse wheel unless
+// they have focus.
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QSpinBox>
+#include <QString>
+
+class QWheelEvent;
+
+namespace msts::ui::panels {
+
+// A QDoubleSpinBox that shows no trailing zeros ("10 GHz", not "10.000000 GHz"), accepts
+// scientific input ("1e5"), and ignores the mouse wheel unless it has focus (so scrolling a panel
+// never edits a value by accident).
+class NumberSpinBox : public QDoubleSpinBox {
+    Q_OBJECT
+
+public:
+    explicit NumberSpinBox(QWidget *parent = nullptr);
+
+    QString textFromValue(double value) const override;
+    double valueFromText(const QString &text) const override;
+    QValidator::State validate(QString &text, int &pos) const override;
+    // Not as wide as the range's extreme ("1000000000000 m²/s²"): the docks are narrow and the
+    // usual values are short. The layout still gives the field all the width there is.
+    QSize minimumSizeHint() const override;
+
+protected:
+    void wheelEvent(QWheelEvent *event) override;
+
+private:
+    QString stripped(const QString &text) const;
+};
+
+class IntegerSpinBox : public QSpinBox {
+    Q_OBJECT
+
+public:
+    explicit IntegerSpinBox(QWidget *parent = nullptr);
+
+protected:
+    void wheelEvent(QWheelEvent *event) override;
+};
+
+// A QComboBox that may shrink below its longest item (the panels are narrow docks) and ignores
+// the mouse wheel unless it has focus.
+class ChoiceBox : public QComboBox {
+    Q_OBJECT
+
+public:
+    explicit ChoiceBox(QWidget *parent = nullptr);
+
+protected:
+    void wheelEvent(QWheelEvent *event) override;
+};
+
+// A number field with its range, shown decimals and unit suffix ("" for none).
+NumberSpinBox *makeNumber(double minimum, double maximum, int decimals, const QString &suffix, double step = 1.0);
+IntegerSpinBox *makeInteger(int minimum, int maximum, const QString &suffix = {});
+
+} // namespace msts::ui::panels

@@ -1,0 +1,220 @@
+#include "HeadingPolicyPanel.h"
+
+#include "PanelSupport.h"
+#include "PolicyPanel.h"
+#include "StateAxes.h"
+#include "policy/PolicyRegistry.h"
+
+#include <QCheckBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QVBoxLayout>
+
+namespace msts::ui::panels {
+
+namespace {
+
+QString policyDescription(const QString &name)
+{
+    if (name == QLatin1String("ecm"))
+        return PolicyPanel::tr("Minimises the weighted trace of the next predicted covariance (paper eq. 17-19), "
+                               "searching the headings on a grid or by quasi-Newton.");
+    if (name == QLatin1String("mii"))
+        return PolicyPanel::tr("Maximises the information increase ln det Φ (paper eq. 21) by a brute-force grid "
+                               "or quasi-Newton search.");
+    if (name == QLatin1String("mia"))
+        return PolicyPanel::tr("MII approximated in closed form from L sampled headings per UAV (paper Sec. III-C): "
+                               "nearly the same tracks, much faster.");
+    if (name == QLatin1String("random"))
+        return PolicyPanel::tr("Each UAV turns by a uniform random angle within its turn limit (a baseline).");
+    if (name == QLatin1String("fixed"))
+        return PolicyPanel::tr("The receivers do not move (a baseline).");
+    return PolicyPanel::tr("A registered policy.");
+}
+
+bool isKnownPolicy(const std::string &name)
+{
+    return name == "ecm" || name == "mii" || name == "mia" || name == "random" || name == "fixed";
+}
+
+QString solverKey(SolverKind kind)
+{
+    switch (kind) {
+    case SolverKind::Grid:
+        return QStringLiteral("grid");
+    case SolverKind::QuasiNewton:
+        return QStringLiteral("quasi-newton");
+    case SolverKind::Auto:
+        break;
+    }
+    return QStringLiteral("auto");
+}
+
+} // namespace
+
+HeadingPolicyPanel::HeadingPolicyPanel(ScenarioBinder *b, QList<QLabel *> *alignedLabels, QWidget *parent)
+    : QWidget(parent)
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(8); // as between the page's other sections
+
+    FormSection policy(tr("Heading policy"), alignedLabels);
+    addPolicyChoice(policy, b);
+    addSearchSettings(policy, b);
+    addMiaSamples(policy, b, alignedLabels);
+    addStandoffAndHorizon(policy, b);
+    layout->addWidget(policy.group());
+    layout->addWidget(addEcmWeights(b, alignedLabels));
+    b->onRefresh([this](Scenario &s) { showWhatApplies(s); });
+}
+
+void HeadingPolicyPanel::addPolicyChoice(FormSection &policy, ScenarioBinder *b)
+{
+    // The policy's label is long ("MIA — closed-form approximation (fast)"): the combo spans the
+    // form's width, under the group's title, instead of sitting in the narrow field column.
+    auto *name = new ChoiceBox;
+    name->setObjectName(QStringLiteral("policy.name"));
+    name->setToolTip(fieldToolTip(tr("Heading policy"), QStringLiteral("policy.name"),
+                                  tr("How the mobile UAVs choose their headings each step (MODEL.md sec. 7)."),
+                                  tr("a registered policy"), tr("ECM, MII, MIA (L = 10), random, fixed")));
+    policy.form()->addRow(name);
+    for (const std::string &n : policyNames())
+        name->addItem(PolicyPanel::policyLabel(QString::fromStdString(n)), QString::fromStdString(n));
+    b->bindChoice(
+        name, tr("policy"), [](Scenario &s) -> QVariant { return QString::fromStdString(s.policy.name); },
+        [](Scenario &s, const QVariant &v) { s.policy.name = v.toString().toStdString(); });
+    m_description = new QLabel;
+    m_description->setObjectName(QStringLiteral("policyDescription"));
+    m_description->setWordWrap(true);
+    m_description->setForegroundRole(QPalette::PlaceholderText);
+    policy.form()->addRow(m_description);
+}
+
+void HeadingPolicyPanel::addSearchSettings(FormSection &policy, ScenarioBinder *b)
+{
+    m_solver = policy.row(QStringLiteral("policy.solver"), tr("Solver"), new ChoiceBox,
+                              fieldToolTip(tr("Solver"), QStringLiteral("policy.solver"),
+                                           tr("How ECM and MII search the headings: an exhaustive grid over each UAV's "
+                                              "turn range, or bound-constrained quasi-Newton with the analytic "
+                                              "gradient. Auto: the grid up to 2 mobile UAVs, quasi-Newton above."),
+                                           tr("grid, quasi-newton or auto"), tr("grid (low dimension)")));
+    m_solver->addItem(tr("Auto"), QStringLiteral("auto"));
+    m_solver->addItem(tr("Grid (exhaustive)"), QStringLiteral("grid"));
+    m_solver->addItem(tr("Quasi-Newton (gradient)"), QStringLiteral("quasi-newton"));
+    b->bindChoice(
+        m_solver, tr("solver"), [](Scenario &s) -> QVariant { return solverKey(s.policy.solver); },
+        [](Scenario &s, const QVariant &v) {
+            const QString k = v.toString();
+            s.policy.solver = k == QLatin1String("grid")           ? SolverKind::Grid
+                              : k == QLatin1String("quasi-newton") ? SolverKind::QuasiNewton
+                                                                   : SolverKind::Auto;
+        });
+    m_grid = policy.row(QStringLiteral("policy.grid_points"), tr("Grid points"), makeInteger(2, 721, tr("per UAV")),
+                            fieldToolTip(tr("Grid points"), QStringLiteral("policy.grid_points"),
+                                         tr("Headings G tried per mobile UAV across ± its turn limit. The grid "
+                                            "evaluates G^N points for N mobile UAVs."),
+                                         tr("an integer in [2, 721]; with the grid solver G^N ≤ 1e7"), tr("41")));
+    b->bindInteger(m_grid, tr("grid points"), [](Scenario &s) { return &s.policy.gridPoints; });
+}
+
+void HeadingPolicyPanel::addMiaSamples(FormSection &policy, ScenarioBinder *b, QList<QLabel *> *alignedLabels)
+{
+    auto *samplesRow = new QWidget;
+    samplesRow->setObjectName(QStringLiteral("policy.mia_samples.row"));
+    auto *samplesLayout = new QHBoxLayout(samplesRow);
+    samplesLayout->setContentsMargins(0, 0, 0, 0);
+    m_samplesAuto = new QCheckBox(tr("Auto"));
+    m_samplesAuto->setObjectName(QStringLiteral("policy.mia_samples.auto"));
+    m_samples = makeInteger(1, 1000);
+    m_samples->setObjectName(QStringLiteral("policy.mia_samples"));
+    samplesLayout->addWidget(m_samplesAuto);
+    samplesLayout->addWidget(m_samples, 1);
+    const QString samplesTip = fieldToolTip(tr("MIA samples"), QStringLiteral("policy.mia_samples"),
+                                            tr("Headings L sampled per UAV to fit MIA's closed-form model. Auto: "
+                                               "max(10, 4M + 2) for M transmitters."),
+                                            tr("auto, or an integer in [4M + 1, 1000]"), tr("L = 10"));
+    m_samplesAuto->setToolTip(samplesTip);
+    m_samples->setToolTip(samplesTip);
+    alignedLabels->push_back(panels::addRow(policy.form(), tr("MIA samples"), samplesRow, samplesTip));
+    b->bindBool(
+        m_samplesAuto, tr("MIA samples"), [](Scenario &s) -> std::optional<bool> { return s.policy.miaSamples == 0; },
+        [](Scenario &s, bool automatic) {
+            s.policy.miaSamples = automatic ? 0 : s.policy.resolvedMiaSamples(int(s.transmitters.size()));
+        });
+    b->bindInteger(m_samples, tr("MIA samples"),
+                   [](Scenario &s) { return s.policy.miaSamples > 0 ? &s.policy.miaSamples : nullptr; });
+}
+
+void HeadingPolicyPanel::addStandoffAndHorizon(FormSection &policy, ScenarioBinder *b)
+{
+    m_standoff =
+        policy.row(QStringLiteral("policy.standoff_m"), tr("Standoff"), makeNumber(0.0, 1e4, 3, tr("km"), 0.5),
+                   fieldToolTip(tr("Standoff distance"), QStringLiteral("policy.standoff_m"),
+                                tr("Minimum distance d_min between each UAV's next position and the "
+                                   "predicted target, for the optimising policies (MODEL.md 7.6). 0 is "
+                                   "off. Keeps UAVs from overflying the target, where the EKF can "
+                                   "diverge. Shown in km (the file stores metres)."),
+                                tr("≥ 0 km"), tr("0 (off); 2 km avoids divergence")));
+    b->bindNumber(
+        m_standoff, tr("standoff"), [](Scenario &s) { return &s.policy.standoffM; }, 3);
+    auto *horizon = policy.row(QStringLiteral("policy.horizon_steps"), tr("Horizon steps"), makeInteger(1, 1000),
+                               fieldToolTip(tr("Receding horizon"), QStringLiteral("policy.horizon_steps"),
+                                            tr("Steps ahead ECM would plan over (MODEL.md 7.7). Not implemented yet, "
+                                               "so it stays 1."),
+                                            tr("1"), tr("1")));
+    horizon->setEnabled(false);
+    b->bindInteger(horizon, tr("horizon"), [](Scenario &s) { return &s.policy.horizonSteps; });
+}
+
+QGroupBox *HeadingPolicyPanel::addEcmWeights(ScenarioBinder *b, QList<QLabel *> *alignedLabels)
+{
+    FormSection weights(tr("ECM weights W"), alignedLabels);
+    weights.group()->setObjectName(QStringLiteral("policy.ecm_weights"));
+    for (int i = 0; i < 4; ++i) {
+        auto *w = weights.row(QStringLiteral("policy.ecm_weights.%1").arg(i), tr("Weight %1").arg(axes()[i]),
+                              makeNumber(0.0, 1e6, 4, QString(), 0.1),
+                              fieldToolTip(tr("ECM weight, %1").arg(axes()[i]),
+                                           QStringLiteral("policy.ecm_weights[%1]").arg(i),
+                                           tr("Diagonal of W in ECM's cost tr(W P): weighs the %1 error against the "
+                                              "others (position against velocity).")
+                                               .arg(axes()[i]),
+                                           tr("≥ 0, not all four 0"), tr("W = diag(1, 1, 1, 1)")));
+        b->bindNumber(w, tr("ECM weight %1").arg(axes()[i]), [i](Scenario &s) { return &s.policy.ecmWeights[i]; });
+    }
+    m_weights = weights.group();
+    return m_weights;
+}
+
+void HeadingPolicyPanel::showWhatApplies(const Scenario &s)
+{
+    // What applies to which policy (MODEL.md sec. 7): the search settings to ECM and MII, the
+    // samples to MIA, the weights to ECM, the standoff to every optimising policy. A policy
+    // registered later is given everything.
+    const std::string &p = s.policy.name;
+    const bool known = isKnownPolicy(p);
+    const bool searches = p == "ecm" || p == "mii" || !known;
+    m_solver->setEnabled(searches);
+    m_grid->setEnabled(searches && s.policy.solver != SolverKind::QuasiNewton);
+    const bool sampled = p == "mia" || !known;
+    m_samplesAuto->setEnabled(sampled);
+    m_samples->setEnabled(sampled && s.policy.miaSamples > 0);
+    if (s.policy.miaSamples == 0)
+        m_samples->setValue(s.policy.resolvedMiaSamples(int(s.transmitters.size())));
+    m_weights->setEnabled(p == "ecm" || !known);
+    m_standoff->setEnabled(p == "ecm" || p == "mii" || p == "mia" || !known);
+    m_description->setText(policyDescription(QString::fromStdString(p)));
+
+    const int mobile = s.mobileReceiverCount();
+    // Say what auto resolves to for this team (the grid up to 2 mobile UAVs).
+    const QString uavs = mobile == 1 ? tr("1 mobile UAV") : tr("%1 mobile UAVs").arg(mobile);
+    m_solver->setItemText(0, mobile <= 2 ? tr("Auto → grid") : tr("Auto → quasi-Newton"));
+    m_solver->setItemData(0,
+                          mobile <= 2 ? tr("Auto: the grid here (%1; quasi-Newton above 2)").arg(uavs)
+                                      : tr("Auto: quasi-Newton here (%1; the grid up to 2)").arg(uavs),
+                          Qt::ToolTipRole);
+}
+
+} // namespace msts::ui::panels

@@ -1,0 +1,51 @@
+#pragma once
+// The main window's map tools: the edit modes (select, place a transmitter, a UAV, a target), Fit
+// All, following the run, the range ellipses and the size of the covariance ellipse.
+#include <QElapsedTimer>
+#include <QList>
+#include <QObject>
+
+class QAction;
+class QComboBox;
+class QToolBar;
+
+namespace msts::ui {
+class MapScene;
+class MapView;
+class RunHistory;
+} // namespace msts::ui
+
+namespace msts::ui::window {
+
+class MapTools : public QObject {
+    Q_OBJECT
+
+public:
+    MapTools(MapScene *scene, MapView *view, QObject *parent = nullptr);
+
+    QList<QAction *> toolActions() const { return {m_selectTool, m_transmitterTool, m_receiverTool, m_targetTool}; }
+    QAction *fitAction() const { return m_fitAction; }
+    QAction *followAction() const { return m_followAction; }
+    QAction *rangeEllipsesAction() const { return m_rangeEllipsesAction; }
+    // The tools, Fit All and the ellipse size.
+    void addTo(QToolBar *bar);
+
+    // With "Follow the Run" on: refits the map when a UAV or a target of the latest step is near
+    // an edge of the view or out of it. Checked twice a second at most.
+    void followRun(const RunHistory &history);
+
+private:
+    MapScene *m_scene;
+    MapView *m_view;
+    QAction *m_selectTool = nullptr;
+    QAction *m_transmitterTool = nullptr;
+    QAction *m_receiverTool = nullptr;
+    QAction *m_targetTool = nullptr;
+    QAction *m_fitAction = nullptr;
+    QAction *m_followAction = nullptr;
+    QAction *m_rangeEllipsesAction = nullptr;
+    QComboBox *m_sigmaCombo = nullptr;
+    QElapsedTimer m_followClock;
+};
+
+} // namespace msts::ui::window
