@@ -14,6 +14,8 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -153,6 +155,43 @@ private slots:
         QCOMPARE(finished.at(0).at(2).toString(), QStringLiteral("cancelled"));
         QVERIFY(!QFileInfo::exists(folder));
         QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot), QStringList());
+    }
+
+    void progressDialogCancelsTheExport()
+    {
+        MainWindow window; // interactive: the export shows a progress dialog
+        window.document()->reset(msts::test::shortPaperScenario(1500));
+        QTemporaryDir dir;
+        const QString folder = dir.filePath(QStringLiteral("run"));
+        QSignalSpy finished(window.runDataExport(), &RunDataExport::finished);
+        QVERIFY(window.exportRunData(folder));
+        auto *dialog = window.findChild<QProgressDialog *>();
+        QVERIFY(dialog);
+        QCOMPARE(dialog->maximum(), 1500);
+        auto *cancel = dialog->findChild<QPushButton *>();
+        QVERIFY(cancel);
+        QCOMPARE(cancel->text(), QStringLiteral("Cancel"));
+        cancel->click();
+        QVERIFY(finished.wait(kGenerousMs));
+        QCOMPARE(finished.at(0).at(2).toString(), QStringLiteral("cancelled"));
+        QVERIFY(!QFileInfo::exists(folder));
+        QTRY_VERIFY(!window.findChild<QProgressDialog *>()); // gone once the export is over
+        QCOMPARE(window.statusBar()->currentMessage(), QStringLiteral("Export cancelled: nothing was written"));
+    }
+
+    void progressDialogFollowsTheExportToTheEnd()
+    {
+        MainWindow window;
+        window.document()->reset(msts::test::shortPaperScenario(1500));
+        QTemporaryDir dir;
+        const QString folder = dir.filePath(QStringLiteral("run"));
+        QSignalSpy finished(window.runDataExport(), &RunDataExport::finished);
+        QVERIFY(window.exportRunData(folder));
+        QVERIFY(window.findChild<QProgressDialog *>());
+        QVERIFY(finished.wait(kGenerousMs));
+        QCOMPARE(finished.at(0).at(0).toBool(), true);
+        QTRY_VERIFY(!window.findChild<QProgressDialog *>());
+        QVERIFY(QFileInfo::exists(folder + QStringLiteral("/run.json")));
     }
 
     void failedExportSaysWhy()
