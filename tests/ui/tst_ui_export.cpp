@@ -157,6 +157,20 @@ private slots:
         QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot), QStringList());
     }
 
+    void destroyingTheWindowCancelsTheExport()
+    {
+        QTemporaryDir dir;
+        const QString folder = dir.filePath(QStringLiteral("run"));
+        {
+            MainWindow window;
+            window.setInteractive(false);
+            window.document()->reset(msts::test::shortPaperScenario(1500));
+            QVERIFY(window.exportRunData(folder));
+        } // waits for the worker (within one step), which removes what it wrote
+        QVERIFY(!QFileInfo::exists(folder));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot), QStringList());
+    }
+
     void progressDialogCancelsTheExport()
     {
         MainWindow window; // interactive: the export shows a progress dialog

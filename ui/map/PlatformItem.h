@@ -2,7 +2,8 @@
 // The map's symbols for transmitters, UAV receivers and targets. Each item sits at its scene
 // position (metres, MapCoordinates.h) and draws itself in pixels (ItemIgnoresTransformations), so
 // it keeps its on-screen size at any zoom. Items never change the scenario themselves: a drag
-// asks its PlatformEditor (the MapScene), which edits the ScenarioDocument, whose scenarioChanged moves the item.
+// asks the item's PlatformEditor (the MapScene), which edits the ScenarioDocument, whose
+// scenarioChanged moves the item.
 #include "MapStyle.h"
 #include "ScenarioDocument.h"
 
