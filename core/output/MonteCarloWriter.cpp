@@ -2,6 +2,8 @@
 
 #include "output/AtomicFolder.h"
 #include "output/CsvRow.h"
+#include "output/OutputKinds.h"
+#include "output/WriteError.h"
 #include "scenario/ScenarioIo.h"
 
 #include <QFile>
@@ -43,18 +45,11 @@ std::vector<std::string> quoted(const std::vector<std::string> &names)
 
 bool writeFile(const AtomicFolder &folder, const char *name, const std::string &text, std::string &error)
 {
-    QFile file(folder.filePath(QLatin1String(name)));
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)
-        || file.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) || !file.flush()) {
-        error = QStringLiteral("%1: cannot write: %2").arg(file.fileName(), file.errorString()).toStdString();
-        return false;
-    }
-    file.close();
-    if (file.error() != QFileDevice::NoError) {
-        error = QStringLiteral("%1: cannot write: %2").arg(file.fileName(), file.errorString()).toStdString();
-        return false;
-    }
-    return true;
+    QString why;
+    if (writeWholeFile(folder.filePath(QLatin1String(name)), QByteArray::fromStdString(text), why))
+        return true;
+    error = why.toStdString();
+    return false;
 }
 
 QJsonArray stringArray(const std::vector<std::string> &values)
@@ -112,7 +107,8 @@ QJsonObject runJson(const char *format, const MonteCarloData &data, const MonteC
     return run;
 }
 
-bool publish(AtomicFolder &folder, const QJsonObject &run, std::string &error, const std::atomic<bool> *cancel)
+bool publish(AtomicFolder &folder, const QJsonObject &run, std::string &error, const std::atomic<bool> *cancel,
+             std::string *warning)
 {
     const QByteArray json = QJsonDocument(run).toJson(QJsonDocument::Indented);
     if (!writeFile(folder, MonteCarloFiles::kRunFile, json.toStdString(), error))
@@ -126,6 +122,8 @@ bool publish(AtomicFolder &folder, const QJsonObject &run, std::string &error, c
         error = folder.errorString();
         return false;
     }
+    if (warning)
+        *warning = folder.warning();
     return true;
 }
 
@@ -184,7 +182,7 @@ std::string monteCarloPerStepCsv(const MonteCarloData &data, const MonteCarloSum
 
 bool checkMonteCarloTarget(const std::string &dir, std::string &error)
 {
-    AtomicFolder folder(dir, QLatin1String(MonteCarloFiles::kRunFile));
+    AtomicFolder folder(dir, monteCarloOutputKinds());
     if (folder.checkTarget())
         return true;
     error = folder.errorString();
@@ -193,9 +191,9 @@ bool checkMonteCarloTarget(const std::string &dir, std::string &error)
 
 bool writeMonteCarloStudy(const std::string &dir, const MonteCarloData &data, const MonteCarloSummary &summary,
                           const MonteCarloProvenance &provenance, std::string &error, std::string *targetPath,
-                          const std::atomic<bool> *cancel)
+                          const std::atomic<bool> *cancel, std::string *warning)
 {
-    AtomicFolder folder(dir, QLatin1String(MonteCarloFiles::kRunFile));
+    AtomicFolder folder(dir, monteCarloOutputKinds());
     if (targetPath)
         *targetPath = folder.target().toStdString();
     if (!data.complete()) {
@@ -225,13 +223,14 @@ bool writeMonteCarloStudy(const std::string &dir, const MonteCarloData &data, co
         run[QStringLiteral("shard_count")] = static_cast<int>(provenance.mergedFrom.size());
         run[QStringLiteral("shards_wall_time_s")] = computeWallTimeS;
     }
-    return publish(folder, run, error, cancel);
+    return publish(folder, run, error, cancel, warning);
 }
 
 bool writeMonteCarloShard(const std::string &dir, const MonteCarloData &data, const MonteCarloProvenance &provenance,
-                          std::string &error, std::string *targetPath, const std::atomic<bool> *cancel)
+                          std::string &error, std::string *targetPath, const std::atomic<bool> *cancel,
+                          std::string *warning)
 {
-    AtomicFolder folder(dir, QLatin1String(MonteCarloFiles::kRunFile));
+    AtomicFolder folder(dir, monteCarloOutputKinds());
     if (targetPath)
         *targetPath = folder.target().toStdString();
     if (!folder.create()) {
@@ -294,7 +293,7 @@ bool writeMonteCarloShard(const std::string &dir, const MonteCarloData &data, co
     QJsonObject run = runJson(MonteCarloFiles::kShardFormat, data, provenance);
     run[QStringLiteral("shard")] = QJsonObject{{"index", provenance.shard.index}, {"count", provenance.shard.count}};
     run[QStringLiteral("blocks")] = blockList;
-    return publish(folder, run, error, cancel);
+    return publish(folder, run, error, cancel, warning);
 }
 
 } // namespace msts

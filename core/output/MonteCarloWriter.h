@@ -66,20 +66,22 @@ struct MonteCarloFiles {
 std::string monteCarloSummaryCsv(const MonteCarloSummary &summary);
 std::string monteCarloPerStepCsv(const MonteCarloData &data, const MonteCarloSummary &summary, const Scenario &scenario);
 
-// True when `dir` may be written (absent, empty, or an earlier output folder holding run.json);
-// else false with a message naming it. For a check before a long computation.
+// True when `dir` may be written: absent, an empty folder, or provably an earlier study or shard
+// folder (AtomicFolder.h: run.json of format "msts-montecarlo" or "msts-montecarlo-shard",
+// version 1, and only that format's files); else false with a message naming what is in the way.
 bool checkMonteCarloTarget(const std::string &dir, std::string &error);
 
 // Writes summary.csv, per_step.csv and run.json into `dir`, atomically; `data` must be complete.
 // If `cancel` is set before the folder is published, nothing is published (error "interrupted").
-// targetPath receives the absolute folder.
+// targetPath receives the absolute folder. True exactly when the folder was published; `warning`
+// then receives what could not be cleaned up (the old contents of a replaced folder), or "".
 bool writeMonteCarloStudy(const std::string &dir, const MonteCarloData &data, const MonteCarloSummary &summary,
                           const MonteCarloProvenance &provenance, std::string &error, std::string *targetPath = nullptr,
-                          const std::atomic<bool> *cancel = nullptr);
+                          const std::atomic<bool> *cancel = nullptr, std::string *warning = nullptr);
 
 // Writes blocks.csv, runs.csv and run.json of the shard's blocks into `dir`, atomically.
 bool writeMonteCarloShard(const std::string &dir, const MonteCarloData &data, const MonteCarloProvenance &provenance,
                           std::string &error, std::string *targetPath = nullptr,
-                          const std::atomic<bool> *cancel = nullptr);
+                          const std::atomic<bool> *cancel = nullptr, std::string *warning = nullptr);
 
 } // namespace msts

@@ -23,6 +23,7 @@ RunOutcome runToFolder(Simulation &simulation, const std::string &dir, RunSummar
     const int end = lastStep >= 0 ? std::min(lastStep, simulation.stepCount()) : simulation.stepCount();
     while (simulation.currentStep() < end) {
         if (cancelled && cancelled()) {
+            outcome.cancelled = true;
             outcome.error = "cancelled";
             return outcome;
         }
@@ -38,6 +39,7 @@ RunOutcome runToFolder(Simulation &simulation, const std::string &dir, RunSummar
     if (!writer.commit(info))
         return fail();
     outcome.ok = true;
+    outcome.warning = writer.warning();
     outcome.wallTimeS = info.wallTimeS;
     outcome.nonFiniteCells = writer.nonFiniteCells();
     return outcome;

@@ -12,7 +12,9 @@ namespace msts {
 
 struct RunOutcome {
     bool ok = false;
+    bool cancelled = false; // `cancelled` returned true before the folder was published
     std::string error;      // names the file or folder when !ok
+    std::string warning;    // when ok: what could not be cleaned up (AtomicFolder::warning())
     std::string targetPath; // absolute
     double wallTimeS = 0.0;
     std::int64_t nonFiniteCells = 0;

@@ -2,6 +2,8 @@
 
 #include "output/AtomicFolder.h"
 #include "output/CsvRow.h"
+#include "output/OutputKinds.h"
+#include "output/WriteError.h"
 #include "scenario/ScenarioIo.h"
 
 #include <QFile>
@@ -10,6 +12,7 @@
 #include <QJsonObject>
 
 #include <array>
+#include <cerrno>
 #include <cmath>
 
 namespace msts {
@@ -46,7 +49,7 @@ struct CsvFile {
 
 struct RunWriter::Impl {
     explicit Impl(const std::string &targetDir)
-        : folder(targetDir, QLatin1String(kRunFile)), target(folder.target()), targetPath(target.toStdString())
+        : folder(targetDir, runOutputKinds()), target(folder.target()), targetPath(target.toStdString())
     {
     }
 
@@ -80,13 +83,21 @@ struct RunWriter::Impl {
         return false;
     }
 
+    // errno is read first: a short write (a full disk) leaves QFile without an error of its own.
+    bool writeFailed(CsvFile &f)
+    {
+        const int saved = errno;
+        return fail(QStringLiteral("%1: cannot write: %2").arg(f.file.fileName(), writeErrorText(f.file, saved)));
+    }
+
     bool hand(CsvFile &f)
     {
         if (f.buffer.empty())
             return true;
+        errno = 0;
         const qint64 written = f.file.write(f.buffer.data(), static_cast<qint64>(f.buffer.size()));
         if (written != static_cast<qint64>(f.buffer.size()))
-            return fail(QStringLiteral("%1: cannot write: %2").arg(f.file.fileName(), f.file.errorString()));
+            return writeFailed(f);
         f.buffer.clear();
         return true;
     }
@@ -104,6 +115,7 @@ RunWriter::~RunWriter()
 
 const std::string &RunWriter::targetPath() const { return m_impl->targetPath; }
 const std::string &RunWriter::errorString() const { return m_impl->error; }
+const std::string &RunWriter::warning() const { return m_impl->folder.warning(); }
 std::int64_t RunWriter::nonFiniteCells() const { return m_impl->nonFinite; }
 int RunWriter::stepsWritten() const { return m_impl->steps; }
 
@@ -134,8 +146,11 @@ bool RunWriter::open(const Scenario &scenario)
     for (std::size_t f = 0; f < layout.size(); ++f) {
         CsvFile &file = d.files[f];
         file.file.setFileName(d.folder.filePath(QLatin1String(layout[f].first)));
-        if (!file.file.open(QIODevice::WriteOnly | QIODevice::Truncate))
-            return d.fail(QStringLiteral("%1: cannot create: %2").arg(file.file.fileName(), file.file.errorString()));
+        errno = 0;
+        if (!file.file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+            const int saved = errno;
+            return d.fail(QStringLiteral("%1: cannot create: %2").arg(file.file.fileName(), writeErrorText(file.file, saved)));
+        }
         file.buffer = layout[f].second;
     }
     return true;
@@ -247,11 +262,12 @@ bool RunWriter::commit(const RunInfo &info)
     for (CsvFile &f : d.files) {
         if (!d.hand(f))
             return false;
+        errno = 0;
         if (!f.file.flush())
-            return d.fail(QStringLiteral("%1: cannot write: %2").arg(f.file.fileName(), f.file.errorString()));
+            return d.writeFailed(f);
         f.file.close();
         if (f.file.error() != QFileDevice::NoError)
-            return d.fail(QStringLiteral("%1: cannot write: %2").arg(f.file.fileName(), f.file.errorString()));
+            return d.writeFailed(f);
     }
 
     QJsonObject counters;
@@ -281,12 +297,9 @@ bool RunWriter::commit(const RunInfo &info)
     run[QStringLiteral("targets")] = targets;
     run[QStringLiteral("wall_time_s")] = std::isfinite(info.wallTimeS) ? info.wallTimeS : 0.0;
 
-    QFile runFile(d.folder.filePath(QLatin1String(kRunFile)));
-    const QByteArray json = QJsonDocument(run).toJson(QJsonDocument::Indented);
-    if (!runFile.open(QIODevice::WriteOnly | QIODevice::Truncate) || runFile.write(json) != json.size()
-        || !runFile.flush())
-        return d.fail(QStringLiteral("%1: cannot write: %2").arg(runFile.fileName(), runFile.errorString()));
-    runFile.close();
+    QString error;
+    if (!writeWholeFile(d.folder.filePath(QLatin1String(kRunFile)), QJsonDocument(run).toJson(QJsonDocument::Indented), error))
+        return d.fail(error);
 
     if (!d.folder.commit())
         return d.fail(qs(d.folder.errorString()));

@@ -2,14 +2,16 @@
 // Writes one run's output folder (FORMATS.md "Run output"): tracks.csv, platforms.csv,
 // measurements.csv and decisions.csv, streamed as the steps arrive, and run.json at the end.
 //
-// Publication is atomic. open() creates a temporary folder beside the target (same parent,
-// ".NAME.tmp-XXXXXX"); every file is written there; commit() renames it into place. If the target
-// already exists it is replaced: it is first renamed aside (".NAME.old-XXXXXX"), the new folder is
-// renamed into place, then the old one is deleted (if the second rename fails the old folder is
-// put back). To keep a typo in --out from deleting unrelated data, only an empty folder or an
-// earlier run's folder (one holding run.json) is replaced; anything else is an error, reported by
-// open() before any step is written. Without a successful commit() (a failure, or destruction) the
-// temporary folder is removed and nothing is left behind.
+// Publication is atomic (AtomicFolder.h). open() creates a temporary folder beside the target
+// (same parent, ".NAME.tmp-XXXXXX"); every file is written there; commit() puts it in place in one
+// step (renameat2: RENAME_NOREPLACE, or RENAME_EXCHANGE over an existing target, whose old
+// contents are then deleted). An existing target is replaced only when it is empty or provably an
+// earlier run folder: a real folder whose run.json parses as a JSON object with "format":
+// "msts-run" and "version": 1, holding nothing but regular files named tracks.csv,
+// platforms.csv, measurements.csv, decisions.csv and run.json. Anything else is in the way and
+// open() fails, naming it, before any step is written, and touches nothing. Without a successful
+// commit() (a failure, a cancellation or destruction) the temporary folder is removed and nothing
+// is left behind. Folders get mode 0777 & ~umask, files 0666 & ~umask.
 //
 // No NaN or infinity reaches a file: a non-finite number is written as an empty cell and counted
 // (run.json counters.nonfinite_cells).
@@ -49,6 +51,9 @@ public:
     const std::string &targetPath() const;
     // Why the last call failed: names the file or folder.
     const std::string &errorString() const;
+    // After a successful commit(): what could not be cleaned up (the old contents of a replaced
+    // folder), or empty.
+    const std::string &warning() const;
     // Cells written empty because the value was not finite.
     std::int64_t nonFiniteCells() const;
     // Steps written after step 0.

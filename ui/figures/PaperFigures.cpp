@@ -7,6 +7,8 @@
 #include "charts/RmseComparisonChart.h"
 
 #include "output/AtomicFolder.h"
+#include "output/OutputKinds.h"
+#include "output/WriteError.h"
 #include "sim/MonteCarlo.h"
 #include "scenario/ScenarioIo.h"
 #include "sim/Simulation.h"
@@ -122,7 +124,7 @@ std::vector<std::string> paperFigureFiles(const std::vector<std::string> &polici
 
 bool checkPaperFiguresTarget(const std::string &dir, std::string &error)
 {
-    AtomicFolder folder(dir, kMarkerFile);
+    AtomicFolder folder(dir, figuresOutputKinds());
     if (folder.checkTarget())
         return true;
     error = folder.errorString();
@@ -139,7 +141,7 @@ PaperFiguresOutcome writePaperFigures(const Scenario &scenario, const PaperFigur
         outcome.error = message;
         return outcome;
     };
-    AtomicFolder folder(dir, kMarkerFile);
+    AtomicFolder folder(dir, figuresOutputKinds());
     if (!folder.checkTarget()) // before the study, not after it
         return fail(folder.errorString());
     if (options.policies.empty() || options.runs < 1)
@@ -229,10 +231,10 @@ PaperFiguresOutcome writePaperFigures(const Scenario &scenario, const PaperFigur
 
     // --- run.json, the marker that lets a later run replace the folder; then publish. ---
     {
-        QFile file(pathOf(next));
         const QByteArray json = QJsonDocument(runJson(scenario, options, outcome, files)).toJson(QJsonDocument::Indented);
-        if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.flush())
-            return fail(QStringLiteral("%1: %2").arg(pathOf(next), file.errorString()).toStdString());
+        QString why;
+        if (!writeWholeFile(pathOf(next), json, why))
+            return fail(why.toStdString());
     }
     if (cancelled(options)) {
         outcome.cancelled = true;
@@ -242,6 +244,7 @@ PaperFiguresOutcome writePaperFigures(const Scenario &scenario, const PaperFigur
     if (!folder.commit())
         return fail(folder.errorString());
     outcome.ok = true;
+    outcome.warning = folder.warning();
     outcome.targetPath = folder.target().toStdString();
     outcome.files = files;
     outcome.wallTimeS = clock.elapsed() / 1000.0;

@@ -13,7 +13,8 @@
 //                                seed, runs, policies, threads, size, files, program version
 // The folder is published atomically (AtomicFolder: written beside the target, renamed into
 // place; nothing is left behind on failure or cancellation) and replaces only an empty folder or
-// an earlier output folder (one holding run.json).
+// provably an earlier figures folder (run.json of format "msts-figures", version 1, and only the
+// files above for registered policies, png or svg).
 //
 // Text, symbols and line widths are laid out for a figure of size / scale logical pixels (about
 // a report column at 96 dpi) and drawn at `scale`, so they stay readable when the image is shrunk
@@ -51,6 +52,7 @@ struct PaperFiguresOutcome {
     bool ok = false;
     bool cancelled = false;
     std::string error;             // names the file or folder when !ok
+    std::string warning;           // when ok: what could not be cleaned up (AtomicFolder::warning())
     std::string targetPath;        // absolute
     std::vector<std::string> files; // written, in order (run.json last)
     int threads = 0;               // of the study
@@ -67,8 +69,8 @@ inline constexpr double kReportColumnPx = 640.0; // about 17 cm at 96 dpi
 // The files writePaperFigures() writes, in order.
 std::vector<std::string> paperFigureFiles(const std::vector<std::string> &policies, FigureFormat format);
 
-// True when `dir` may be written (absent, empty, or an earlier output folder); else false with a
-// message naming it. For a check before the study.
+// True when `dir` may be written (absent, empty, or provably an earlier figures folder); else false
+// with a message naming what is in the way.
 bool checkPaperFiguresTarget(const std::string &dir, std::string &error);
 
 // Runs the study and writes the figures into `dir`. The scenario must be valid (resolved).
