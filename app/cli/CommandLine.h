@@ -15,7 +15,7 @@ namespace msts::cli {
 enum ExitCode : int {
     kExitOk = 0,
     kExitFailure = 1, // runtime failure: a file that cannot be written, an exception
-    kExitUsage = 2,   // bad usage or an invalid scenario
+    kExitUsage = 2,   // bad usage, an invalid scenario, or an output folder in the way
 };
 
 struct OptionSpec {

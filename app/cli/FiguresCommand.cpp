@@ -4,6 +4,7 @@
 #include "CommandLine.h"
 #include "Commands.h"
 #include "InterruptGuard.h"
+#include "OutputCheck.h"
 #include "ProgressReporter.h"
 
 #include "policy/PolicyRegistry.h"
@@ -22,7 +23,7 @@ namespace {
 const std::vector<OptionSpec> &figuresOptions()
 {
     static const std::vector<OptionSpec> options{
-        {"out", "DIR", "Write the figures here (required). An earlier output folder is replaced.", false},
+        {"out", "DIR", "Write the figures here (required). Replaces only an empty folder or an earlier figures folder.", false},
         {"policies", "LIST", "Comma-separated policies (default: all registered, ecm,mii,mia,random,fixed).", false},
         {"runs", "N", "Paired runs per policy for the RMSE comparison (default 100, 1 to 1000000).", false},
         {"format", "png|svg", "Image format (default png).", false},
@@ -96,10 +97,12 @@ std::string figuresHelp()
            "Text and line widths are laid out for a figure about 640 pixels wide (a report column)\n"
            "and scaled to --size, so they stay readable on the page. Progress goes to stderr.\n"
            "Ctrl-C stops within a second and leaves no output folder. The folder appears only\n"
-           "when complete.\n\n"
+           "when complete. An existing DIR is replaced only when it is empty or an earlier figures\n"
+           "folder holding nothing but its files; anything else is refused (exit 2) before the\n"
+           "study starts.\n\n"
         + optionsHelp(figuresOptions())
-        + "\nExit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario,\n"
-          "130 interrupted (Ctrl-C; 143 for SIGTERM).\n";
+        + "\nExit codes: 0 success, 1 runtime failure, 2 bad usage, invalid scenario or a DIR in the\n"
+          "way, 130 interrupted (Ctrl-C; 143 for SIGTERM).\n";
 }
 
 int figuresCommand(const std::vector<std::string> &arguments)
@@ -154,10 +157,8 @@ int figuresCommand(const std::vector<std::string> &arguments)
     }
     const Scenario &scenario = *loaded.scenario;
     const std::string out = args.value("out");
-    if (!ui::checkPaperFiguresTarget(out, error)) { // before the study, not after it
-        printErr("msts figures: " + error + "\n");
-        return kExitFailure;
-    }
+    if (const int refused = checkOutputFolder("figures", out, figuresOutputKinds()); refused >= 0)
+        return refused; // before the study, not after it
 
     return renderWithApplication([&]() -> int {
         InterruptGuard interrupts;
@@ -176,7 +177,7 @@ int figuresCommand(const std::vector<std::string> &arguments)
             return kExitFailure;
         }
         progress.finish();
-        if (outcome.cancelled || InterruptGuard::interrupted()) {
+        if (!outcome.ok && (outcome.cancelled || InterruptGuard::interrupted())) {
             printErr("msts figures: interrupted; no output written\n");
             return InterruptGuard::exitCode();
         }
@@ -195,6 +196,12 @@ int figuresCommand(const std::vector<std::string> &arguments)
                        scenario.time.stepS, options.size.width(), options.size.height(),
                        ui::figureSuffix(options.format), outcome.threads, outcome.wallTimeS, outcome.studyWallTimeS);
         printOut(text);
+        if (!outcome.warning.empty())
+            printErr("msts figures: warning: " + outcome.warning + "\n");
+        if (InterruptGuard::interrupted()) { // too late to stop: the folder is complete
+            printErr("msts figures: interrupted after " + outcome.targetPath + " was written (it is complete)\n");
+            return InterruptGuard::exitCode();
+        }
         return kExitOk;
     });
 }

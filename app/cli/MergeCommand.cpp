@@ -2,6 +2,7 @@
 // into the study's summary.csv, per_step.csv and run.json, equal to an unsharded run's.
 #include "CommandLine.h"
 #include "Commands.h"
+#include "OutputCheck.h"
 
 #include "sim/MonteCarlo.h"
 #include "output/MonteCarloMerge.h"
@@ -16,7 +17,7 @@ namespace {
 const std::vector<OptionSpec> &mergeOptions()
 {
     static const std::vector<OptionSpec> options{
-        {"out", "DIR", "Write the study folder here (required). An earlier output folder is replaced.", false},
+        {"out", "DIR", "Write the study folder here (required). Replaces only an empty folder or an earlier study or shard folder.", false},
         {"version", "", "Show the version and exit.", false},
     };
     return options;
@@ -34,7 +35,8 @@ std::string mergeHelp()
            "an error names the folder that does not fit.\n\n"
         + optionsHelp(mergeOptions())
         + "\nExit codes: 0 success, 1 a shard folder that is unreadable, incomplete or does not fit,\n"
-          "or an output that cannot be written, 2 bad usage.\n";
+          "or an output that cannot be written, 2 bad usage or a DIR in the way (only an empty\n"
+          "folder or an earlier study or shard folder holding nothing but its files is replaced).\n";
 }
 
 int mergeCommand(const std::vector<std::string> &arguments)
@@ -52,10 +54,8 @@ int mergeCommand(const std::vector<std::string> &arguments)
     }
     const std::string out = args.value("out");
     std::string error;
-    if (!checkMonteCarloTarget(out, error)) {
-        printErr("msts merge: " + error + "\n");
-        return kExitFailure;
-    }
+    if (const int refused = checkOutputFolder("merge", out, monteCarloOutputKinds()); refused >= 0)
+        return refused;
 
     try {
         const auto started = std::chrono::steady_clock::now();
@@ -73,10 +73,13 @@ int mergeCommand(const std::vector<std::string> &arguments)
         MonteCarloProvenance provenance = merger.provenance();
         provenance.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         std::string target;
-        if (!writeMonteCarloStudy(out, merger.data(), summary, provenance, error, &target)) {
+        std::string warning;
+        if (!writeMonteCarloStudy(out, merger.data(), summary, provenance, error, &target, nullptr, &warning)) {
             printErr("msts merge: " + error + "\n");
             return kExitFailure;
         }
+        if (!warning.empty())
+            printErr("msts merge: warning: " + warning + "\n");
         const Scenario &s = provenance.scenario;
         printOut("msts merge: wrote " + target + " (summary.csv, per_step.csv, run.json)\n"
                  + format("scenario '%s', seed %llu, %lld paired runs of %zu policies, %d steps of %g s, from %zu shards\n",

@@ -4,6 +4,7 @@
 #include "CommandLine.h"
 #include "Commands.h"
 #include "InterruptGuard.h"
+#include "OutputCheck.h"
 #include "ProgressReporter.h"
 
 #include "sim/MonteCarlo.h"
@@ -21,7 +22,7 @@ const std::vector<OptionSpec> &monteCarloOptions()
 {
     static const std::vector<OptionSpec> options{
         {"runs", "N", "Paired runs per policy (required, 1 to 1000000).", false},
-        {"out", "DIR", "Write the study folder here (required). An earlier output folder is replaced.", false},
+        {"out", "DIR", "Write the study folder here (required). Replaces only an empty folder or an earlier study or shard folder.", false},
         {"policies", "LIST", "Comma-separated policies (default: all registered, ecm,mii,mia,random,fixed).", false},
         {"seed", "N", "Random seed (same as --set seed=N).", false},
         {"threads", "K", "Worker threads (default: all cores).", false},
@@ -87,10 +88,12 @@ std::string monteCarloHelp()
            "DIR receives the shard's sums (blocks.csv, runs.csv, run.json); 'msts merge' combines\n"
            "the N shard folders into the same files an unsharded run gives.\n\n"
            "Progress goes to stderr (a bar on a terminal, else a line at every 10%). Ctrl-C stops\n"
-           "within a second and leaves no output folder. The folder appears only when complete.\n\n"
+           "within a second and leaves no output folder. The folder appears only when complete.\n"
+           "An existing DIR is replaced only when it is empty or an earlier study or shard folder\n"
+           "holding nothing but its files; anything else is refused (exit 2) before the runs start.\n\n"
         + optionsHelp(monteCarloOptions())
-        + "\nExit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario,\n"
-          "130 interrupted (Ctrl-C; 143 for SIGTERM).\n";
+        + "\nExit codes: 0 success, 1 runtime failure, 2 bad usage, invalid scenario or a DIR in the\n"
+          "way, 130 interrupted (Ctrl-C; 143 for SIGTERM).\n";
 }
 
 int monteCarloCommand(const std::vector<std::string> &arguments)
@@ -143,10 +146,8 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
     }
     const Scenario &scenario = *loaded.scenario;
     const std::string out = args.value("out");
-    if (!checkMonteCarloTarget(out, error)) { // before the computation, not after it
-        printErr("msts montecarlo: " + error + "\n");
-        return kExitFailure;
-    }
+    if (const int refused = checkOutputFolder("montecarlo", out, monteCarloOutputKinds()); refused >= 0)
+        return refused; // before the computation, not after it
 
     InterruptGuard interrupts;
     {
@@ -190,19 +191,21 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
     provenance.wallTimeS = outcome.wallTimeS;
     provenance.shard = options.shard;
     std::string target;
+    std::string warning;
     bool written = false;
     MonteCarloSummary summary;
     if (sharded) {
-        written = writeMonteCarloShard(out, outcome.data, provenance, error, &target, InterruptGuard::flag());
+        written = writeMonteCarloShard(out, outcome.data, provenance, error, &target, InterruptGuard::flag(), &warning);
     } else {
         summary = summarizeMonteCarlo(outcome.data);
-        written = writeMonteCarloStudy(out, outcome.data, summary, provenance, error, &target, InterruptGuard::flag());
-    }
-    if (InterruptGuard::interrupted()) {
-        printErr("msts montecarlo: interrupted; no output written\n");
-        return InterruptGuard::exitCode();
+        written = writeMonteCarloStudy(out, outcome.data, summary, provenance, error, &target, InterruptGuard::flag(),
+                                       &warning);
     }
     if (!written) {
+        if (InterruptGuard::interrupted()) {
+            printErr("msts montecarlo: interrupted; no output written\n");
+            return InterruptGuard::exitCode();
+        }
         printErr("msts montecarlo: " + error + "\n");
         return kExitFailure;
     }
@@ -218,11 +221,17 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
                         monteCarloBlockCount(runs), static_cast<long long>(shardRuns), runs)
                  + summaryHeaderText(scenario, runs, options.policies.size(), outcome.threads, outcome.wallTimeS)
                  + "combine the shard folders with: msts merge SHARD_DIR... --out DIR\n");
-        return kExitOk;
+    } else {
+        printOut("msts montecarlo: wrote " + target + " (summary.csv, per_step.csv, run.json)\n"
+                 + summaryHeaderText(scenario, runs, options.policies.size(), outcome.threads, outcome.wallTimeS)
+                 + monteCarloSummaryTable(summary));
     }
-    printOut("msts montecarlo: wrote " + target + " (summary.csv, per_step.csv, run.json)\n"
-             + summaryHeaderText(scenario, runs, options.policies.size(), outcome.threads, outcome.wallTimeS)
-             + monteCarloSummaryTable(summary));
+    if (!warning.empty())
+        printErr("msts montecarlo: warning: " + warning + "\n");
+    if (InterruptGuard::interrupted()) { // too late to stop: the folder is complete
+        printErr("msts montecarlo: interrupted after " + target + " was written (it is complete)\n");
+        return InterruptGuard::exitCode();
+    }
     return kExitOk;
 }
 

@@ -1,6 +1,8 @@
 // msts run: one simulation of a scenario, written as a run folder (FORMATS.md "Run output").
 #include "CommandLine.h"
 #include "Commands.h"
+#include "InterruptGuard.h"
+#include "OutputCheck.h"
 
 #include "policy/PolicyRegistry.h"
 #include "sim/RunSummary.h"
@@ -16,7 +18,7 @@ namespace {
 const std::vector<OptionSpec> &runOptions()
 {
     static const std::vector<OptionSpec> options{
-        {"out", "DIR", "Write the run folder here (required). An existing run folder is replaced.", false},
+        {"out", "DIR", "Write the run folder here (required). Replaces only an empty folder or an earlier run folder.", false},
         {"policy", "NAME", "Heading policy (same as --set policy.name=NAME).", false},
         {"seed", "N", "Random seed (same as --set seed=N).", false},
         {"duration-s", "S", "Simulated duration in seconds (same as --set time.duration_s=S).", false},
@@ -83,9 +85,13 @@ std::string runHelp()
     return "Usage: msts run SCENARIO --out DIR [OPTIONS]\n"
            "Runs one simulation of SCENARIO (a *.msts.json file) and writes its output folder DIR:\n"
            "tracks.csv, platforms.csv, measurements.csv, decisions.csv and run.json. The folder\n"
-           "appears only when the run is complete.\n\n"
+           "appears only when the run is complete. An existing DIR is replaced only when it is\n"
+           "empty or an earlier run folder holding nothing but those files; anything else is\n"
+           "refused before the run starts, and left untouched. Ctrl-C (or SIGTERM) stops within a\n"
+           "second and leaves no output folder.\n\n"
         + optionsHelp(runOptions())
-        + "\nExit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario.\n";
+        + "\nExit codes: 0 success, 1 runtime failure, 2 bad usage, invalid scenario or a DIR in the\n"
+          "way, 130 interrupted (Ctrl-C; 143 for SIGTERM).\n";
 }
 
 int runCommand(const std::vector<std::string> &arguments)
@@ -114,15 +120,31 @@ int runCommand(const std::vector<std::string> &arguments)
         return kExitUsage;
     }
 
+    const std::string out = args.value("out");
+    if (const int refused = checkOutputFolder("run", out, runOutputKinds()); refused >= 0) // before the run
+        return refused;
+
+    InterruptGuard interrupts;
     try {
         Simulation sim(*loaded.scenario);
         RunSummary summary(sim.scenario());
-        const RunOutcome outcome = runToFolder(sim, args.value("out"), &summary);
+        const RunOutcome outcome =
+            runToFolder(sim, out, &summary, -1, [] { return InterruptGuard::interrupted(); });
         if (!outcome.ok) {
+            if (outcome.cancelled || InterruptGuard::interrupted()) {
+                printErr("msts run: interrupted; no output written\n");
+                return InterruptGuard::exitCode();
+            }
             printErr("msts run: " + outcome.error + "\n");
             return kExitFailure;
         }
         printSummary(outcome, sim, summary);
+        if (!outcome.warning.empty())
+            printErr("msts run: warning: " + outcome.warning + "\n");
+        if (InterruptGuard::interrupted()) { // too late to stop: the folder is complete
+            printErr("msts run: interrupted after " + outcome.targetPath + " was written (it is complete)\n");
+            return InterruptGuard::exitCode();
+        }
     } catch (const std::exception &e) {
         printErr("msts run: " + path + ": " + e.what() + "\n");
         return kExitFailure;
