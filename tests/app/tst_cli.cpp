@@ -1,6 +1,10 @@
 // Smoke tests of the `msts` executable: help and version, validate and a short run of every file
-// in scenarios/, exit codes and messages of bad usage, and the benchmark.
+// in scenarios/, exit codes and messages of bad usage, and the benchmark; and the safety of --out:
+// a folder that is not provably an earlier output refused untouched by every command, a run
+// stopped by SIGINT or SIGTERM leaving nothing behind, a SIGKILLed run's temporary folder removed
+// by the next run (and nothing else), and a read-only parent refused before any work.
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
@@ -10,6 +14,11 @@
 #include "CliProcess.h"
 
 #include <QtTest>
+
+#include <csignal>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <unistd.h>
 
 namespace {
 
@@ -55,6 +64,79 @@ bool writeFile(const QString &path, const QByteArray &bytes)
     return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
 }
 
+QStringList entries(const QString &dir)
+{
+    return QDir(dir).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden | QDir::System, QDir::Name);
+}
+
+QByteArray readAll(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+// The temporary folders of `msts run --out PARENT/NAME` in PARENT.
+QStringList temporaries(const QString &parent, const QString &name)
+{
+    return QDir(parent).entryList({QStringLiteral(".") + name + QStringLiteral(".tmp-*")},
+                                  QDir::AllEntries | QDir::Hidden | QDir::System);
+}
+
+// Starts a run of the paper scenario of 10^6 steps (minutes of work) into `out` and waits until it
+// is writing: its temporary folder's tracks.csv has received its first block.
+bool startLongRun(QProcess &process, const QString &out)
+{
+    process.start(QStringLiteral(MSTS_CLI_PATH), {QStringLiteral("run"), msts::test::paperScenarioPath(),
+                                                  QStringLiteral("--duration-s"), QStringLiteral("1000000"),
+                                                  QStringLiteral("--out"), out});
+    if (!process.waitForStarted(10000))
+        return false;
+    const QFileInfo target(out);
+    QElapsedTimer waiting;
+    waiting.start();
+    while (waiting.elapsed() < 60000 && process.state() == QProcess::Running) {
+        for (const QString &temp : temporaries(target.path(), target.fileName()))
+            if (QFileInfo(target.path() + '/' + temp + QStringLiteral("/tracks.csv")).size() > 0)
+                return true;
+        QTest::qWait(20);
+    }
+    return false;
+}
+
+// A folder nobody may write in: mode 0555; as root, whom modes do not stop, a read-only bind mount.
+class ReadOnlyFolder {
+public:
+    explicit ReadOnlyFolder(const QString &path) : m_path(path)
+    {
+        if (::geteuid() != 0) {
+            m_chmod = ::chmod(QFile::encodeName(path).constData(), 0555) == 0;
+        } else if (QProcess::execute(QStringLiteral("mount"), {QStringLiteral("--bind"), path, path}) == 0) {
+            m_mounted = true;
+            QProcess::execute(QStringLiteral("mount"), {QStringLiteral("-o"), QStringLiteral("remount,ro,bind"), path});
+        }
+        QFile probe(path + QStringLiteral("/probe"));
+        m_ok = (m_chmod || m_mounted) && !probe.open(QIODevice::WriteOnly);
+        if (!m_ok)
+            QFile::remove(probe.fileName());
+    }
+    ~ReadOnlyFolder()
+    {
+        if (m_mounted)
+            QProcess::execute(QStringLiteral("umount"), {m_path});
+        if (m_chmod)
+            ::chmod(QFile::encodeName(m_path).constData(), 0755);
+    }
+    ReadOnlyFolder(const ReadOnlyFolder &) = delete;
+    ReadOnlyFolder &operator=(const ReadOnlyFolder &) = delete;
+    bool ok() const { return m_ok; }
+
+private:
+    QString m_path;
+    bool m_chmod = false;
+    bool m_mounted = false;
+    bool m_ok = false;
+};
+
 } // namespace
 
 class TestCli : public QObject {
@@ -77,6 +159,13 @@ private slots:
     void runWithBadUsageFails();
     void unknownCommandOrOptionFails();
     void benchPrintsTheTableAndRatios();
+    void outInTheWayIsRefusedUntouched_data();
+    void outInTheWayIsRefusedUntouched();
+    void runInterruptedLeavesNothing_data();
+    void runInterruptedLeavesNothing();
+    void sigkilledRunsTemporaryIsRemovedByTheNextRun();
+    void readOnlyParentIsRefusedBeforeWork_data();
+    void readOnlyParentIsRefusedBeforeWork();
 
 private:
     QTemporaryDir m_dir;
@@ -279,6 +368,145 @@ void TestCli::benchPrintsTheTableAndRatios()
                              "within 1% of the grid", "UAV 3"})
         QVERIFY2(r.out.contains(QLatin1String(text)), text);
     QCOMPARE(r.out.count(QStringLiteral("ratio MII grid / MIA")), 2); // the scenario and its 3-UAV variant
+}
+
+void TestCli::outInTheWayIsRefusedUntouched_data()
+{
+    // The reproducer: a folder holding run.json ({}) and the user's thesis.tex.
+    QTest::addColumn<QStringList>("arguments"); // before --out
+    const QString paper = msts::test::paperScenarioPath();
+    QTest::newRow("run") << QStringList{"run", paper, "--duration-s", "5"};
+    QTest::newRow("montecarlo") << QStringList{"montecarlo", paper, "--runs", "2", "--duration-s", "5"};
+    QTest::newRow("merge") << QStringList{"merge", m_dir.filePath(QStringLiteral("no-such-shard"))};
+    QTest::newRow("figures") << QStringList{"figures", paper, "--runs", "2", "--duration-s", "5"};
+}
+
+void TestCli::outInTheWayIsRefusedUntouched()
+{
+    QFETCH(QStringList, arguments);
+    QTemporaryDir parent;
+    QVERIFY(parent.isValid());
+    const QString p = parent.filePath(QStringLiteral("p"));
+    QVERIFY(QDir().mkpath(p));
+    QVERIFY(writeFile(p + QStringLiteral("/run.json"), "{}\n"));
+    QVERIFY(writeFile(p + QStringLiteral("/thesis.tex"), "x\n"));
+    const CliResult r = runMsts(arguments + QStringList{QStringLiteral("--out"), p});
+    QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
+    QVERIFY2(r.err.contains(p + QStringLiteral(": not replacing it: it holds thesis.tex, which msts did not write")),
+             qPrintable(describe(r)));
+    QVERIFY2(!r.err.contains(QStringLiteral("Ctrl-C stops")), qPrintable(describe(r))); // refused before any work
+    QCOMPARE(entries(p), (QStringList{"run.json", "thesis.tex"}));
+    QCOMPARE(readAll(p + QStringLiteral("/run.json")), QByteArray("{}\n"));
+    QCOMPARE(readAll(p + QStringLiteral("/thesis.tex")), QByteArray("x\n"));
+    QCOMPARE(entries(parent.path()), QStringList{QStringLiteral("p")}); // nothing else created
+}
+
+void TestCli::runInterruptedLeavesNothing_data()
+{
+    QTest::addColumn<int>("signal");
+    QTest::addColumn<bool>("earlierRun"); // --out holds an earlier run, which must stay as it was
+    QTest::newRow("SIGINT") << int(SIGINT) << false;
+    QTest::newRow("SIGTERM") << int(SIGTERM) << false;
+    QTest::newRow("SIGINT over an earlier run") << int(SIGINT) << true;
+    QTest::newRow("SIGTERM over an earlier run") << int(SIGTERM) << true;
+}
+
+void TestCli::runInterruptedLeavesNothing()
+{
+    QFETCH(int, signal);
+    QFETCH(bool, earlierRun);
+    QTemporaryDir parent;
+    QVERIFY(parent.isValid());
+    const QString out = parent.filePath(QStringLiteral("run"));
+    QMap<QString, QByteArray> before;
+    if (earlierRun) {
+        const CliResult r = runMsts({QStringLiteral("run"), m_minimal, QStringLiteral("--duration-s"), QStringLiteral("5"),
+                                     QStringLiteral("--out"), out});
+        QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
+        for (const QString &name : entries(out))
+            before[name] = readAll(out + '/' + name);
+    }
+    QProcess process;
+    QVERIFY2(startLongRun(process, out), process.readAllStandardError().constData());
+    QElapsedTimer stopping;
+    stopping.start();
+    QCOMPARE(::kill(static_cast<pid_t>(process.processId()), signal), 0);
+    const bool finished = process.waitForFinished(20000);
+    if (!finished)
+        process.kill();
+    QVERIFY2(finished, "did not stop");
+    qInfo("stopped %lld ms after the signal", static_cast<long long>(stopping.elapsed()));
+    const QByteArray err = process.readAllStandardError();
+    QCOMPARE(process.exitStatus(), QProcess::NormalExit); // handled, not killed by the signal
+    QCOMPARE(process.exitCode(), 128 + signal);
+    QVERIFY2(err.contains("msts run: interrupted; no output written"), err.constData());
+    if (!earlierRun) {
+        QCOMPARE(entries(parent.path()), QStringList{}); // neither the folder nor a temporary one
+        return;
+    }
+    QCOMPARE(entries(parent.path()), QStringList{QStringLiteral("run")});
+    QCOMPARE(QStringList(before.keys()), entries(out));
+    for (auto it = before.cbegin(); it != before.cend(); ++it)
+        QCOMPARE(readAll(out + '/' + it.key()), it.value());
+}
+
+void TestCli::sigkilledRunsTemporaryIsRemovedByTheNextRun()
+{
+    QTemporaryDir parent;
+    QVERIFY(parent.isValid());
+    const QString killed = parent.filePath(QStringLiteral("killed"));
+    QProcess process;
+    QVERIFY2(startLongRun(process, killed), process.readAllStandardError().constData());
+    QCOMPARE(::kill(static_cast<pid_t>(process.processId()), SIGKILL), 0);
+    QVERIFY(process.waitForFinished(20000));
+    const QStringList stale = temporaries(parent.path(), QStringLiteral("killed"));
+    QCOMPARE(stale.size(), 1); // what nobody could clean up
+    QVERIFY(QFileInfo::exists(parent.filePath(stale.front() + QStringLiteral("/.msts-owner"))));
+    // Someone else's folder that merely looks like one of ours.
+    const QString foreign = parent.filePath(QStringLiteral(".x.tmp-abc123"));
+    QVERIFY(QDir().mkpath(foreign));
+    QVERIFY(writeFile(foreign + QStringLiteral("/tracks.csv"), "mine\n"));
+
+    const CliResult r = runMsts({QStringLiteral("run"), m_minimal, QStringLiteral("--duration-s"), QStringLiteral("5"),
+                                 QStringLiteral("--out"), parent.filePath(QStringLiteral("next"))});
+    QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
+    QCOMPARE(entries(parent.path()), (QStringList{".x.tmp-abc123", "next"}));
+    QCOMPARE(readAll(foreign + QStringLiteral("/tracks.csv")), QByteArray("mine\n"));
+}
+
+void TestCli::readOnlyParentIsRefusedBeforeWork_data()
+{
+    QTest::addColumn<QStringList>("arguments"); // before --out
+    QTest::addColumn<QString>("below");         // --out below the read-only folder
+    const QString paper = msts::test::paperScenarioPath();
+    const QStringList run{"run", paper, "--duration-s", "1000000"};
+    const QStringList montecarlo{"montecarlo", paper, "--runs", "100000"};
+    QTest::newRow("run") << run << "out";
+    QTest::newRow("run, parent to be made") << run << "a/b/out";
+    QTest::newRow("montecarlo") << montecarlo << "out";
+    QTest::newRow("montecarlo, parent to be made") << montecarlo << "a/out";
+    QTest::newRow("figures") << QStringList{"figures", paper, "--runs", "100000"} << "out";
+}
+
+void TestCli::readOnlyParentIsRefusedBeforeWork()
+{
+    QFETCH(QStringList, arguments);
+    QFETCH(QString, below);
+    QTemporaryDir parent;
+    QVERIFY(parent.isValid());
+    const QString ro = parent.filePath(QStringLiteral("ro"));
+    QVERIFY(QDir().mkpath(ro));
+    const ReadOnlyFolder readOnly(ro);
+    if (!readOnly.ok())
+        QSKIP("cannot make a read-only folder here (root without a read-only bind mount)");
+    const CliResult r = runMsts(arguments + QStringList{QStringLiteral("--out"), ro + '/' + below});
+    QVERIFY2(r.finished && r.exitCode == 1, qPrintable(describe(r)));
+    QVERIFY2(r.err.contains(ro), qPrintable(describe(r)));
+    QVERIFY2(r.err.contains(QStringLiteral("Read-only file system")) || r.err.contains(QStringLiteral("Permission denied")),
+             qPrintable(describe(r)));
+    QVERIFY2(!r.err.contains(QStringLiteral("Ctrl-C stops")), qPrintable(describe(r))); // no study started
+    QVERIFY2(r.out.isEmpty(), qPrintable(describe(r)));                                // no run summary
+    QCOMPARE(entries(ro), QStringList{});
 }
 
 QTEST_GUILESS_MAIN(TestCli)

@@ -109,7 +109,7 @@ void TestCliMonteCarlo::refusesAnUnrelatedFolder()
     QVERIFY(keep.open(QIODevice::WriteOnly));
     keep.close();
     const CliResult r = runMsts({"montecarlo", paperScenario(), "--runs", "2", "--duration-s", "5", "--out", dir});
-    QVERIFY2(r.finished && r.exitCode == 1, qPrintable(describe(r)));
+    QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r))); // a folder in the way is a usage error
     QVERIFY2(r.err.contains(dir), qPrintable(describe(r)));
     QCOMPARE(entries(dir), QStringList{QStringLiteral("notes.txt")});
 }

@@ -547,16 +547,22 @@ void TestRunWriter::replacesAnEarlierRun()
     Scenario s = test::paperScenario();
     s.time.durationS = 5.0;
     QVERIFY(writeRun(s, dir));
-    QFile extra(dir + "/notes.txt"); // a file of the old run must go with it
-    QVERIFY(extra.open(QIODevice::WriteOnly));
-    extra.close();
     s.time.durationS = 7.0;
     QVERIFY(writeRun(s, dir));
     QCOMPARE(entries(parent.path()), QStringList{QStringLiteral("run")});
-    QVERIFY(!QFileInfo::exists(dir + "/notes.txt"));
     Table decisions;
     QVERIFY(parseCsv(readAll(dir + "/decisions.csv"), decisions));
     QCOMPARE(decisions.size(), std::size_t(8));
+    // A file the user added makes it no longer provably a run folder: it is kept, and so is the run.
+    QFile extra(dir + "/notes.txt");
+    QVERIFY(extra.open(QIODevice::WriteOnly));
+    extra.close();
+    s.time.durationS = 3.0;
+    QVERIFY(!writeRun(s, dir));
+    QVERIFY(QFileInfo::exists(dir + "/notes.txt"));
+    QVERIFY(parseCsv(readAll(dir + "/decisions.csv"), decisions));
+    QCOMPARE(decisions.size(), std::size_t(8));
+    QCOMPARE(entries(parent.path()), QStringList{QStringLiteral("run")});
 }
 
 void TestRunWriter::refusesToReplaceAnUnrelatedFolder()
