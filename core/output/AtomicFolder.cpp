@@ -134,7 +134,7 @@ Inspection inspect(const QString &path, const std::vector<const OutputKind *> &k
     };
     struct stat st = {};
     if (::lstat(enc(path).constData(), &st) != 0) {
-        if (errno == ENOENT)
+        if (errno == ENOENT || errno == ENOTDIR) // ENOTDIR: an ancestor is a file (create() says so)
             return {};
         return unreadable(QStringLiteral("cannot examine it"), errno);
     }

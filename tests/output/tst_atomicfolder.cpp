@@ -16,7 +16,6 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QHostInfo>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
