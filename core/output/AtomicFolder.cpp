@@ -32,6 +32,7 @@ namespace {
 
 const char *const kOwnerHeader = "msts temporary folder";
 constexpr qint64 kMaxRunJsonBytes = 64 << 20; // far above any run.json msts writes
+bool g_renameFallback = false;                 // useRenameFallbackForTesting()
 
 QByteArray enc(const QString &path) { return QFile::encodeName(path); }
 
@@ -294,6 +295,8 @@ bool processIsGone(long long pid) { return ::kill(static_cast<pid_t>(pid), 0) !=
 
 } // namespace
 
+void AtomicFolder::useRenameFallbackForTesting(bool on) { g_renameFallback = on; }
+
 unsigned AtomicFolder::currentUmask()
 {
     // umask() can only be read by setting it, which races with threads creating files.
@@ -483,7 +486,7 @@ bool AtomicFolder::exchangeInto()
     const QByteArray target = enc(m_target);
     struct stat st = {};
     bool exists = ::lstat(target.constData(), &st) == 0;
-    for (int attempt = 0; attempt < 3; ++attempt) { // the target may come or go meanwhile
+    for (int attempt = 0; attempt < 3 && !g_renameFallback; ++attempt) { // the target may come or go meanwhile
         const unsigned flags = exists ? RENAME_EXCHANGE : RENAME_NOREPLACE;
         if (::renameat2(AT_FDCWD, temp.constData(), AT_FDCWD, target.constData(), flags) == 0) {
             const QString old = m_temp; // after an exchange: the earlier contents

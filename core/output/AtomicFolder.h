@@ -78,6 +78,8 @@ public:
     // Removes the stale temporary folders of earlier msts processes in `parent` (see above);
     // returns how many.
     static int removeStaleTemporaries(const QString &parent);
+    // For tests: publish with the two-rename scheme, as where renameat2 is unsupported.
+    static void useRenameFallbackForTesting(bool on);
 
 private:
     bool fail(const QString &message, bool inTheWay = false);

@@ -253,6 +253,8 @@ private slots:
     void modesFollowTheUmask_data();
     void modesFollowTheUmask();
     void exchangeLeavesTheTargetComplete();
+    void renameFallbackReplacesToo_data();
+    void renameFallbackReplacesToo();
     void preflightLeavesNothing();
     void staleTemporariesRemovedOnlyWhenOurs();
     void writeErrorsSayWhy();
@@ -411,6 +413,35 @@ void TestAtomicFolder::exchangeLeavesTheTargetComplete()
     QCOMPARE(entries(dir), (QStringList{"decisions.csv", "measurements.csv", "platforms.csv", "run.json", "tracks.csv"}));
     QCOMPARE(readAll(dir + "/tracks.csv"), QByteArray("new tracks.csv"));
     QCOMPARE(entries(parent.path()), QStringList{QStringLiteral("run")});
+}
+
+void TestAtomicFolder::renameFallbackReplacesToo_data()
+{
+    QTest::addColumn<bool>("earlier");
+    QTest::newRow("absent target") << false;
+    QTest::newRow("earlier run") << true;
+}
+
+void TestAtomicFolder::renameFallbackReplacesToo()
+{
+    QFETCH(bool, earlier);
+    QTemporaryDir parent;
+    QVERIFY(parent.isValid());
+    const QString dir = parent.filePath(QStringLiteral("run"));
+    if (earlier)
+        QVERIFY(writeRealRun(dir));
+    AtomicFolder::useRenameFallbackForTesting(true);
+    AtomicFolder folder(dir.toStdString(), runOutputKinds());
+    const bool created = folder.create();
+    const bool written = created && writeFile(folder.filePath(QStringLiteral("run.json")), "new");
+    const bool committed = written && folder.commit();
+    AtomicFolder::useRenameFallbackForTesting(false);
+    QVERIFY2(committed, folder.errorString().c_str());
+    QVERIFY(folder.published());
+    QCOMPARE(folder.warning(), std::string());
+    QCOMPARE(entries(dir), QStringList{QStringLiteral("run.json")});
+    QCOMPARE(readAll(dir + "/run.json"), QByteArray("new"));
+    QCOMPARE(entries(parent.path()), QStringList{QStringLiteral("run")}); // no .run.old-* left
 }
 
 void TestAtomicFolder::preflightLeavesNothing()

@@ -8,6 +8,8 @@
 #include "charts/Palette.h"
 #include "charts/RmseComparisonChart.h"
 #include "figures/PaperFigures.h"
+#include "output/OutputKinds.h"
+#include "policy/PolicyRegistry.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -137,6 +139,7 @@ class TestUiFigures : public QObject {
 private slots:
     void help();
     void pngAndSvgFigures();
+    void figureFilesAreReplaceable();
     void badInput_data();
     void badInput();
     void sigintLeavesNoFolder();
@@ -203,6 +206,17 @@ void TestUiFigures::pngAndSvgFigures()
         QVERIFY2(renderer.isValid(), qPrintable(name));
         QCOMPARE(renderer.viewBox(), QRect(0, 0, 800, 500));
     }
+}
+
+void TestUiFigures::figureFilesAreReplaceable()
+{
+    // An earlier figures folder is replaced only when OutputKinds knows all its files by name.
+    for (const ui::FigureFormat format : {ui::FigureFormat::Png, ui::FigureFormat::Svg})
+        for (const std::string &name : ui::paperFigureFiles(policyNames(), format))
+            if (name != "run.json")
+                QVERIFY2(figuresOutputKind().isFile(QString::fromStdString(name)), name.c_str());
+    QVERIFY(!figuresOutputKind().isFile(QStringLiteral("thesis-error.png")));
+    QVERIFY(!figuresOutputKind().isFile(QStringLiteral("mia-error.pdf")));
 }
 
 void TestUiFigures::badInput_data()
