@@ -2,6 +2,7 @@
 // update and whole-run speed, for a scenario and its variant with one more UAV.
 #include "CommandLine.h"
 #include "Commands.h"
+#include "LoaderBench.h"
 #include "PolicyBench.h"
 
 #include "scenario/ScenarioIo.h"
@@ -26,6 +27,9 @@ const std::vector<OptionSpec> &benchOptions()
         {"repeat", "N", "Timings of each decide() per step, of which the median counts (default 5).", false},
         {"budget-s", "S", "Time budget per policy and scenario, at least 3 steps are timed (default 5).", false},
         {"set", "KEY=VALUE", "Override a scenario field before benchmarking (repeatable).", true},
+        {"loader", "", "Instead: time the scenario loader on large generated inputs (16 MB unknown key, 60 MB array, "
+                       "63 MB valid document, 60 MB of unknown keys, /dev/zero), each in a child process; prints wall "
+                       "time and peak resident memory.", false},
         {"version", "", "Show the version and exit.", false},
     };
     return options;
@@ -116,6 +120,9 @@ int benchCommand(const std::vector<std::string> &arguments)
     const ParsedArguments args = parseArguments(arguments, benchOptions());
     if (const int done = answerStandardOptions(args, "bench", benchHelp()); done >= 0)
         return done;
+    if (args.isSet("loader"))
+        return args.positional.empty() ? runLoaderBench()
+                                       : (printErr("msts bench: --loader takes no SCENARIO\n"), kExitUsage);
     if (args.positional.size() > 1) {
         printErr("msts bench: expected at most one SCENARIO file (see msts bench --help)\n");
         return kExitUsage;
