@@ -24,8 +24,8 @@ namespace {
 
 constexpr qsizetype kMiB = 1024 * 1024;
 // A child that exceeds these is stopped (and reported as such) rather than allowed to take the
-// machine: the unbounded loader grew past 4.8 GB on /dev/zero.
-constexpr rlim_t kChildMemoryLimit = rlim_t(8) * 1024 * 1024 * 1024;
+// machine (4 GiB of address space): the unbounded loader grew past 4.8 GB on /dev/zero.
+constexpr rlim_t kChildMemoryLimit = rlim_t(4) * 1024 * 1024 * 1024;
 constexpr unsigned kChildTimeLimitS = 120;
 
 const char *const kHead = "{\n  \"format\": \"msts-scenario\",\n  \"version\": 1,\n";
@@ -71,6 +71,7 @@ QByteArray manyUnknownKeys(qsizetype bytes)
 
 struct Measured {
     double wallS = 0.0;
+    double cpuS = 0.0; // user + system: less disturbed than the wall time on a busy machine
     long maxRssKiB = 0;
     std::string outcome;
 };
@@ -127,6 +128,8 @@ Measured measure(const LoaderCase &c)
     ::wait4(child, &status, 0, &usage);
     m.wallS = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     m.maxRssKiB = usage.ru_maxrss;
+    m.cpuS = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec)
+             + static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
     if (WIFSIGNALED(status))
         m.outcome = std::string("killed by signal ") + std::to_string(WTERMSIG(status))
                     + (WTERMSIG(status) == SIGALRM ? " (time limit)" : "");
@@ -152,8 +155,8 @@ int runLoaderBench()
         {"/dev/zero", "/dev/zero", {}},
     };
     printOut(versionText() + " bench --loader: loadScenarioFile on large inputs, each in a child process\n");
-    printOut(format("%-24s %10s %9s %12s %9s  %s\n", "input", "size MB", "wall s", "peak RSS MB", "RSS/size",
-                    "outcome"));
+    printOut(format("%-24s %10s %9s %9s %12s %9s  %s\n", "input", "size MB", "wall s", "cpu s", "peak RSS MB",
+                    "RSS/size", "outcome"));
     for (const LoaderCase &c : cases) {
         qsizetype size = 0;
         if (c.generate) {
@@ -168,8 +171,8 @@ int runLoaderBench()
         const Measured m = measure(c);
         const double sizeMb = static_cast<double>(size) / 1e6;
         const double rssMb = static_cast<double>(m.maxRssKiB) * 1024.0 / 1e6;
-        printOut(format("%-24s %10s %9.2f %12.1f %9s  %s\n", c.name.c_str(),
-                        size > 0 ? format("%.1f", sizeMb).c_str() : "-", m.wallS, rssMb,
+        printOut(format("%-24s %10s %9.2f %9.2f %12.1f %9s  %s\n", c.name.c_str(),
+                        size > 0 ? format("%.1f", sizeMb).c_str() : "-", m.wallS, m.cpuS, rssMb,
                         size > 0 ? format("%.1fx", rssMb / sizeMb).c_str() : "-", m.outcome.c_str()));
         if (c.generate)
             QFile::remove(QString::fromStdString(c.path));
