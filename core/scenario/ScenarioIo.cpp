@@ -13,10 +13,12 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <span>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 namespace msts {
@@ -30,6 +32,13 @@ constexpr double kMaxSteps = 1e6;
 constexpr double kMaxGridEvaluations = 1e7;
 constexpr qsizetype kMaxFileBytes = 64 * 1024 * 1024;
 constexpr int kMaxNesting = 200;
+
+// Bounds that keep the loader's time and memory linear in the file with a small constant
+// (issue 8, point 6), far above anything a scenario holds (its longest array has 64 elements).
+constexpr qsizetype kMaxContainerSize = qsizetype(1) << 20; // elements of an array, keys of an object
+constexpr std::size_t kMaxSuggestLength = 64;              // "did you mean" only for keys this short
+constexpr std::size_t kMaxEchoedKey = 64;                  // longer keys are shortened in messages
+constexpr std::size_t kMaxListedErrors = 100;              // of each kind; the rest are counted
 
 // ---------------------------------------------------------------------------------------------
 // The schema: the keys of every object, in the order of FORMATS.md. Used both to reject unknown
@@ -201,11 +210,12 @@ std::string describe(const QJsonValue &v)
     case QJsonValue::Null: return "null";
     case QJsonValue::Bool: return v.toBool() ? "true" : "false";
     case QJsonValue::Double: return shortestNumber(v.toDouble());
-    case QJsonValue::String: return truncated(jsonQuoted(v.toString().toStdString()));
+    // Only as much as the 60 characters shown needs: the same text, for any size of value.
+    case QJsonValue::String: return truncated(jsonQuoted(v.toString().left(64).toStdString()));
     case QJsonValue::Array: {
         std::string s = "[";
         const QJsonArray a = v.toArray();
-        for (qsizetype i = 0; i < a.size(); ++i)
+        for (qsizetype i = 0; i < a.size() && s.size() <= 60; ++i)
             s += (i ? ", " : "") + describe(a.at(i));
         return truncated(s + "]");
     }
@@ -215,22 +225,41 @@ std::string describe(const QJsonValue &v)
     return "nothing";
 }
 
-// Edit distance counting a swap of neighbours as one edit (optimal string alignment).
-std::size_t editDistance(std::string_view a, std::string_view b)
+// Edit distance counting a swap of neighbours as one edit (optimal string alignment), for
+// strings of at most kMaxSuggestLength bytes (longer ones: nullopt, so that a megabyte key costs
+// nothing). Three rows on the stack, rows i - 2, i - 1 and i, reused round-robin.
+std::optional<std::size_t> editDistance(std::string_view a, std::string_view b)
 {
     const std::size_t n = a.size(), m = b.size();
-    std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
-    for (std::size_t i = 0; i <= n; ++i)
-        d[i][0] = i;
+    if (n > kMaxSuggestLength || m > kMaxSuggestLength)
+        return std::nullopt;
+    std::array<std::array<std::size_t, kMaxSuggestLength + 1>, 3> rows;
     for (std::size_t j = 0; j <= m; ++j)
-        d[0][j] = j;
-    for (std::size_t i = 1; i <= n; ++i)
+        rows[0][j] = j;
+    for (std::size_t i = 1; i <= n; ++i) {
+        auto &d = rows[i % 3];
+        const auto &up = rows[(i - 1) % 3];
+        d[0] = i;
         for (std::size_t j = 1; j <= m; ++j) {
-            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1])});
+            d[j] = std::min({up[j] + 1, d[j - 1] + 1, up[j - 1] + (a[i - 1] != b[j - 1])});
             if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+                d[j] = std::min(d[j], rows[(i - 2) % 3][j - 2] + 1);
         }
-    return d[n][m];
+    }
+    return rows[n % 3][m];
+}
+
+// A key as it appears in key paths and messages: keys longer than kMaxEchoedKey bytes keep their
+// first 60 bytes (whole UTF-8 characters) and say how long they are, so that a megabyte key does
+// not make a megabyte message. The pre-scan and the validator both name keys this way.
+std::string displayKey(std::string_view key)
+{
+    if (key.size() <= kMaxEchoedKey)
+        return std::string(key);
+    std::size_t cut = 60;
+    while (cut > 0 && (static_cast<unsigned char>(key[cut]) & 0xC0) == 0x80)
+        --cut; // key[cut] starts the first character left out
+    return std::string(key.substr(0, cut)) + "... (" + std::to_string(key.size()) + " bytes)";
 }
 
 std::string joinNames(const std::vector<std::string> &names)
@@ -244,40 +273,75 @@ std::string joinNames(const std::vector<std::string> &names)
 // ---------------------------------------------------------------------------------------------
 // Positions: byte offsets to LINE:COL (columns count characters, 1-based).
 
+// Line starts are not stored (a file of newlines would need 8 bytes per byte): a mark every
+// kStride bytes holds the line there, where that line starts and its column, so that a lookup
+// scans at most kStride bytes.
 class LineIndex {
 public:
     explicit LineIndex(const QByteArray &text) : m_text(text)
     {
-        m_starts.push_back(0);
-        for (qsizetype i = 0; i < text.size(); ++i)
-            if (text[i] == '\n')
-                m_starts.push_back(i + 1);
+        Mark mark{1, 0, 0};
+        qsizetype markAt = 0;
+        for (;;) {
+            m_marks.push_back(mark);
+            const qsizetype next = markAt + kStride;
+            if (next > m_text.size())
+                break;
+            advance(mark, markAt, next);
+            markAt = next;
+        }
     }
     std::pair<int, int> at(qsizetype offset) const
     {
         offset = std::clamp<qsizetype>(offset, 0, m_text.size());
-        const auto it = std::upper_bound(m_starts.begin(), m_starts.end(), offset);
-        const auto line = static_cast<int>(it - m_starts.begin());
-        const qsizetype start = m_starts[static_cast<std::size_t>(line - 1)];
-        int column = 1;
-        for (qsizetype i = start; i < offset; ++i)
-            if ((static_cast<unsigned char>(m_text[i]) & 0xC0) != 0x80)
-                ++column;
-        if (line == 1 && m_text.startsWith("\xEF\xBB\xBF") && offset >= 3)
+        const qsizetype markAt = offset / kStride * kStride;
+        Mark mark = m_marks[static_cast<std::size_t>(offset / kStride)];
+        advance(mark, markAt, offset);
+        int column = 1 + static_cast<int>(mark.column);
+        if (mark.line == 1 && m_text.startsWith("\xEF\xBB\xBF") && offset >= 3)
             --column; // the byte order mark is no column
-        return {line, column};
+        return {mark.line, column};
     }
 
 private:
+    static constexpr qsizetype kStride = 4096;
+    struct Mark {
+        int line = 1;
+        qsizetype lineStart = 0;
+        qsizetype column = 0; // characters from lineStart to the mark's offset
+    };
+    // Moves mark from offset `from` to offset `to`.
+    void advance(Mark &mark, qsizetype from, qsizetype to) const
+    {
+        qsizetype countFrom = from;
+        for (qsizetype i = from; i < to; ++i)
+            if (m_text[i] == '\n') {
+                ++mark.line;
+                mark.lineStart = i + 1;
+                mark.column = 0;
+                countFrom = i + 1;
+            }
+        for (qsizetype i = countFrom; i < to; ++i)
+            if ((static_cast<unsigned char>(m_text[i]) & 0xC0) != 0x80)
+                ++mark.column;
+    }
+
     const QByteArray &m_text;
-    std::vector<qsizetype> m_starts;
+    std::vector<Mark> m_marks;
 };
 
 // ---------------------------------------------------------------------------------------------
 // The pre-scan: a strict JSON (RFC 8259) reader that only records. QJsonDocument accepts some
 // things silently (duplicate keys keep the last; `.5`, `1.`, unknown escapes) and fails on numbers
 // that overflow without saying which key; this scan finds them with their key paths and exact
-// positions, and gives precise syntax errors. It also records where every key path starts.
+// positions, and gives precise syntax errors.
+//
+// Memory stays linear in the text with a small constant: no string is kept per value. A key path
+// is built only when something is reported there (PathLink, a chain on the scanner's stack), the
+// numbers and duplicates reported are capped at kMaxListedErrors (the rest are counted), and a
+// container of more than kMaxContainerSize elements or keys is an error that stops the scan
+// before QJsonDocument would hold it. Where key paths start (for the lines of the validator's
+// messages) is recorded only on request: a second scan with the paths wanted (findPositions).
 
 struct BadNumber {
     std::string path;
@@ -292,9 +356,29 @@ struct DuplicateKey {
     qsizetype firstOffset = 0;
 };
 
+// One step of a key path, linked to its parent: the path's text is made only when needed.
+struct PathLink {
+    const PathLink *parent = nullptr; // nullptr: the document itself
+    std::string_view key;             // an object member's key, when index < 0
+    qsizetype index = -1;             // an array element's index
+
+    std::string text() const
+    {
+        if (!parent)
+            return std::string();
+        const std::string up = parent->text();
+        return index >= 0 ? indexPath(up, index) : childPath(up, displayKey(key));
+    }
+};
+
 class JsonScanner {
 public:
-    explicit JsonScanner(const QByteArray &text) : m_p(text.constData()), m_n(text.size()) {}
+    // patch, when given, is a copy of text in which each number out of range is replaced by a
+    // null of the same length (so that offsets stay valid and QJsonDocument reads the rest).
+    explicit JsonScanner(const QByteArray &text, QByteArray *patch = nullptr)
+        : m_p(text.constData()), m_n(text.size()), m_patch(patch)
+    {
+    }
 
     bool run()
     {
@@ -303,8 +387,13 @@ public:
         skipWhitespace();
         if (m_i >= m_n)
             return fail(0, "the document is empty");
-        positions[std::string()] = m_i;
-        if (!value(std::string(), 0))
+        rootOffset = m_i;
+        const PathLink root;
+        const std::string rootText;
+        const bool rootWanted = m_wanted && m_wanted->count(rootText) != 0;
+        if (rootWanted)
+            positions[rootText] = m_i;
+        if (!value(root, rootWanted ? &rootText : nullptr, 0))
             return false;
         skipWhitespace();
         if (m_i < m_n)
@@ -312,11 +401,25 @@ public:
         return true;
     }
 
+    // Where the given key paths start (the offset of their key, or of the element), in positions.
+    // wanted must hold every path's ancestors too (the scan descends only into wanted paths).
+    void findPositions(const std::unordered_set<std::string> &wanted)
+    {
+        QByteArray *const patch = std::exchange(m_patch, nullptr);
+        m_wanted = &wanted;
+        m_i = 0;
+        run();
+        m_wanted = nullptr;
+        m_patch = patch;
+    }
+
     qsizetype errorOffset = 0;
     std::string errorMessage;
-    std::vector<BadNumber> badNumbers;
-    std::vector<DuplicateKey> duplicates;
-    std::unordered_map<std::string, qsizetype> positions; // key path -> offset of its key / element
+    qsizetype rootOffset = 0;
+    std::vector<BadNumber> badNumbers;     // the first kMaxListedErrors
+    std::vector<DuplicateKey> duplicates;  // the first kMaxListedErrors
+    std::size_t unlisted = 0;              // numbers and duplicates beyond those
+    std::unordered_map<std::string, qsizetype> positions; // findPositions: key path -> offset
 
 private:
     bool fail(qsizetype at, std::string message)
@@ -327,6 +430,15 @@ private:
     }
     char peek() const { return m_i < m_n ? m_p[m_i] : '\0'; }
     bool atEnd() const { return m_i >= m_n; }
+
+    template <typename Finding>
+    void record(std::vector<Finding> &list, Finding finding)
+    {
+        if (list.size() < kMaxListedErrors)
+            list.push_back(std::move(finding));
+        else
+            ++unlisted;
+    }
 
     void skipWhitespace()
     {
@@ -354,7 +466,27 @@ private:
         return std::string("byte 0x") + hex[c >> 4] + hex[c & 0xf];
     }
 
-    bool value(const std::string &path, int depth)
+    // The text of a child's path when its parent's is wanted and the child too, else nullptr
+    // (then storage receives nothing). Only the second scan (findPositions) wants paths.
+    const std::string *wantedChild(const std::string *parentText, const PathLink &child, std::string &storage) const
+    {
+        if (!parentText)
+            return nullptr;
+        storage = child.index >= 0 ? indexPath(*parentText, child.index)
+                                   : childPath(*parentText, displayKey(child.key));
+        return m_wanted->count(storage) != 0 ? &storage : nullptr;
+    }
+
+    // A container too large for any scenario: the scan stops (QJsonDocument would need gigabytes).
+    bool tooLarge(const PathLink &link, qsizetype at, const char *container, const char *parts)
+    {
+        const std::string path = link.text();
+        return fail(at, (path.empty() ? std::string() : path + ": ") + container + " of more than " +
+                            std::to_string(kMaxContainerSize) + " " + parts + "; no scenario holds one that large");
+    }
+
+    // text: the value's key path when findPositions wants it, else nullptr.
+    bool value(const PathLink &link, const std::string *text, int depth)
     {
         if (depth > kMaxNesting)
             return fail(m_i, "nesting too deep");
@@ -362,13 +494,13 @@ private:
             return fail(endOfText(), "unexpected end of the document; expected a value");
         const char c = peek();
         if (c == '{')
-            return object(path, depth);
+            return object(link, text, depth);
         if (c == '[')
-            return array(path, depth);
+            return array(link, text, depth);
         if (c == '"')
             return string(nullptr);
         if (c == '-' || (c >= '0' && c <= '9'))
-            return number(path);
+            return number(link);
         if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'))
             return word();
         if (c == '.')
@@ -378,9 +510,9 @@ private:
         return fail(m_i, "unexpected " + describeAt(m_i) + "; expected a value");
     }
 
-    bool object(const std::string &path, int depth)
+    bool object(const PathLink &link, const std::string *text, int depth)
     {
-        ++m_i; // '{'
+        const qsizetype openAt = m_i++; // '{'
         std::unordered_map<std::string, qsizetype> seen;
         skipWhitespace();
         if (peek() == '}') {
@@ -396,17 +528,26 @@ private:
             std::string key;
             if (!string(&key))
                 return false;
-            const std::string path1 = childPath(path, key);
-            if (const auto it = seen.find(key); it != seen.end())
-                duplicates.push_back({path1, keyAt, it->second});
-            seen[key] = keyAt;
-            positions[path1] = keyAt;
+            if (static_cast<qsizetype>(seen.size()) >= kMaxContainerSize)
+                return tooLarge(link, openAt, "an object", "keys");
+            const PathLink child{&link, key, -1};
+            if (const auto it = seen.find(key); it != seen.end()) {
+                if (!m_wanted) // findPositions: reported by the first scan already
+                    record(duplicates, {child.text(), keyAt, it->second});
+                it->second = keyAt;
+            } else {
+                seen.emplace(key, keyAt);
+            }
+            std::string childStorage;
+            const std::string *childText = wantedChild(text, child, childStorage);
+            if (childText)
+                positions[*childText] = keyAt;
             skipWhitespace();
             if (peek() != ':')
-                return fail(m_i, "expected ':' after the key " + jsonQuoted(key) + ", got " + describeAt(m_i));
+                return fail(m_i, "expected ':' after the key " + truncated(jsonQuoted(key)) + ", got " + describeAt(m_i));
             ++m_i;
             skipWhitespace();
-            if (!value(path1, depth + 1))
+            if (!value(child, childText, depth + 1))
                 return false;
             const qsizetype valueEnd = m_i;
             skipWhitespace();
@@ -423,14 +564,14 @@ private:
                 ++m_i;
                 return true;
             }
-            return fail(valueEnd, "expected ',' or '}' after the value of " + jsonQuoted(key) + ", got " +
+            return fail(valueEnd, "expected ',' or '}' after the value of " + truncated(jsonQuoted(key)) + ", got " +
                                       describeAt(m_i));
         }
     }
 
-    bool array(const std::string &path, int depth)
+    bool array(const PathLink &link, const std::string *text, int depth)
     {
-        ++m_i; // '['
+        const qsizetype openAt = m_i++; // '['
         skipWhitespace();
         if (peek() == ']') {
             ++m_i;
@@ -439,9 +580,14 @@ private:
         for (qsizetype index = 0;; ++index) {
             if (atEnd())
                 return fail(endOfText(), "unexpected end of the document: an array is not closed with ']'");
-            const std::string path1 = indexPath(path, index);
-            positions[path1] = m_i;
-            if (!value(path1, depth + 1))
+            if (index >= kMaxContainerSize)
+                return tooLarge(link, openAt, "an array", "elements");
+            const PathLink child{&link, std::string_view(), index};
+            std::string childStorage;
+            const std::string *childText = wantedChild(text, child, childStorage);
+            if (childText)
+                positions[*childText] = m_i;
+            if (!value(child, childText, depth + 1))
                 return false;
             const qsizetype valueEnd = m_i;
             skipWhitespace();
@@ -605,7 +751,7 @@ private:
 
     bool isDigit(qsizetype at) const { return at < m_n && m_p[at] >= '0' && m_p[at] <= '9'; }
 
-    bool number(const std::string &path)
+    bool number(const PathLink &link)
     {
         const qsizetype start = m_i;
         if (peek() == '-')
@@ -640,8 +786,13 @@ private:
         const QByteArray token = QByteArray::fromRawData(m_p + start, m_i - start);
         bool ok = false;
         const double v = token.toDouble(&ok);
-        if (!ok || !std::isfinite(v))
-            badNumbers.push_back({path, start, m_i - start, token.toStdString()});
+        if (!ok || !std::isfinite(v)) {
+            if (m_patch) // m_patch->data() copies the shared text once, at the first bad number
+                std::memcpy(m_patch->data() + start, QByteArray("null").leftJustified(m_i - start, ' ').constData(),
+                            static_cast<std::size_t>(m_i - start));
+            if (!m_wanted) // findPositions: reported by the first scan already
+                record(badNumbers, {link.text(), start, m_i - start, truncated(token.toStdString())});
+        }
         return true;
     }
 
@@ -662,6 +813,8 @@ private:
 
     const char *m_p;
     qsizetype m_n;
+    QByteArray *m_patch = nullptr;
+    const std::unordered_set<std::string> *m_wanted = nullptr; // findPositions
     qsizetype m_i = 0;
 };
 
@@ -708,7 +861,8 @@ Range openClosed(double lo, double hi) { return {lo, hi, true, false}; }
 
 class ScenarioReader {
 public:
-    std::vector<Issue> issues;
+    std::vector<Issue> issues; // the first kMaxListedErrors
+    std::size_t unlisted = 0;  // issues beyond those, only counted
 
     // Reads the whole document; the result is meaningful only when no issues were found.
     Scenario read(const QJsonObject &root, const std::string &defaultName)
@@ -787,8 +941,15 @@ private:
 
     void error(std::string path, std::string message, std::vector<std::string> related = {})
     {
+        if (full()) {
+            ++unlisted;
+            return;
+        }
         issues.push_back({std::move(path), std::move(message), std::move(related)});
     }
+    // True when further issues are only counted (a document of a million unknown keys would
+    // otherwise keep a million messages, and compute a million suggestions).
+    bool full() const { return issues.size() >= kMaxListedErrors; }
 
     static std::optional<QJsonValue> member(const QJsonObject &o, std::string_view key)
     {
@@ -804,11 +965,18 @@ private:
             const std::string key = it.key().toStdString();
             if (std::find(allowed.begin(), allowed.end(), key) != allowed.end())
                 continue;
+            if (full()) {
+                ++unlisted;
+                continue;
+            }
             std::string message = "unknown key";
             std::string_view best;
             std::size_t bestDistance = 3;
             for (const std::string_view candidate : allowed) {
-                std::size_t d = editDistance(key, candidate);
+                const std::optional<std::size_t> distance = editDistance(key, candidate);
+                if (!distance)
+                    continue; // a key this long is no typo of a known one
+                std::size_t d = *distance;
                 // A near miss, or the key without its unit suffix ("speed" for "speed_mps").
                 const bool unitMissing = key.size() >= 3 && candidate.size() > key.size() &&
                                          candidate.compare(0, key.size(), key) == 0 && candidate[key.size()] == '_';
@@ -823,7 +991,7 @@ private:
                 message += " (did you mean " + jsonQuoted(best) + "?)";
             else
                 message += " (known here: " + joinKeys(allowed) + ")";
-            error(childPath(path, key), message);
+            error(childPath(path, displayKey(key)), message);
         }
     }
 
@@ -1107,7 +1275,9 @@ private:
         if (a.isEmpty() || a.size() > maxCount)
             error(path, "must list 1 to " + std::to_string(maxCount) + " " + std::string(noun) + "s (got " +
                             std::to_string(a.size()) + ")");
-        for (qsizetype i = 0; i < a.size(); ++i) {
+        // Elements past the limit are not read: the count is the error there (and a list of a
+        // million would otherwise give a million more).
+        for (qsizetype i = 0; i < std::min<qsizetype>(a.size(), maxCount); ++i) {
             const std::string p = indexPath(path, i);
             if (!a.at(i).isObject()) {
                 error(p, "must be a " + std::string(noun) + " object (got " + describe(a.at(i)) + ")");
@@ -1554,6 +1724,60 @@ std::string stemOf(const std::string &sourceName)
 
 ScenarioError plainError(std::string message) { return {std::move(message), {}, 0}; }
 
+// Where the issues' key paths (and the paths above them, for issues about keys that are absent)
+// start in the text: one more scan, which records only these.
+std::unordered_map<std::string, qsizetype> issuePositions(JsonScanner &scan, const std::vector<Issue> &issues)
+{
+    std::unordered_set<std::string> wanted;
+    for (const Issue &issue : issues)
+        for (std::string p = issue.path;; p = parentPath(p)) {
+            if (!wanted.insert(p).second || p.empty())
+                break;
+        }
+    if (wanted.empty())
+        return {};
+    scan.findPositions(wanted);
+    return std::move(scan.positions);
+}
+
+// Reads at most limit bytes of the file, counting what read() returns: size() is 0 for a pipe, a
+// FIFO or a device such as /dev/zero, which would otherwise be read without end. Returns false
+// with a message naming the file when it cannot be read or holds more.
+bool readBounded(const std::string &path, qsizetype limit, QByteArray &bytes, std::string &error)
+{
+    QFile file(qs(path));
+    if (!file.open(QIODevice::ReadOnly | QIODevice::Unbuffered)) {
+        error = path + ": cannot read the scenario file: " + file.errorString().toStdString();
+        return false;
+    }
+    if (!file.isSequential() && file.size() > limit) { // known without reading it
+        error = path + ": the file is too large for a scenario (" + std::to_string(file.size()) + " bytes)";
+        return false;
+    }
+    constexpr qsizetype kChunk = 1 << 20;
+    bytes.clear();
+    if (!file.isSequential()) // room for the last read (which finds the end) without a copy
+        bytes.reserve(std::min<qsizetype>(file.size(), limit) + kChunk + 1);
+    for (;;) {
+        const qsizetype room = std::min<qsizetype>(kChunk, limit + 1 - bytes.size()); // limit + 1: "more"
+        const qsizetype at = bytes.size();
+        bytes.resize(at + room);
+        const qint64 got = file.read(bytes.data() + at, room);
+        if (got < 0) {
+            error = path + ": cannot read the scenario file: " + file.errorString().toStdString();
+            return false;
+        }
+        bytes.resize(at + got);
+        if (bytes.size() > limit) {
+            error = path + ": the file is too large for a scenario (more than " + std::to_string(limit) + " bytes)";
+            bytes.clear();
+            return false;
+        }
+        if (got == 0)
+            return true; // the end of the file
+    }
+}
+
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -1564,8 +1788,9 @@ ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sour
     ScenarioLoadResult result;
     const LineIndex lines(json);
 
-    // 1. The strict pre-scan: syntax, numbers out of range, duplicate keys, positions.
-    JsonScanner scan(json);
+    // 1. The strict pre-scan: syntax, numbers out of range, duplicate keys.
+    QByteArray patched = json; // shares json's bytes until the scan patches a number
+    JsonScanner scan(json, &patched);
     if (!scan.run()) {
         const auto [line, column] = lines.at(scan.errorOffset);
         result.errors.push_back({sourceName + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
@@ -1576,16 +1801,13 @@ ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sour
     }
     std::vector<ScenarioError> scanErrors;
     std::vector<std::string> reportedPaths;
-    QByteArray patched = json;
     for (const BadNumber &bad : scan.badNumbers) {
         const auto [line, column] = lines.at(bad.offset);
         scanErrors.push_back({sourceName + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
                                   (bad.path.empty() ? std::string() : bad.path + ": ") +
-                                  "number out of range of a double (got " + truncated(bad.token) + ")",
+                                  "number out of range of a double (got " + bad.token + ")",
                               bad.path, line});
-        reportedPaths.push_back(bad.path);
-        // Same length, so that offsets stay valid; the validator then sees null there.
-        patched.replace(bad.offset, bad.length, QByteArray("null").leftJustified(bad.length, ' '));
+        reportedPaths.push_back(bad.path); // the scan patched it: the validator sees null there
     }
     for (const DuplicateKey &dup : scan.duplicates) {
         const auto [line, column] = lines.at(dup.offset);
@@ -1597,7 +1819,7 @@ ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sour
     std::stable_sort(scanErrors.begin(), scanErrors.end(),
                      [](const ScenarioError &a, const ScenarioError &b) { return a.line < b.line; });
 
-    if (const qsizetype rootAt = scan.positions.at(std::string()); json.at(rootAt) != '{') {
+    if (const qsizetype rootAt = scan.rootOffset; json.at(rootAt) != '{') {
         const auto [line, column] = lines.at(rootAt);
         result.errors.push_back({sourceName + ":" + std::to_string(line) + ":" + std::to_string(column) +
                                      ": a scenario must be a JSON object { ... }",
@@ -1658,6 +1880,7 @@ ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sour
 
     std::vector<ScenarioError> fileErrors;
     std::vector<ScenarioError> setErrors;
+    const std::unordered_map<std::string, qsizetype> positions = issuePositions(scan, reader.issues);
     for (const Issue &issue : reader.issues) {
         if (std::find(reportedPaths.begin(), reportedPaths.end(), issue.path) != reportedPaths.end())
             continue; // a number out of range, already reported
@@ -1675,7 +1898,7 @@ ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sour
         }
         int line = 0;
         for (std::string p = issue.path;; p = parentPath(p)) {
-            if (const auto it = scan.positions.find(p); it != scan.positions.end()) {
+            if (const auto it = positions.find(p); it != positions.end()) {
                 line = lines.at(it->second).first;
                 break;
             }
@@ -1689,6 +1912,9 @@ ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sour
                      [](const ScenarioError &a, const ScenarioError &b) { return a.line < b.line; });
     for (auto *list : {&fileErrors, &overrideErrors, &setErrors})
         result.errors.insert(result.errors.end(), list->begin(), list->end());
+    if (const std::size_t unlisted = scan.unlisted + reader.unlisted; unlisted > 0)
+        result.errors.push_back(plainError(sourceName + ": " + std::to_string(unlisted) + " more error" +
+                                           (unlisted == 1 ? "" : "s") + " not listed"));
 
     if (result.errors.empty())
         result.scenario = std::move(scenario);
@@ -1702,22 +1928,11 @@ ScenarioLoadResult loadScenarioFile(const std::string &path, const std::vector<s
         result.errors.push_back(plainError(path + ": cannot read the scenario file: it is a directory"));
         return result;
     }
-    QFile file(qs(path));
-    if (!file.open(QIODevice::ReadOnly)) {
+    QByteArray bytes;
+    std::string error;
+    if (!readBounded(path, kMaxFileBytes, bytes, error)) {
         ScenarioLoadResult result;
-        result.errors.push_back(plainError(path + ": cannot read the scenario file: " + file.errorString().toStdString()));
-        return result;
-    }
-    if (file.size() > kMaxFileBytes) {
-        ScenarioLoadResult result;
-        result.errors.push_back(plainError(path + ": the file is too large for a scenario (" +
-                                           std::to_string(file.size()) + " bytes)"));
-        return result;
-    }
-    const QByteArray bytes = file.readAll();
-    if (file.error() != QFileDevice::NoError) {
-        ScenarioLoadResult result;
-        result.errors.push_back(plainError(path + ": cannot read the scenario file: " + file.errorString().toStdString()));
+        result.errors.push_back(plainError(std::move(error)));
         return result;
     }
     return parseScenario(bytes, path, overrides);
