@@ -34,7 +34,8 @@ std::string mergeHelp()
            "an error names the folder that does not fit.\n\n"
         + optionsHelp(mergeOptions())
         + "\nExit codes: 0 success, 1 a shard folder that is unreadable, incomplete or does not fit,\n"
-          "or an output that cannot be written, 2 bad usage.\n";
+          "or an output that cannot be written, 2 bad usage or a shard file no shard can hold (a count\n"
+          "in run.json out of range, a malformed or impossible number in blocks.csv or runs.csv).\n";
 }
 
 int mergeCommand(const std::vector<std::string> &arguments)
@@ -63,11 +64,11 @@ int mergeCommand(const std::vector<std::string> &arguments)
         for (const std::string &dir : args.positional)
             if (!merger.add(dir)) {
                 printErr("msts merge: " + merger.errorString() + "\n");
-                return kExitFailure;
+                return merger.invalidInput() ? kExitUsage : kExitFailure;
             }
         if (!merger.finish()) {
             printErr("msts merge: " + merger.errorString() + "\n");
-            return kExitFailure;
+            return merger.invalidInput() ? kExitUsage : kExitFailure;
         }
         const MonteCarloSummary summary = summarizeMonteCarlo(merger.data());
         MonteCarloProvenance provenance = merger.provenance();

@@ -38,7 +38,7 @@ bool parseShard(const std::string &text, MonteCarloShard &shard, std::string &er
     const std::size_t slash = text.find('/');
     long long index = 0, count = 0;
     if (slash == std::string::npos || !parseInteger(text.substr(0, slash), index)
-        || !parseInteger(text.substr(slash + 1), count) || count < 1 || count > 1000000 || index < 0 || index >= count) {
+        || !parseInteger(text.substr(slash + 1), count) || count < 1 || count > kMonteCarloMaxShards || index < 0 || index >= count) {
         error = "--shard: must be I/N with 0 <= I < N, e.g. 0/4 (got '" + text + "')";
         return false;
     }
@@ -109,7 +109,7 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
     if (!args.isSet("runs"))
         return usage("--runs N is required (see msts montecarlo --help)");
     long long runs = 0;
-    if (!parseInteger(args.value("runs"), runs) || runs < 1 || runs > 1000000)
+    if (!parseInteger(args.value("runs"), runs) || runs < 1 || runs > kMonteCarloMaxRuns)
         return usage("--runs: must be an integer from 1 to 1000000 (got '" + args.value("runs") + "')");
 
     MonteCarloOptions options;

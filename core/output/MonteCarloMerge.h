@@ -7,6 +7,7 @@
 // shard 0, block 1 from shard 1, ..., so memory holds one block at a time.
 #include "output/MonteCarloWriter.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,20 +28,37 @@ public:
     // The study's provenance: scenario, policies, runs, and the shards in mergedFrom (by index).
     const MonteCarloProvenance &provenance() const { return m_provenance; }
     const std::string &errorString() const { return m_error; }
+    // True when the failure is a shard file no genuine shard holds (a count out of range or
+    // inconsistent with the files, a malformed or impossible number): invalid input, exit 2.
+    bool invalidInput() const { return m_invalid; }
 
 private:
-    bool fail(const std::string &message);
+    // One row of a shard's runs.csv, kept until finish() (see m_runRows).
+    struct RunRow {
+        MonteCarloRunValues values;
+        double computeUs = 0.0;
+    };
 
+    bool fail(const std::string &message);
+    bool failInvalid(const std::string &message);
+
+    // m_data holds the study's shape from the first add(), but its vectors, whose sizes the
+    // run.json of one shard only claims, are allocated in finish(), once every shard's files have
+    // been read and hold the rows those sizes imply. Until then each shard's runs.csv rows wait
+    // here, in file order: memory follows what the files hold, not what run.json says.
     MonteCarloData m_data;
     MonteCarloProvenance m_provenance;
     std::string m_scenarioJson; // compact JSON of the first shard's scenario
     std::string m_programVersion;
     std::string m_firstPath;
-    std::vector<std::string> m_shardPaths;               // per shard index as given, empty until given
-    std::vector<MonteCarloProvenance::Source> m_sources; // per shard index; path absolute
+    int m_shardCount = 0;
+    std::map<int, std::string> m_shardPaths;               // per shard index given, as given
+    std::map<int, MonteCarloProvenance::Source> m_sources; // per shard index given; path absolute
+    std::map<int, std::vector<RunRow>> m_runRows;          // per shard index given
     std::string m_error;
     bool m_started = false;
     bool m_failed = false;
+    bool m_invalid = false;
 };
 
 } // namespace msts

@@ -47,6 +47,10 @@ struct MonteCarloShard {
     int count = 1; // N
 };
 
+// The largest study and shard count `msts montecarlo` runs, and so the largest `msts merge` reads.
+inline constexpr std::int64_t kMonteCarloMaxRuns = 1000000;
+inline constexpr int kMonteCarloMaxShards = 1000000;
+
 inline int monteCarloBlockCount(std::int64_t runs)
 {
     return static_cast<int>((runs + kMonteCarloBlockRuns - 1) / kMonteCarloBlockRuns);

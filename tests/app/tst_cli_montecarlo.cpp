@@ -48,6 +48,8 @@ private slots:
     void shortStudy();
     void shardsAndMerge();
     void mergeRejectsMismatchedShards();
+    void mergeRejectsImpossibleRunCounts_data();
+    void mergeRejectsImpossibleRunCounts();
     void sigintLeavesNoFolder();
 };
 
@@ -188,6 +190,45 @@ void TestCliMonteCarlo::mergeRejectsMismatchedShards()
     QVERIFY2(r.finished && r.exitCode == 1, qPrintable(describe(r)));
     QVERIFY2(r.err.contains("missing shard 1/2"), qPrintable(describe(r)));
     QVERIFY(!QFileInfo::exists(merged));
+}
+
+void TestCliMonteCarlo::mergeRejectsImpossibleRunCounts_data()
+{
+    QTest::addColumn<QByteArray>("runs");
+    QTest::addColumn<QString>("expected"); // after "run.json:LINE: "
+    QTest::newRow("1e8") << QByteArray("100000000") << "runs: must be an integer from 1 to 1000000 (got 100000000)";
+    QTest::newRow("1e9") << QByteArray("1e9") << "runs: must be an integer from 1 to 1000000 (got 1000000000)";
+    QTest::newRow("-5") << QByteArray("-5") << "runs: must be an integer from 1 to 1000000 (got -5)";
+    QTest::newRow("1.5") << QByteArray("1.5") << "runs: must be an integer from 1 to 1000000 (got 1.5)";
+    QTest::newRow("1e400") << QByteArray("1e400") << "not valid JSON";
+}
+
+void TestCliMonteCarlo::mergeRejectsImpossibleRunCounts()
+{
+    // A shard whose run.json claims runs it cannot hold: rejected before anything sized by it is
+    // allocated (100000000 took 8.1 GB before), exit 2, nothing written.
+    QFETCH(QByteArray, runs);
+    QFETCH(QString, expected);
+    QTemporaryDir parent;
+    QVERIFY(parent.isValid());
+    const QString shard = parent.filePath(QStringLiteral("shard"));
+    CliResult r = runMsts({"montecarlo", paperScenario(), "--runs", "3", "--policies", "fixed", "--duration-s", "5",
+                           "--shard", "0/1", "--out", shard});
+    QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
+    QByteArray run = readAll(shard + "/run.json");
+    QVERIFY(run.contains("\"runs\": 3,"));
+    const int line = static_cast<int>(run.left(run.indexOf("\"runs\": 3,")).count('\n')) + 1;
+    run.replace("\"runs\": 3,", "\"runs\": " + runs + ",");
+    QFile file(shard + "/run.json");
+    QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    file.write(run);
+    file.close();
+    const QString merged = parent.filePath(QStringLiteral("merged"));
+    r = runMsts({"merge", shard, "--out", merged});
+    QVERIFY2(r.finished && r.exitCode == 2, qPrintable(describe(r)));
+    QVERIFY2(r.err.contains("/run.json:" + QString::number(line) + ": " + expected), qPrintable(describe(r)));
+    QVERIFY(!QFileInfo::exists(merged));
+    QCOMPARE(entries(parent.path()), QStringList{"shard"});
 }
 
 void TestCliMonteCarlo::sigintLeavesNoFolder()

@@ -154,6 +154,12 @@ private slots:
     void shardsMergeToTheSameBytes();
     void mergeRejectsShardsOfAnotherStudy();
     void mergeRejectsMissingAndRepeatedShards();
+    void mergeRejectsImpossibleCounts_data();
+    void mergeRejectsImpossibleCounts();
+    void mergeRejectsImpossibleValues_data();
+    void mergeRejectsImpossibleValues();
+    void mergeAcceptsInfAndNanSums();
+    void mergeOfAHugeShardCountStaysSmall();
     void cancelStopsPromptly();
     void refusesToReplaceAnUnrelatedFolder();
 };
@@ -744,6 +750,177 @@ void TestMonteCarlo::mergeRejectsMissingAndRepeatedShards()
                      && QString::fromStdString(merger.errorString()).contains("already given"),
                  merger.errorString().c_str());
     }
+}
+
+namespace {
+
+// A one-shard study of 70 runs (two blocks) of "fixed", written to parent/name.
+QString writeOneShard(const QTemporaryDir &parent, const QString &name, MonteCarloShard shard = {0, 1})
+{
+    const Scenario s = shortScenario(5.0);
+    const MonteCarloOutcome part = study(s, 70, {"fixed"}, 1, shard);
+    const QString dir = parent.filePath(name);
+    std::string error;
+    if (!writeMonteCarloShard(dir.toStdString(), part.data, provenanceOf(s, part, shard), error))
+        qWarning("%s", error.c_str());
+    return dir;
+}
+
+void writeAll(const QString &path, const QByteArray &bytes)
+{
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    QCOMPARE(f.write(bytes), bytes.size());
+}
+
+// The 1-based line of text that contains needle, 0 if none.
+int lineOf(const QByteArray &text, const QByteArray &needle)
+{
+    const qsizetype at = text.indexOf(needle);
+    return at < 0 ? 0 : static_cast<int>(text.left(at).count('\n')) + 1;
+}
+
+} // namespace
+
+void TestMonteCarlo::mergeRejectsImpossibleCounts_data()
+{
+    // run.json as the writer indents it: "runs": 70, "steps": 5, "count": 1, "index": 0.
+    QTest::addColumn<QByteArray>("key"); // the line named is this key's
+    QTest::addColumn<QByteArray>("original");
+    QTest::addColumn<QByteArray>("replacement");
+    QTest::addColumn<QString>("expected"); // after "run.json:LINE: "
+    QTest::newRow("runs 1e8") << QByteArray("\"runs\"") << QByteArray("\"runs\": 70") << QByteArray("\"runs\": 100000000")
+                              << "runs: must be an integer from 1 to 1000000 (got 100000000)";
+    QTest::newRow("runs 1e9") << QByteArray("\"runs\"") << QByteArray("\"runs\": 70") << QByteArray("\"runs\": 1e9")
+                              << "runs: must be an integer from 1 to 1000000 (got 1000000000)";
+    QTest::newRow("runs -5") << QByteArray("\"runs\"") << QByteArray("\"runs\": 70") << QByteArray("\"runs\": -5")
+                             << "runs: must be an integer from 1 to 1000000 (got -5)";
+    QTest::newRow("runs 1.5") << QByteArray("\"runs\"") << QByteArray("\"runs\": 70") << QByteArray("\"runs\": 1.5")
+                              << "runs: must be an integer from 1 to 1000000 (got 1.5)";
+    QTest::newRow("runs 1e400") << QByteArray("\"runs\"") << QByteArray("\"runs\": 70") << QByteArray("\"runs\": 1e400") << "not valid JSON";
+    QTest::newRow("runs a string") << QByteArray("\"runs\"") << QByteArray("\"runs\": 70") << QByteArray("\"runs\": \"70\"")
+                                   << "runs: must be an integer from 1 to 1000000 (got \"70\")";
+    QTest::newRow("steps 1e9") << QByteArray("\"steps\"") << QByteArray("\"steps\": 5") << QByteArray("\"steps\": 1000000000")
+                               << "steps: must be an integer from 1 to 1000000 (got 1000000000)";
+    QTest::newRow("shard count 1e9") << QByteArray("\"count\"") << QByteArray("\"count\": 1") << QByteArray("\"count\": 1000000000")
+                                     << "shard.count: must be an integer from 1 to 1000000 (got 1000000000)";
+    QTest::newRow("shard index -5") << QByteArray("\"index\"") << QByteArray("\"index\": 0") << QByteArray("\"index\": -5")
+                                    << "shard.index: must be an integer from 0 to 0 (got -5)";
+    QTest::newRow("policies repeated") << QByteArray("\"policies\"") << QByteArray("\"fixed\"\n") << QByteArray("\"fixed\", \"fixed\"\n")
+                                       << "policies: must list 1 to ";
+}
+
+void TestMonteCarlo::mergeRejectsImpossibleCounts()
+{
+    QFETCH(QByteArray, key);
+    QFETCH(QByteArray, original);
+    QFETCH(QByteArray, replacement);
+    QFETCH(QString, expected);
+    QTemporaryDir parent;
+    QVERIFY(parent.isValid());
+    const QString dir = writeOneShard(parent, "shard");
+    QByteArray run = readAll(dir + "/run.json");
+    QVERIFY2(run.contains(original), run.constData());
+    const int line = lineOf(run, key);
+    run.replace(original, replacement);
+    writeAll(dir + "/run.json", run);
+
+    MonteCarloMerger merger;
+    QVERIFY(!merger.add(dir.toStdString()));
+    const QString message = QString::fromStdString(merger.errorString());
+    QVERIFY2(message.startsWith(dir + "/run.json:" + QString::number(line) + ": " + expected), qPrintable(message));
+    QVERIFY(merger.invalidInput());
+    QVERIFY(!merger.finish());
+}
+
+void TestMonteCarlo::mergeRejectsImpossibleValues_data()
+{
+    // Rows of blocks.csv: block,policy,target,step,sum_pos_err_sq_m2,sum_vel_err_sq_m2ps2,sum_nees,sum_pcrlb_pos_sq_m2
+    // Rows of runs.csv: run,policy,target,pos_mse_m2,vel_mse_m2ps2,mean_nees,diverged,compute_us_sum
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<int>("line");
+    QTest::addColumn<int>("field");
+    QTest::addColumn<QByteArray>("value");
+    QTest::addColumn<QString>("expected"); // after "FILE:LINE: "
+    QTest::newRow("negative position sum") << "blocks.csv" << 3 << 4 << QByteArray("-1")
+                                           << "sum_pos_err_sq_m2: must be >= 0, inf or nan";
+    QTest::newRow("-inf NEES sum") << "blocks.csv" << 7 << 6 << QByteArray("-inf") << "sum_nees: must be >= 0, inf or nan";
+    QTest::newRow("negative pcrlb sum") << "blocks.csv" << 8 << 7 << QByteArray("-0.5")
+                                        << "sum_pcrlb_pos_sq_m2: must be >= 0, inf or nan (a sum or mean of squares or of NEES values) (got -0.5)";
+    QTest::newRow("sum not a number") << "blocks.csv" << 2 << 5 << QByteArray("1e") << "not a number where one is expected";
+    QTest::newRow("negative mse") << "runs.csv" << 4 << 3 << QByteArray("-2") << "pos_mse_m2: must be >= 0, inf or nan";
+    QTest::newRow("nan compute time") << "runs.csv" << 5 << 7 << QByteArray("nan")
+                                      << "compute_us_sum: must be a finite number >= 0 (got nan)";
+    QTest::newRow("inf compute time") << "runs.csv" << 2 << 7 << QByteArray("inf")
+                                      << "compute_us_sum: must be a finite number >= 0 (got inf)";
+    QTest::newRow("negative compute time") << "runs.csv" << 6 << 7 << QByteArray("-3")
+                                           << "compute_us_sum: must be a finite number >= 0 (got -3)";
+    QTest::newRow("mse not a number") << "runs.csv" << 3 << 4 << QByteArray("x") << "not a number where one is expected";
+}
+
+void TestMonteCarlo::mergeRejectsImpossibleValues()
+{
+    QFETCH(QString, file);
+    QFETCH(int, line);
+    QFETCH(int, field);
+    QFETCH(QByteArray, value);
+    QFETCH(QString, expected);
+    QTemporaryDir parent;
+    QVERIFY(parent.isValid());
+    const QString dir = writeOneShard(parent, "shard");
+    const QString path = dir + "/" + file;
+    QList<QByteArray> rows = readAll(path).split('\n');
+    QVERIFY(rows.size() > line);
+    QList<QByteArray> fields = rows[line - 1].split(',');
+    QCOMPARE(fields.size(), 8);
+    fields[field] = value;
+    rows[line - 1] = fields.join(',');
+    writeAll(path, rows.join('\n'));
+
+    MonteCarloMerger merger;
+    const bool added = merger.add(dir.toStdString());
+    QCOMPARE(added, file == "blocks.csv"); // runs.csv is read by add(), blocks.csv by finish()
+    QVERIFY(!added || !merger.finish());
+    const QString message = QString::fromStdString(merger.errorString());
+    QVERIFY2(message.startsWith(path + ":" + QString::number(line) + ": " + expected), qPrintable(message));
+    QVERIFY(merger.invalidInput());
+}
+
+void TestMonteCarlo::mergeAcceptsInfAndNanSums()
+{
+    // What a diverged run can write (MonteCarloWriter.h): inf and nan sums merge, and reach the figures.
+    QTemporaryDir parent;
+    QVERIFY(parent.isValid());
+    const QString dir = writeOneShard(parent, "shard");
+    QList<QByteArray> rows = readAll(dir + "/blocks.csv").split('\n');
+    QList<QByteArray> fields = rows[1].split(','); // block 0, step 1
+    fields[4] = "inf";
+    fields[6] = "nan";
+    rows[1] = fields.join(',');
+    writeAll(dir + "/blocks.csv", rows.join('\n'));
+    MonteCarloMerger merger;
+    QVERIFY2(merger.add(dir.toStdString()), merger.errorString().c_str());
+    QVERIFY2(merger.finish(), merger.errorString().c_str());
+    const MonteCarloSummary summary = summarizeMonteCarlo(merger.data());
+    QVERIFY(std::isinf(summary.steps[merger.data().sumIndex(0, 0, 1)].positionRmseM));
+    QVERIFY(std::isnan(summary.steps[merger.data().sumIndex(0, 0, 1)].meanNees));
+}
+
+void TestMonteCarlo::mergeOfAHugeShardCountStaysSmall()
+{
+    // Shard 0 of 1000000 holds block 0 of 70 runs: a consistent folder, but merge needs the other
+    // 999999; the list of missing ones is cut short (and nothing is allocated per shard).
+    QTemporaryDir parent;
+    QVERIFY(parent.isValid());
+    const QString dir = writeOneShard(parent, "shard", MonteCarloShard{0, 1000000});
+    MonteCarloMerger merger;
+    QVERIFY2(merger.add(dir.toStdString()), merger.errorString().c_str());
+    QVERIFY(!merger.finish());
+    const QString message = QString::fromStdString(merger.errorString());
+    QVERIFY2(message.startsWith("missing shard 1/1000000, 2/1000000, ") && message.contains("and 999979 more")
+                 && message.size() < 600,
+             qPrintable(message));
+    QVERIFY(!merger.invalidInput());
 }
 
 void TestMonteCarlo::cancelStopsPromptly()
