@@ -142,14 +142,6 @@ std::string compactJson(const QJsonObject &object)
     return QJsonDocument(object).toJson(QJsonDocument::Compact).toStdString();
 }
 
-std::vector<std::string> stringList(const QJsonValue &value)
-{
-    std::vector<std::string> out;
-    for (const QJsonValue &v : value.toArray())
-        out.push_back(v.toString().toStdString());
-    return out;
-}
-
 std::string joined(const std::vector<std::string> &values)
 {
     std::string out;
@@ -294,8 +286,11 @@ bool readCount(const QJsonObject &object, const QByteArray &text, const std::str
     if (!v.isDouble() || !std::isfinite(d) || d != std::trunc(d) || d < static_cast<double>(lo)
         || d > static_cast<double>(hi)) {
         std::string name;
-        for (const std::string_view key : path)
-            name += (name.empty() ? "" : ".") + std::string(key);
+        for (const std::string_view key : path) {
+            if (!name.empty())
+                name += '.';
+            name += key;
+        }
         error = keyWhere(file, text, path) + ": " + name + ": must be an integer from " + std::to_string(lo) + " to "
                 + std::to_string(hi) + " (got " + describeJson(v) + ")";
         return false;

@@ -1471,7 +1471,7 @@ bool parseKeyPath(const std::string &key, std::vector<PathSegment> &out, std::st
             ++i;
         const std::string name = key.substr(start, i - start);
         if (name.empty()) {
-            error = "empty segment in the key " + jsonQuoted(key);
+            error = "empty segment in the key " + truncated(jsonQuoted(key));
             return false;
         }
         PathSegment named;
@@ -1484,7 +1484,7 @@ bool parseKeyPath(const std::string &key, std::vector<PathSegment> &out, std::st
             const std::string digits = close == std::string::npos ? std::string() : key.substr(i + 1, close - i - 1);
             if (digits.empty() || digits.size() >= 10 ||
                 !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-                error = "malformed index in the key " + jsonQuoted(key) + " (write receivers[1] or receivers.1)";
+                error = "malformed index in the key " + truncated(jsonQuoted(key)) + " (write receivers[1] or receivers.1)";
                 return false;
             }
             PathSegment seg;
@@ -1497,12 +1497,12 @@ bool parseKeyPath(const std::string &key, std::vector<PathSegment> &out, std::st
         if (i == key.size())
             return true;
         if (key[i] != '.') {
-            error = "malformed key " + jsonQuoted(key);
+            error = "malformed key " + truncated(jsonQuoted(key));
             return false;
         }
         ++i;
         if (i == key.size()) {
-            error = "empty segment in the key " + jsonQuoted(key);
+            error = "empty segment in the key " + truncated(jsonQuoted(key));
             return false;
         }
     }
@@ -1845,7 +1845,7 @@ ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sour
     std::vector<AppliedOverride> applied;
     std::vector<ScenarioError> overrideErrors;
     for (const std::string &text : overrides) {
-        const std::string prefix = "--set " + text + ": ";
+        const std::string prefix = "--set " + truncated(text) + ": "; // a long one shortened
         const auto eq = text.find('=');
         if (eq == std::string::npos) {
             overrideErrors.push_back(plainError(prefix + "expected KEY=VALUE, e.g. policy.standoff_m=2000"));
@@ -1893,7 +1893,7 @@ ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sour
                     by = &*it;
         }
         if (by) {
-            setErrors.push_back({"--set " + by->text + ": " + issue.path + ": " + issue.message, issue.path, 0});
+            setErrors.push_back({"--set " + truncated(by->text) + ": " + issue.path + ": " + issue.message, issue.path, 0});
             continue;
         }
         int line = 0;
