@@ -27,9 +27,7 @@ const std::vector<OptionSpec> &benchOptions()
         {"repeat", "N", "Timings of each decide() per step, of which the median counts (default 5).", false},
         {"budget-s", "S", "Time budget per policy and scenario, at least 3 steps are timed (default 5).", false},
         {"set", "KEY=VALUE", "Override a scenario field before benchmarking (repeatable).", true},
-        {"loader", "", "Instead: time the scenario loader on large generated inputs (16 MB unknown key, 60 MB array, "
-                       "63 MB valid document, 60 MB of unknown keys, /dev/zero), each in a child process; prints wall "
-                       "time and peak resident memory.", false},
+        {"loader", "", "Instead, time the scenario loader on large generated inputs (see above).", false},
         {"version", "", "Show the version and exit.", false},
     };
     return options;
@@ -111,7 +109,11 @@ std::string benchHelp()
            "the EKF update and a whole run; then the same with one more UAV at (10000, 0) m.\n"
            "Per step the median of the repeats counts; the table gives the median and the 95th\n"
            "percentile over steps. Default SCENARIO: "
-        + std::string(kDefaultScenario) + " of the source tree.\n\n" + optionsHelp(benchOptions())
+        + std::string(kDefaultScenario) + " of the source tree.\n"
+          "With --loader (and no SCENARIO): loads a 16 MB unknown key, a 60 MB array, a 63 MB valid\n"
+          "document, 60 MB of unknown keys and /dev/zero, each in a child process, and prints each\n"
+          "one's wall time, CPU time, peak resident memory and outcome.\n\n"
+        + optionsHelp(benchOptions())
         + "\nExit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario.\n";
 }
 
