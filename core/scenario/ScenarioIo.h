@@ -38,7 +38,9 @@ struct ScenarioLoadResult {
 ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sourceName,
                                  const std::vector<std::string> &overrides = {});
 
-// Reads the file and parses it; an unreadable file is an error naming it.
+// Reads the file and parses it; an unreadable file is an error naming it, and so is one of more
+// than 64 MiB, counted as it is read (a pipe, a FIFO or a device such as /dev/zero reads until its
+// end or just past the limit). Time and memory are linear in the file (msts bench --loader).
 ScenarioLoadResult loadScenarioFile(const std::string &path,
                                     const std::vector<std::string> &overrides = {});
 
