@@ -111,8 +111,8 @@ std::string benchHelp()
            "percentile over steps. Default SCENARIO: "
         + std::string(kDefaultScenario) + " of the source tree.\n"
           "With --loader (and no SCENARIO): loads a 16 MB unknown key, a 60 MB array, a 63 MB valid\n"
-          "document, 60 MB of unknown keys and /dev/zero, each in a child process, and prints each\n"
-          "one's wall time, CPU time, peak resident memory and outcome.\n\n"
+          "document, 60 MB of unknown keys, 60 MB of million-element arrays and /dev/zero, each in a\n"
+          "child process, and prints each one's wall time, CPU time, peak resident memory and outcome.\n\n"
         + optionsHelp(benchOptions())
         + "\nExit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario.\n";
 }

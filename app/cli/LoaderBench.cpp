@@ -69,6 +69,21 @@ QByteArray manyUnknownKeys(qsizetype bytes)
     return text + kBody;
 }
 
+// Arrays of a million elements (the most the loader reads) under unknown keys, up to bytes.
+QByteArray millionElementArrays(qsizetype bytes)
+{
+    QByteArray array = "[0";
+    array.reserve(2 * 1000000 + 2);
+    for (int i = 1; i < 1000000; ++i)
+        array += ",0";
+    array += "]";
+    QByteArray text = QByteArray(kHead);
+    text.reserve(bytes + array.size() + 1024);
+    for (int i = 0; text.size() < bytes; ++i)
+        text += "  \"a" + QByteArray::number(i) + "\": " + array + ",\n";
+    return text + kBody;
+}
+
 struct Measured {
     double wallS = 0.0;
     double cpuS = 0.0; // user + system: less disturbed than the wall time on a busy machine
@@ -152,10 +167,12 @@ int runLoaderBench()
         {"60 MB array", dir.filePath("array.msts.json").toStdString(), [] { return hugeArray(60 * kMiB); }},
         {"63 MB valid document", dir.filePath("valid.msts.json").toStdString(), [] { return validButHuge(63 * kMiB); }},
         {"60 MB of unknown keys", dir.filePath("keys.msts.json").toStdString(), [] { return manyUnknownKeys(60 * kMiB); }},
+        {"60 MB of 1M-element arrays", dir.filePath("arrays.msts.json").toStdString(),
+         [] { return millionElementArrays(60 * kMiB); }},
         {"/dev/zero", "/dev/zero", {}},
     };
     printOut(versionText() + " bench --loader: loadScenarioFile on large inputs, each in a child process\n");
-    printOut(format("%-24s %10s %9s %9s %12s %9s  %s\n", "input", "size MB", "wall s", "cpu s", "peak RSS MB",
+    printOut(format("%-26s %10s %9s %9s %12s %9s  %s\n", "input", "size MB", "wall s", "cpu s", "peak RSS MB",
                     "RSS/size", "outcome"));
     for (const LoaderCase &c : cases) {
         qsizetype size = 0;
@@ -171,7 +188,7 @@ int runLoaderBench()
         const Measured m = measure(c);
         const double sizeMb = static_cast<double>(size) / 1e6;
         const double rssMb = static_cast<double>(m.maxRssKiB) * 1024.0 / 1e6;
-        printOut(format("%-24s %10s %9.2f %9.2f %12.1f %9s  %s\n", c.name.c_str(),
+        printOut(format("%-26s %10s %9.2f %9.2f %12.1f %9s  %s\n", c.name.c_str(),
                         size > 0 ? format("%.1f", sizeMb).c_str() : "-", m.wallS, m.cpuS, rssMb,
                         size > 0 ? format("%.1fx", rssMb / sizeMb).c_str() : "-", m.outcome.c_str()));
         if (c.generate)

@@ -371,6 +371,26 @@ struct PathLink {
     }
 };
 
+// The key paths findPositions looks for (each with its ancestors), and for each array among them
+// the indices of the elements wanted: an array of a million elements then costs a comparison per
+// element, not a path string each.
+struct WantedPaths {
+    std::unordered_set<std::string> paths;
+    std::unordered_map<std::string, std::vector<qsizetype>> elements; // array path -> indices wanted
+
+    void add(const std::string &path)
+    {
+        for (std::string p = path; paths.insert(p).second && !p.empty(); p = parentPath(p)) {
+            const auto open = p.find_last_of('[');
+            if (p.back() != ']' || open == std::string::npos || open + 2 >= p.size())
+                continue;
+            const std::string digits = p.substr(open + 1, p.size() - open - 2);
+            if (digits.size() < 16 && std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+                elements[p.substr(0, open)].push_back(std::stoll(digits));
+        }
+    }
+};
+
 class JsonScanner {
 public:
     // patch, when given, is a copy of text in which each number out of range is replaced by a
@@ -390,7 +410,7 @@ public:
         rootOffset = m_i;
         const PathLink root;
         const std::string rootText;
-        const bool rootWanted = m_wanted && m_wanted->count(rootText) != 0;
+        const bool rootWanted = m_wanted && m_wanted->paths.count(rootText) != 0;
         if (rootWanted)
             positions[rootText] = m_i;
         if (!value(root, rootWanted ? &rootText : nullptr, 0))
@@ -402,8 +422,7 @@ public:
     }
 
     // Where the given key paths start (the offset of their key, or of the element), in positions.
-    // wanted must hold every path's ancestors too (the scan descends only into wanted paths).
-    void findPositions(const std::unordered_set<std::string> &wanted)
+    void findPositions(const WantedPaths &wanted)
     {
         QByteArray *const patch = std::exchange(m_patch, nullptr);
         m_wanted = &wanted;
@@ -466,15 +485,22 @@ private:
         return std::string("byte 0x") + hex[c >> 4] + hex[c & 0xf];
     }
 
-    // The text of a child's path when its parent's is wanted and the child too, else nullptr
-    // (then storage receives nothing). Only the second scan (findPositions) wants paths.
-    const std::string *wantedChild(const std::string *parentText, const PathLink &child, std::string &storage) const
+    // The text of a child's path when its parent's is wanted and the child too, else nullptr.
+    // Only the second scan (findPositions) wants paths. wantedIndices: the parent array's entry
+    // of WantedPaths::elements, nullptr when none of its elements is wanted.
+    const std::string *wantedChild(const std::string *parentText, const PathLink &child, std::string &storage,
+                                   const std::vector<qsizetype> *wantedIndices = nullptr) const
     {
         if (!parentText)
             return nullptr;
-        storage = child.index >= 0 ? indexPath(*parentText, child.index)
-                                   : childPath(*parentText, displayKey(child.key));
-        return m_wanted->count(storage) != 0 ? &storage : nullptr;
+        if (child.index >= 0) {
+            if (!wantedIndices || std::find(wantedIndices->begin(), wantedIndices->end(), child.index) == wantedIndices->end())
+                return nullptr;
+            storage = indexPath(*parentText, child.index);
+        } else {
+            storage = childPath(*parentText, displayKey(child.key));
+        }
+        return m_wanted->paths.count(storage) != 0 ? &storage : nullptr;
     }
 
     // A container too large for any scenario: the scan stops (QJsonDocument would need gigabytes).
@@ -572,6 +598,10 @@ private:
     bool array(const PathLink &link, const std::string *text, int depth)
     {
         const qsizetype openAt = m_i++; // '['
+        const std::vector<qsizetype> *wantedIndices = nullptr;
+        if (text)
+            if (const auto it = m_wanted->elements.find(*text); it != m_wanted->elements.end())
+                wantedIndices = &it->second;
         skipWhitespace();
         if (peek() == ']') {
             ++m_i;
@@ -584,7 +614,7 @@ private:
                 return tooLarge(link, openAt, "an array", "elements");
             const PathLink child{&link, std::string_view(), index};
             std::string childStorage;
-            const std::string *childText = wantedChild(text, child, childStorage);
+            const std::string *childText = wantedChild(text, child, childStorage, wantedIndices);
             if (childText)
                 positions[*childText] = m_i;
             if (!value(child, childText, depth + 1))
@@ -782,6 +812,8 @@ private:
             while (isDigit(m_i))
                 ++m_i;
         }
+        if (m_wanted)
+            return true; // findPositions: the first scan checked the value
         // The same conversion QJsonDocument uses: it fails on overflow and on underflow to zero.
         const QByteArray token = QByteArray::fromRawData(m_p + start, m_i - start);
         bool ok = false;
@@ -814,7 +846,7 @@ private:
     const char *m_p;
     qsizetype m_n;
     QByteArray *m_patch = nullptr;
-    const std::unordered_set<std::string> *m_wanted = nullptr; // findPositions
+    const WantedPaths *m_wanted = nullptr; // findPositions
     qsizetype m_i = 0;
 };
 
@@ -1728,13 +1760,10 @@ ScenarioError plainError(std::string message) { return {std::move(message), {}, 
 // start in the text: one more scan, which records only these.
 std::unordered_map<std::string, qsizetype> issuePositions(JsonScanner &scan, const std::vector<Issue> &issues)
 {
-    std::unordered_set<std::string> wanted;
+    WantedPaths wanted;
     for (const Issue &issue : issues)
-        for (std::string p = issue.path;; p = parentPath(p)) {
-            if (!wanted.insert(p).second || p.empty())
-                break;
-        }
-    if (wanted.empty())
+        wanted.add(issue.path);
+    if (wanted.paths.empty())
         return {};
     scan.findPositions(wanted);
     return std::move(scan.positions);
