@@ -803,7 +803,9 @@ private:
             while (isDigit(m_i))
                 ++m_i;
         }
+        bool exponent = false;
         if (peek() == 'e' || peek() == 'E') {
+            exponent = true;
             ++m_i;
             if (peek() == '+' || peek() == '-')
                 ++m_i;
@@ -814,6 +816,10 @@ private:
         }
         if (m_wanted)
             return true; // findPositions: the first scan checked the value
+        // Without an exponent, 300 characters can neither overflow (< 1e300) nor underflow to zero
+        // (a non-zero digit among them is >= 1e-300): no conversion needed, the common case.
+        if (!exponent && m_i - start <= 300)
+            return true;
         // The same conversion QJsonDocument uses: it fails on overflow and on underflow to zero.
         const QByteArray token = QByteArray::fromRawData(m_p + start, m_i - start);
         bool ok = false;
