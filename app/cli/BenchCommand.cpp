@@ -2,6 +2,7 @@
 // update and whole-run speed, for a scenario and its variant with one more UAV.
 #include "CommandLine.h"
 #include "Commands.h"
+#include "LoaderBench.h"
 #include "PolicyBench.h"
 
 #include "scenario/ScenarioIo.h"
@@ -26,6 +27,7 @@ const std::vector<OptionSpec> &benchOptions()
         {"repeat", "N", "Timings of each decide() per step, of which the median counts (default 5).", false},
         {"budget-s", "S", "Time budget per policy and scenario, at least 3 steps are timed (default 5).", false},
         {"set", "KEY=VALUE", "Override a scenario field before benchmarking (repeatable).", true},
+        {"loader", "", "Instead, time the scenario loader on large generated inputs (see above).", false},
         {"version", "", "Show the version and exit.", false},
     };
     return options;
@@ -107,7 +109,11 @@ std::string benchHelp()
            "the EKF update and a whole run; then the same with one more UAV at (10000, 0) m.\n"
            "Per step the median of the repeats counts; the table gives the median and the 95th\n"
            "percentile over steps. Default SCENARIO: "
-        + std::string(kDefaultScenario) + " of the source tree.\n\n" + optionsHelp(benchOptions())
+        + std::string(kDefaultScenario) + " of the source tree.\n"
+          "With --loader (and no SCENARIO): loads a 16 MB unknown key, a 60 MB array, a 63 MB valid\n"
+          "document, 60 MB of unknown keys, 60 MB of million-element arrays and /dev/zero, each in a\n"
+          "child process, and prints each one's wall time, CPU time, peak resident memory and outcome.\n\n"
+        + optionsHelp(benchOptions())
         + "\nExit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario.\n";
 }
 
@@ -116,6 +122,9 @@ int benchCommand(const std::vector<std::string> &arguments)
     const ParsedArguments args = parseArguments(arguments, benchOptions());
     if (const int done = answerStandardOptions(args, "bench", benchHelp()); done >= 0)
         return done;
+    if (args.isSet("loader"))
+        return args.positional.empty() ? runLoaderBench()
+                                       : (printErr("msts bench: --loader takes no SCENARIO\n"), kExitUsage);
     if (args.positional.size() > 1) {
         printErr("msts bench: expected at most one SCENARIO file (see msts bench --help)\n");
         return kExitUsage;

@@ -35,8 +35,10 @@ std::string mergeHelp()
            "an error names the folder that does not fit.\n\n"
         + optionsHelp(mergeOptions())
         + "\nExit codes: 0 success, 1 a shard folder that is unreadable, incomplete or does not fit,\n"
-          "or an output that cannot be written, 2 bad usage or a DIR in the way (only an empty\n"
-          "folder or an earlier study or shard folder holding nothing but its files is replaced).\n";
+          "or an output that cannot be written, 2 bad usage, a DIR in the way (only an empty folder or\n"
+          "an earlier study or shard folder holding nothing but its files is replaced), or a shard file\n"
+          "no shard can hold (a count in run.json out of range, a malformed or impossible number in\n"
+          "blocks.csv or runs.csv).\n";
 }
 
 int mergeCommand(const std::vector<std::string> &arguments)
@@ -63,11 +65,11 @@ int mergeCommand(const std::vector<std::string> &arguments)
         for (const std::string &dir : args.positional)
             if (!merger.add(dir)) {
                 printErr("msts merge: " + merger.errorString() + "\n");
-                return kExitFailure;
+                return merger.invalidInput() ? kExitUsage : kExitFailure;
             }
         if (!merger.finish()) {
             printErr("msts merge: " + merger.errorString() + "\n");
-            return kExitFailure;
+            return merger.invalidInput() ? kExitUsage : kExitFailure;
         }
         const MonteCarloSummary summary = summarizeMonteCarlo(merger.data());
         MonteCarloProvenance provenance = merger.provenance();
