@@ -10,6 +10,7 @@
 // dense scan and Newton refinement. Cost per step: N * L one-receiver updates of Phi per target.
 #include "policy/HeadingPolicy.h"
 #include "policy/PolicyRegistry.h"
+#include "policy/ArcMaximiser.h"
 #include "policy/TrigonometricFit.h"
 
 #include <vector>
