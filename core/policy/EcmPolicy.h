@@ -3,7 +3,7 @@
 // weighted trace of the next predicted covariance, summed over the targets with their weights
 // (sec. 8), by the exhaustive grid or by quasi-Newton as the scenario's policy.solver resolves.
 #include "policy/HeadingPolicy.h"
-#include "policy/PolicyRegistry.h"
+#include "policy/PolicySetup.h"
 #include "model/Scenario.h"
 
 namespace msts {

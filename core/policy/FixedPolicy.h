@@ -1,7 +1,7 @@
 #pragma once
 // Fixed sensors (MODEL.md 7.5): no receiver moves; each keeps reporting its initial heading.
 #include "policy/HeadingPolicy.h"
-#include "policy/PolicyRegistry.h"
+#include "policy/PolicySetup.h"
 
 namespace msts {
 

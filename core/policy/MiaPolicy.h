@@ -9,7 +9,7 @@
 // unit-circle roots of the derivative's polynomial. Several targets: sum_t w_t ln(fit_t), by a
 // dense scan and Newton refinement. Cost per step: N * L one-receiver updates of Phi per target.
 #include "policy/HeadingPolicy.h"
-#include "policy/PolicyRegistry.h"
+#include "policy/PolicySetup.h"
 #include "policy/ArcMaximiser.h"
 #include "policy/TrigonometricFit.h"
 

@@ -5,7 +5,7 @@
 // channels) is scored by ln det(P^-1 + Phi) instead, and so is every target when no candidate
 // gives a positive-definite Phi; the decision reports how many targets used that prior form.
 #include "policy/HeadingPolicy.h"
-#include "policy/PolicyRegistry.h"
+#include "policy/PolicySetup.h"
 #include "model/Scenario.h"
 
 namespace msts {

@@ -1,7 +1,7 @@
 #pragma once
 // Random headings (MODEL.md 7.4): theta_i,k = theta_i,k-1 + U(-C_i, C_i), one stream per receiver.
 #include "policy/HeadingPolicy.h"
-#include "policy/PolicyRegistry.h"
+#include "policy/PolicySetup.h"
 #include "model/RandomStreams.h"
 
 namespace msts {
