@@ -16,34 +16,6 @@ inline void addPacked(SymmetricPacked4 &out, const SymmetricPacked4 &a, const Sy
         out[n] = a[n] + b[n];
 }
 
-inline double ldltDeterminant(const SymmetricPacked4 &m)
-{
-    // M = L D L^T with unit lower L; det M = d0 d1 d2 d3.
-    const double d0 = m[P00];
-    if (!(d0 > 0.0))
-        return 0.0;
-    const double r0 = 1.0 / d0;
-    const double l10 = m[P01] * r0;
-    const double l20 = m[P02] * r0;
-    const double l30 = m[P03] * r0;
-    const double d1 = m[P11] - m[P01] * l10;
-    if (!(d1 > 0.0))
-        return 0.0;
-    const double r1 = 1.0 / d1;
-    const double s12 = m[P12] - m[P01] * l20; // the Schur complement after the first pivot
-    const double s13 = m[P13] - m[P01] * l30;
-    const double l21 = s12 * r1;
-    const double l31 = s13 * r1;
-    const double d2 = m[P22] - m[P02] * l20 - s12 * l21;
-    if (!(d2 > 0.0))
-        return 0.0;
-    const double s23 = m[P23] - m[P02] * l30 - s12 * l31;
-    const double d3 = m[P33] - m[P03] * l30 - s13 * l31 - s23 * s23 / d2;
-    if (!(d3 > 0.0))
-        return 0.0;
-    return d0 * d1 * d2 * d3;
-}
-
 inline double traceTimesInverseInline(const SymmetricPacked4 &c, const SymmetricPacked4 &b)
 {
     const double a00 = b[P00], a01 = b[P01], a02 = b[P02], a03 = b[P03];
@@ -78,26 +50,6 @@ inline double traceTimesInverseInline(const SymmetricPacked4 &c, const Symmetric
     const double offDiagonal
         = c[P01] * i01 + c[P02] * i02 + c[P03] * i03 + c[P12] * i12 + c[P13] * i13 + c[P23] * i23;
     return (diagonal + 2.0 * offDiagonal) / det;
-}
-
-// det M by the Laplace expansion in 2x2 minors: no division, but no positive-definiteness test.
-inline double cofactorDeterminant(const SymmetricPacked4 &m)
-{
-    const double a00 = m[P00], a01 = m[P01], a02 = m[P02], a03 = m[P03];
-    const double a11 = m[P11], a12 = m[P12], a13 = m[P13];
-    const double a22 = m[P22], a23 = m[P23], a33 = m[P33];
-    const double s0 = a00 * a11 - a01 * a01;
-    const double s1 = a00 * a12 - a01 * a02;
-    const double s2 = a00 * a13 - a01 * a03;
-    const double s3 = a01 * a12 - a11 * a02;
-    const double s4 = a01 * a13 - a11 * a03;
-    const double s5 = a02 * a13 - a12 * a03;
-    const double c5 = a22 * a33 - a23 * a23;
-    const double c4 = a12 * a33 - a13 * a23;
-    const double c3 = a12 * a23 - a13 * a22;
-    const double c2 = a02 * a33 - a03 * a23;
-    const double c1 = a02 * a23 - a03 * a22;
-    return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * s5;
 }
 
 // The tables of one search: per target the constant part of the summed matrix, and per level
@@ -241,16 +193,6 @@ GridSearchResult enumerateGrid(const PolicyContext &context, const HeadingGrid &
 
 } // namespace
 
-SymmetricPacked4 packSymmetric(const Mat4 &m)
-{
-    return {m(0, 0), m(0, 1), m(0, 2), m(0, 3), m(1, 1), m(1, 2), m(1, 3), m(2, 2), m(2, 3), m(3, 3)};
-}
-
-double positiveDefiniteDeterminant(const SymmetricPacked4 &m)
-{
-    return ldltDeterminant(m);
-}
-
 double traceTimesInverse(const SymmetricPacked4 &c, const SymmetricPacked4 &b)
 {
     return traceTimesInverseInline(c, b);
@@ -350,7 +292,7 @@ GridSearchResult miiGridSearch(const PolicyContext &context, const HeadingGrid &
             if (weights[t] == 0.0)
                 continue;
             summed(m, prefix, last, t);
-            if (!(ldltDeterminant(m) > 0.0))
+            if (!(positiveDefiniteDeterminant(m) > 0.0))
                 return false;
         }
         return true;

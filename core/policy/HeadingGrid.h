@@ -4,22 +4,14 @@
 // target, and every combination is scored from the tables (Phi = sum_i Phi_i, eq. 22).
 // Combinations run in row-major order (receivers in scenario order, the first receiver the
 // slowest-varying index); the first strict minimum (ECM) or maximum (MII) wins ties.
+#include "policy/Determinant4.h" // SymmetricPacked4
 #include "policy/PolicyContext.h"
 
-#include <array>
 #include <cstddef>
 #include <vector>
 
 namespace msts {
 
-// A symmetric 4x4 matrix packed as its upper triangle, row by row:
-// (0,0) (0,1) (0,2) (0,3) (1,1) (1,2) (1,3) (2,2) (2,3) (3,3).
-using SymmetricPacked4 = std::array<double, 10>;
-SymmetricPacked4 packSymmetric(const Mat4 &m);
-
-// det M by an unrolled LDL^T factorisation of the packed matrix; 0 when a pivot is not positive
-// (the matrix is not positive definite, as Eigen's LLT would report).
-double positiveDefiniteDeterminant(const SymmetricPacked4 &m);
 // tr(C B^-1) for symmetric C and B, B^-1 from the adjugate (cofactors of 2x2 minors).
 double traceTimesInverse(const SymmetricPacked4 &c, const SymmetricPacked4 &b);
 

@@ -1,5 +1,6 @@
 #include "policy/MiaPolicy.h"
 
+#include "policy/Determinant4.h"
 #include "policy/PolicyObjectives.h"
 
 #include <algorithm>
@@ -8,34 +9,6 @@
 
 namespace msts {
 namespace {
-
-// det of a symmetric positive semi-definite 4x4 matrix as the product of the pivots of symmetric
-// Gaussian elimination (LDL^T without pivoting: backward stable for such matrices, like
-// Cholesky, and without its square roots); 0 where a pivot is not positive (not positive
-// definite to rounding). Phi mixes position and velocity information that differ by ~1e8 in
-// scale, and det Phi can be 1e-12 of the product of its diagonal: the cofactor expansion of
-// Matrix4d::determinant() then returns rounding noise, while elimination, insensitive to such
-// diagonal scaling, keeps the relative accuracy.
-double positiveDeterminant(const Mat4 &matrix)
-{
-    double a[4][4];
-    for (int r = 0; r < 4; ++r)
-        for (int c = r; c < 4; ++c)
-            a[r][c] = matrix(r, c); // upper triangle
-    double det = 1.0;
-    for (int k = 0; k < 4; ++k) {
-        const double pivot = a[k][k];
-        if (!(pivot > 0.0))
-            return 0.0;
-        det *= pivot;
-        for (int r = k + 1; r < 4; ++r) {
-            const double factor = a[k][r] / pivot;
-            for (int c = r; c < 4; ++c)
-                a[r][c] -= factor * a[k][c];
-        }
-    }
-    return std::isfinite(det) ? det : 0.0;
-}
 
 // A fit whose harmonics vanish next to its mean (to rounding): no heading is better than another.
 constexpr double kFlatFit = 1e-12;
@@ -142,7 +115,7 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
             for (int l = 0; l < L; ++l) {
                 Mat4 phi = others;
                 context.addReceiverInformation(t, i, m_fit.sampleUnit(l), phi);
-                m_samples[l] = positiveDeterminant(phi);
+                m_samples[l] = positiveDefiniteDeterminant(phi);
             }
             m_fit.fit(m_samples, m_coefficients.col(t)); // the harmonic model of eq. (37)
         }
