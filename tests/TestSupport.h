@@ -1,9 +1,12 @@
 #pragma once
 // Small helpers shared by the tests: the paper scenario built in code (MODEL.md sec. 10, so that
-// model tests do not depend on the scenario loader) and chi-square quantiles for NEES bands.
+// model tests do not depend on the scenario loader), a policy's context from a scenario, and
+// chi-square quantiles for NEES bands.
 #include "model/Scenario.h"
+#include "policy/PolicyContext.h"
 
 #include <cmath>
+#include <vector>
 
 namespace msts::test {
 
@@ -27,6 +30,27 @@ inline Scenario paperScenario()
     s.targets = {target};
     s.policy.name = "mia";
     return s;
+}
+
+// The policy's view of step k of a scenario, through the core's makePolicyContext as the
+// simulation builds it: the receivers where the file puts them (at k-1 for the first step, k = 1),
+// the transmitters at k, target t predicted at x[t] with covariance P[t].
+inline PolicyContext policyContext(const Scenario &scenario, const std::vector<Vec4> &x, const std::vector<Mat4> &P,
+                                   int k = 1)
+{
+    std::vector<TargetPrediction> predictions;
+    for (std::size_t t = 0; t < x.size(); ++t)
+        predictions.push_back({x[t], P[t]});
+    return makePolicyContext(scenario, k, initialReceivers(scenario), predictions, channelRadars(scenario));
+}
+
+// The same with every target predicted at its initial state with one covariance.
+inline PolicyContext policyContext(const Scenario &scenario, const Mat4 &covariance, int k = 1)
+{
+    std::vector<Vec4> x;
+    for (const Target &t : scenario.targets)
+        x.push_back(t.initialState());
+    return policyContext(scenario, x, std::vector<Mat4>(x.size(), covariance), k);
 }
 
 // Wilson-Hilferty approximation of the chi-square quantile with k degrees of freedom at the

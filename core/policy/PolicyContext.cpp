@@ -1,9 +1,70 @@
 #include "policy/PolicyContext.h"
 
+#include "filter/Ekf.h"
+#include "radar/RadarEquation.h"
+
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <limits>
 
 namespace msts {
+
+std::vector<ReceiverKinematics> initialReceivers(const Scenario &scenario, bool receiversMove)
+{
+    std::vector<ReceiverKinematics> receivers;
+    for (const Receiver &r : scenario.receivers) {
+        ReceiverKinematics k;
+        k.positionM = r.positionM;
+        k.headingRad = degToRad(r.headingDeg);
+        k.speedMps = r.speedMps;
+        k.maxTurnRad = degToRad(r.maxTurnDegPerStep);
+        k.mobile = r.mobile && receiversMove;
+        k.velocityMps = k.mobile ? Vec2(k.speedMps * unitVector(k.headingRad)) : Vec2::Zero();
+        receivers.push_back(k);
+    }
+    return receivers;
+}
+
+std::vector<TransmitterKinematics> transmittersAt(const Scenario &scenario, int k)
+{
+    std::vector<TransmitterKinematics> transmitters;
+    for (const Transmitter &tx : scenario.transmitters)
+        transmitters.push_back({tx.positionM + scenario.time.timeAt(k) * tx.velocityMps, tx.velocityMps});
+    return transmitters;
+}
+
+std::vector<ChannelRadar> channelRadars(const Scenario &scenario)
+{
+    std::vector<ChannelRadar> radar;
+    for (const Target &target : scenario.targets)
+        for (const Transmitter &tx : scenario.transmitters)
+            for (const Receiver &rx : scenario.receivers)
+                radar.push_back(makeChannelRadar(tx, rx, target, scenario));
+    return radar;
+}
+
+PolicyContext makePolicyContext(const Scenario &scenario, int k, std::vector<ReceiverKinematics> receivers,
+                                std::span<const TargetPrediction> predictions, std::vector<ChannelRadar> radar)
+{
+    PolicyContext context;
+    context.stepS = scenario.time.stepS;
+    context.receivers = std::move(receivers);
+    context.transmitters = transmittersAt(scenario, k);
+    for (std::size_t t = 0; t < predictions.size(); ++t) {
+        PredictedTarget target;
+        target.x = predictions[t].x;
+        target.P = predictions[t].P;
+        target.information = target.P.ldlt().solve(Mat4::Identity());
+        target.weight = scenario.targets[t].weight;
+        context.targets.push_back(target);
+    }
+    context.radar = std::move(radar);
+    context.A = transitionMatrix(scenario.time.stepS);
+    context.Q = scenario.filter.processNoise.asDiagonal();
+    context.ecmWeights = scenario.policy.ecmWeights;
+    context.standoffM = scenario.policy.standoffM;
+    return context;
+}
 
 std::vector<int> PolicyContext::mobileReceivers() const
 {

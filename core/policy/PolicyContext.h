@@ -3,8 +3,10 @@
 // k-1 and the transmitters at k. A candidate heading theta_i fixes receiver i's position and
 // velocity at k, hence its channels' H and R at the prediction, and its information term
 // Phi_i(theta_i) = sum_j H_ij^T R_ij^-1 H_ij; Phi = sum_i Phi_i (eq. 22).
+#include "model/Scenario.h"
 #include "radar/DelayDopplerModel.h"
 
+#include <span>
 #include <vector>
 
 namespace msts {
@@ -100,5 +102,27 @@ private:
     // Receiver i's position and velocity at k when it flies along headingUnit (eq. 15).
     void moveAlong(int receiver, const Vec2 &headingUnit, Vec2 &positionM, Vec2 &velocityMps) const;
 };
+
+// One target's prediction at step k, as its filter hands it to the policy.
+struct TargetPrediction {
+    Vec4 x = Vec4::Zero();     // x_k|k-1
+    Mat4 P = Mat4::Identity(); // P_k|k-1
+};
+
+// The receivers where the scenario places them (step 0); with receiversMove false (the fixed
+// policy, MODEL.md 7.5) every one is non-mobile and has zero velocity.
+std::vector<ReceiverKinematics> initialReceivers(const Scenario &scenario, bool receiversMove = true);
+// The transmitters at step k: p_j,k = p_j,0 + t_k u_j.
+std::vector<TransmitterKinematics> transmittersAt(const Scenario &scenario, int k);
+// Every channel's radar constants, indexed (t * M + j) * N + i as PolicyContext::radar.
+std::vector<ChannelRadar> channelRadars(const Scenario &scenario);
+
+// The policy's view of step k (MODEL.md sec. 7), the one way it is built (simulation, benchmark
+// and tests): the receivers at k-1 as given, the transmitters at k, per target its prediction with
+// P^-1 by LDL^T and the scenario's weight, the radar constants (channelRadars(scenario), passed in
+// so that a caller computes them once), A = transitionMatrix(dt), the filter's Q, and the policy
+// section's ECM weights and standoff.
+PolicyContext makePolicyContext(const Scenario &scenario, int k, std::vector<ReceiverKinematics> receivers,
+                                std::span<const TargetPrediction> predictions, std::vector<ChannelRadar> radar);
 
 } // namespace msts

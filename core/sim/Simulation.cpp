@@ -1,6 +1,5 @@
 #include "sim/Simulation.h"
 
-#include <Eigen/Cholesky>
 #include <chrono>
 #include <stdexcept>
 
@@ -52,11 +51,7 @@ Simulation::Simulation(const Scenario &scenario, std::uint64_t runIndex, const s
     const int N = static_cast<int>(m_scenario.receivers.size());
     const int T = static_cast<int>(m_scenario.targets.size());
 
-    for (int t = 0; t < T; ++t)
-        for (int j = 0; j < M; ++j)
-            for (int i = 0; i < N; ++i)
-                m_radar.push_back(makeChannelRadar(m_scenario.transmitters[j], m_scenario.receivers[i],
-                                                   m_scenario.targets[t], m_scenario));
+    m_radar = channelRadars(m_scenario);
 
     const Mat4 P0 = m_scenario.filter.initialCovariance.asDiagonal();
     for (int t = 0; t < T; ++t) {
@@ -74,16 +69,7 @@ Simulation::Simulation(const Scenario &scenario, std::uint64_t runIndex, const s
                                                                                  static_cast<std::uint32_t>(j),
                                                                                  static_cast<std::uint32_t>(i)});
     }
-    for (const Receiver &r : m_scenario.receivers) {
-        ReceiverKinematics k;
-        k.positionM = r.positionM;
-        k.headingRad = degToRad(r.headingDeg);
-        k.speedMps = r.speedMps;
-        k.maxTurnRad = degToRad(r.maxTurnDegPerStep);
-        k.mobile = r.mobile && m_receiversMove;
-        k.velocityMps = k.mobile ? Vec2(k.speedMps * unitVector(k.headingRad)) : Vec2::Zero();
-        m_receivers.push_back(k);
-    }
+    m_receivers = initialReceivers(m_scenario, m_receiversMove);
     m_counters.diverged.assign(T, 0);
 
     m_initial.step = 0;
@@ -96,32 +82,16 @@ Simulation::~Simulation() = default;
 
 std::vector<TransmitterKinematics> Simulation::transmittersAt(int k) const
 {
-    std::vector<TransmitterKinematics> txs;
-    for (const Transmitter &tx : m_scenario.transmitters)
-        txs.push_back({tx.positionM + m_scenario.time.timeAt(k) * tx.velocityMps, tx.velocityMps}); // p_j,k = p_j,0 + k dt u_j
-    return txs;
+    return msts::transmittersAt(m_scenario, k); // p_j,k = p_j,0 + k dt u_j
 }
 
 PolicyContext Simulation::makePolicyContext(const std::vector<Ekf> &predictedFilters, int k) const
 {
-    PolicyContext context;
-    context.stepS = m_scenario.time.stepS;
-    context.receivers = m_receivers;
-    context.transmitters = transmittersAt(k);
-    for (std::size_t t = 0; t < predictedFilters.size(); ++t) {
-        PredictedTarget target;
-        target.x = predictedFilters[t].state();
-        target.P = predictedFilters[t].covariance();
-        target.information = target.P.ldlt().solve(Mat4::Identity());
-        target.weight = m_scenario.targets[t].weight;
-        context.targets.push_back(target);
-    }
-    context.radar = m_radar;
-    context.A = m_A;
-    context.Q = m_filterQ;
-    context.ecmWeights = m_scenario.policy.ecmWeights;
-    context.standoffM = m_scenario.policy.standoffM;
-    return context;
+    std::vector<TargetPrediction> predictions;
+    predictions.reserve(predictedFilters.size());
+    for (const Ekf &filter : predictedFilters)
+        predictions.push_back({filter.state(), filter.covariance()});
+    return msts::makePolicyContext(m_scenario, k, m_receivers, predictions, m_radar);
 }
 
 const StepRecord &Simulation::step()

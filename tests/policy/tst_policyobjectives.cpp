@@ -35,44 +35,6 @@ constexpr double kRelativeTolerance = 1e-5;
 // Above this condition number the cost's rounding is beyond any finite difference.
 constexpr double kMaxCondition = 1e10;
 
-// The policy's view of a scenario, built the way the simulation builds it: receivers at k-1,
-// transmitters at k, the predicted targets (x, P, P^-1, weight), radar constants indexed
-// (t * M + j) * N + i, A = transitionMatrix(dt), Q the filter's process noise.
-PolicyContext contextFromScenario(const Scenario &scenario, const std::vector<Vec4> &x, const std::vector<Mat4> &P)
-{
-    PolicyContext c;
-    c.stepS = scenario.time.stepS;
-    for (const Receiver &r : scenario.receivers) {
-        ReceiverKinematics k;
-        k.positionM = r.positionM;
-        k.headingRad = degToRad(r.headingDeg);
-        k.speedMps = r.speedMps;
-        k.velocityMps = r.mobile ? Vec2(r.speedMps * unitVector(k.headingRad)) : Vec2::Zero();
-        k.maxTurnRad = degToRad(r.maxTurnDegPerStep);
-        k.mobile = r.mobile;
-        c.receivers.push_back(k);
-    }
-    for (const Transmitter &t : scenario.transmitters)
-        c.transmitters.push_back({t.positionM, t.velocityMps});
-    for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
-        PredictedTarget p;
-        p.x = x[t];
-        p.P = P[t];
-        p.information = P[t].llt().solve(Mat4::Identity());
-        p.weight = scenario.targets[t].weight;
-        c.targets.push_back(p);
-    }
-    for (const Target &target : scenario.targets)
-        for (const Transmitter &tx : scenario.transmitters)
-            for (const Receiver &rx : scenario.receivers)
-                c.radar.push_back(makeChannelRadar(tx, rx, target, scenario));
-    c.A = transitionMatrix(scenario.time.stepS);
-    c.Q = scenario.filter.processNoise.asDiagonal();
-    c.ecmWeights = scenario.policy.ecmWeights;
-    c.standoffM = scenario.policy.standoffM;
-    return c;
-}
-
 struct RandomCase {
     Scenario scenario;
     std::vector<Vec4> x;
@@ -354,7 +316,7 @@ void TestPolicyObjectives::gradientsMatchFiniteDifferences()
     for (int n = 0; n < 40; ++n) {
         RandomCase c = randomCase(rng, receivers, transmitters, targets, movingTransmitter);
         setFloor(c.scenario, floor);
-        const PolicyContext context = contextFromScenario(c.scenario, c.x, c.P);
+        const PolicyContext context = test::policyContext(c.scenario, c.x, c.P);
         const std::vector<char> allPrior(context.targets.size(), 1);
 
         std::vector<double> gradient;
@@ -405,7 +367,7 @@ void TestPolicyObjectives::channelInformationDerivativeMatchesFiniteDifferences(
         for (int j = 0; j < transmitters; ++j) {
             Scenario single = c.scenario;
             single.transmitters = {c.scenario.transmitters[j]};
-            const PolicyContext context = contextFromScenario(single, c.x, c.P);
+            const PolicyContext context = test::policyContext(single, c.x, c.P);
             for (int t = 0; t < targets; ++t)
                 for (int i = 0; i < receivers; ++i) {
                     if (!context.receivers[i].mobile)
@@ -449,7 +411,7 @@ void TestPolicyObjectives::ecmEqualsTheCovarianceFormUpdate()
     for (int n = 0; n < 20; ++n) {
         RandomCase c = randomCase(rng, receivers, transmitters, targets, movingTransmitter);
         setFloor(c.scenario, floor);
-        const PolicyContext context = contextFromScenario(c.scenario, c.x, c.P);
+        const PolicyContext context = test::policyContext(c.scenario, c.x, c.P);
         const double information = ecmCost(context, c.headingsRad);
         const double covariance = ecmByCovarianceForm(context, c.headingsRad);
         QVERIFY2(std::abs(information - covariance) <= 1e-7 * std::abs(covariance),
@@ -477,7 +439,7 @@ void TestPolicyObjectives::miiEqualsTheStackedInformation()
     for (int n = 0; n < 20; ++n) {
         RandomCase c = randomCase(rng, receivers, transmitters, targets, movingTransmitter);
         setFloor(c.scenario, floor);
-        const PolicyContext context = contextFromScenario(c.scenario, c.x, c.P);
+        const PolicyContext context = test::policyContext(c.scenario, c.x, c.P);
         const std::vector<char> forms = miiPriorForms(context);
         const double value = miiCost(context, c.headingsRad, forms);
         const double expected = miiByStackedJacobian(context, c.headingsRad, forms);
@@ -502,9 +464,9 @@ void TestPolicyObjectives::floorLowersTheInformation()
         for (Receiver &r : c.scenario.receivers)
             r.mobile = true;
         setFloor(c.scenario, false);
-        const PolicyContext off = contextFromScenario(c.scenario, c.x, c.P);
+        const PolicyContext off = test::policyContext(c.scenario, c.x, c.P);
         setFloor(c.scenario, true);
-        const PolicyContext on = contextFromScenario(c.scenario, c.x, c.P);
+        const PolicyContext on = test::policyContext(c.scenario, c.x, c.P);
         QVERIFY(on.radar[0].floorRangeVarM2 > 0.0 && on.radar[0].floorRateVarM2S2 > 0.0);
         QCOMPARE(off.radar[0].floorRangeVarM2, 0.0);
         QVERIFY(ecmCost(on, c.headingsRad) > ecmCost(off, c.headingsRad));
@@ -518,7 +480,7 @@ void TestPolicyObjectives::priorFormsFollowTheUsableChannels()
     // One receiver and one transmitter: one channel, Phi has rank 2, the prior form is needed.
     std::mt19937_64 rng(5);
     RandomCase one = randomCase(rng, 1, 1, 1, false);
-    const PolicyContext single = contextFromScenario(one.scenario, one.x, one.P);
+    const PolicyContext single = test::policyContext(one.scenario, one.x, one.P);
     QVERIFY(miiPriorForms(single) == std::vector<char>{1});
     QVERIFY(std::isinf(miiCost(single, one.headingsRad, {0})));
     QVERIFY(std::isfinite(miiCost(single, one.headingsRad, {1})));
@@ -528,7 +490,7 @@ void TestPolicyObjectives::priorFormsFollowTheUsableChannels()
     RandomCase two = randomCase(rng, 2, 1, 2, false);
     for (Receiver &r : two.scenario.receivers)
         r.mobile = true;
-    PolicyContext context = contextFromScenario(two.scenario, two.x, two.P);
+    PolicyContext context = test::policyContext(two.scenario, two.x, two.P);
     const ReceiverKinematics straight = context.receiverAt(0, context.receivers[0].headingRad);
     context.targets[1].x.head<2>() = straight.positionM;
     QVERIFY(miiPriorForms(context) == (std::vector<char>{0, 1}));
