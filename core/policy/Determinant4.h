@@ -2,7 +2,9 @@
 // Determinants of symmetric 4x4 matrices: the information matrices Phi and P^-1 + Phi of MII and
 // MIA (MODEL.md 7.2, 7.3), whose entries span 1e-3 (position) to 1e8 (velocity), so that det Phi
 // can be 1e-12 of the product of its diagonal. Inline: MIA and the heading grid call them in their
-// innermost loops.
+// innermost loops. Three routines, each for what its caller relies on: MIA's samples
+// (positiveDefiniteDeterminant), the grid's definiteness check (ldltDeterminant) and the grid's
+// division-free score (cofactorDeterminant).
 #include "model/Geometry.h"
 
 #include <array>
@@ -21,21 +23,39 @@ inline SymmetricPacked4 packSymmetric(const Mat4 &m)
 
 namespace detail {
 
-// Symmetric Gaussian elimination of the upper triangle a[r][c], c >= r, in place.
-inline double eliminationDeterminant(double a[4][4])
+// Symmetric Gaussian elimination of the upper triangle, written out: pivot k, then every entry
+// (r, c), k < r <= c, less (a_kr / pivot) a_kc, in the order of the loop over k, r, c.
+inline double eliminationDeterminant(double a00, double a01, double a02, double a03, double a11, double a12,
+                                     double a13, double a22, double a23, double a33)
 {
-    double det = 1.0;
-    for (int k = 0; k < 4; ++k) {
-        const double pivot = a[k][k];
-        if (!(pivot > 0.0))
-            return 0.0;
-        det *= pivot;
-        for (int r = k + 1; r < 4; ++r) {
-            const double factor = a[k][r] / pivot;
-            for (int c = r; c < 4; ++c)
-                a[r][c] -= factor * a[k][c];
-        }
-    }
+    if (!(a00 > 0.0))
+        return 0.0;
+    double det = 1.0 * a00;
+    const double f01 = a01 / a00;
+    a11 -= f01 * a01;
+    a12 -= f01 * a02;
+    a13 -= f01 * a03;
+    const double f02 = a02 / a00;
+    a22 -= f02 * a02;
+    a23 -= f02 * a03;
+    const double f03 = a03 / a00;
+    a33 -= f03 * a03;
+    if (!(a11 > 0.0))
+        return 0.0;
+    det *= a11;
+    const double f12 = a12 / a11;
+    a22 -= f12 * a12;
+    a23 -= f12 * a13;
+    const double f13 = a13 / a11;
+    a33 -= f13 * a13;
+    if (!(a22 > 0.0))
+        return 0.0;
+    det *= a22;
+    const double f23 = a23 / a22;
+    a33 -= f23 * a23;
+    if (!(a33 > 0.0))
+        return 0.0;
+    det *= a33;
     return std::isfinite(det) ? det : 0.0;
 }
 
@@ -49,26 +69,52 @@ inline double eliminationDeterminant(double a[4][4])
 // or the product is not finite. Reads the upper triangle only.
 inline double positiveDefiniteDeterminant(const Mat4 &m)
 {
-    double a[4][4];
-    for (int r = 0; r < 4; ++r)
-        for (int c = r; c < 4; ++c)
-            a[r][c] = m(r, c);
-    return detail::eliminationDeterminant(a);
+    return detail::eliminationDeterminant(m(0, 0), m(0, 1), m(0, 2), m(0, 3), m(1, 1), m(1, 2), m(1, 3), m(2, 2),
+                                          m(2, 3), m(3, 3));
 }
 
 inline double positiveDefiniteDeterminant(const SymmetricPacked4 &m)
 {
-    double a[4][4];
-    for (int r = 0, n = 0; r < 4; ++r)
-        for (int c = r; c < 4; ++c)
-            a[r][c] = m[n++];
-    return detail::eliminationDeterminant(a);
+    return detail::eliminationDeterminant(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9]);
+}
+
+// det M by the unrolled LDL^T factorisation with reciprocal pivots (l = m * (1 / d)): the heading
+// grid's check that a new best is positive definite, which has to agree with miiCost's LLT on
+// the margin. Its rounding differs from positiveDefiniteDeterminant's, and on nearly singular
+// matrices so does the verdict (measured: with the grid on positiveDefiniteDeterminant, two-targets
+// under MII changes from step 1298), so both are kept, each where its bits are relied on.
+// 0 where a pivot is not positive; an overflowing product is returned as it is.
+inline double ldltDeterminant(const SymmetricPacked4 &m)
+{
+    // M = L D L^T with unit lower L; det M = d0 d1 d2 d3.
+    const double d0 = m[0];
+    if (!(d0 > 0.0))
+        return 0.0;
+    const double r0 = 1.0 / d0;
+    const double l10 = m[1] * r0;
+    const double l20 = m[2] * r0;
+    const double l30 = m[3] * r0;
+    const double d1 = m[4] - m[1] * l10;
+    if (!(d1 > 0.0))
+        return 0.0;
+    const double r1 = 1.0 / d1;
+    const double s12 = m[5] - m[1] * l20; // the Schur complement after the first pivot
+    const double s13 = m[6] - m[1] * l30;
+    const double l21 = s12 * r1;
+    const double l31 = s13 * r1;
+    const double d2 = m[7] - m[2] * l20 - s12 * l21;
+    if (!(d2 > 0.0))
+        return 0.0;
+    const double s23 = m[8] - m[2] * l30 - s12 * l31;
+    const double d3 = m[9] - m[3] * l30 - s13 * l31 - s23 * s23 / d2;
+    if (!(d3 > 0.0))
+        return 0.0;
+    return d0 * d1 * d2 * d3;
 }
 
 // det M by the Laplace expansion in 2x2 minors of rows (0, 1) and (2, 3): no division, but no test
 // of definiteness either, and it loses digits when the entries' scales spread. The heading grid's
-// score: it equilibrates its matrices first and confirms a new best with
-// positiveDefiniteDeterminant.
+// score: it equilibrates its matrices first and confirms a new best with ldltDeterminant.
 inline double cofactorDeterminant(const SymmetricPacked4 &m)
 {
     const double a00 = m[0], a01 = m[1], a02 = m[2], a03 = m[3];

@@ -292,7 +292,7 @@ GridSearchResult miiGridSearch(const PolicyContext &context, const HeadingGrid &
             if (weights[t] == 0.0)
                 continue;
             summed(m, prefix, last, t);
-            if (!(positiveDefiniteDeterminant(m) > 0.0))
+            if (!(ldltDeterminant(m) > 0.0))
                 return false;
         }
         return true;

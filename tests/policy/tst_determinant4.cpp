@@ -1,4 +1,4 @@
-// Determinant4.h (the one 4x4 determinant of MIA and the heading grid) against Eigen's LU with full
+// Determinant4.h (the 4x4 determinants of MIA and the heading grid) against Eigen's LU with full
 // pivoting: random symmetric positive definite matrices from well conditioned to eigenvalues
 // 1e-6..1e6 and near singular, scaled like Phi (1e-3 to 1e8) or not; 0 for what is not positive
 // definite; and the grid's division-free cofactor score on equilibrated matrices.
@@ -87,6 +87,10 @@ void TestDeterminant4::positiveDefiniteMatchesFullPivotLu()
                                               det, reference, lambda.minCoeff(), lambda.maxCoeff())));
         // The packed form is the same routine: the same bits; the lower triangle is never read.
         QCOMPARE(positiveDefiniteDeterminant(packSymmetric(scaled)), det);
+        // The grid's check, the same factorisation with reciprocal pivots: the same accuracy.
+        const double ldlt = ldltDeterminant(packSymmetric(scaled));
+        QVERIFY2(std::abs(ldlt - reference) <= relativeTolerance * reference,
+                 qPrintable(QString::asprintf("trial %d: LDL^T %.17g, full-pivot LU %.17g", trial, ldlt, reference)));
         Mat4 upper = scaled.triangularView<Eigen::Upper>();
         upper.triangularView<Eigen::StrictlyLower>().setConstant(std::numeric_limits<double>::quiet_NaN());
         QCOMPARE(positiveDefiniteDeterminant(upper), det);
@@ -119,6 +123,8 @@ void TestDeterminant4::notPositiveDefiniteIsZero()
     const Mat4 &matrix = matrices[kind];
     QCOMPARE(positiveDefiniteDeterminant(matrix), 0.0);
     QCOMPARE(positiveDefiniteDeterminant(packSymmetric(matrix)), 0.0);
+    if (kind != 6) // ldltDeterminant returns an overflowing product as it is
+        QCOMPARE(ldltDeterminant(packSymmetric(matrix)), 0.0);
 }
 
 void TestDeterminant4::cofactorMatchesFullPivotLuWhenEquilibrated()
