@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <span>
 #include <utility>
@@ -349,19 +350,22 @@ void TestArcMaximiser::moveAssignedMaximisersMaximiseLikeFreshOnes()
     // MiaPolicy::prepare move-assigns a new maximiser when a context brings another transmitter
     // count. A maximiser whose companion solver never ran (unused, or used on the Aberth path
     // only) once carried Eigen's uninitialised ComputationInfo, which the member-wise move read
-    // (UBSan: invalid value for an enum). Moved in by assignment and by construction, a maximiser
-    // must give what a fresh one gives, bit for bit.
+    // (UBSan, ASan+UBSan build: "load of value 3200171710, which is not a valid value for type
+    // 'ComputationInfo'"). Moved in by assignment and by construction, a maximiser must give what a
+    // fresh one gives, bit for bit.
     QFETCH(bool, companion);
     QFETCH(bool, used);
     std::mt19937 rng(29);
     const std::vector<HeadingInterval> circle{{-kPi, kPi}}; // wide: the roots are always found
     ArcMaximiser target(2, rootFinder(companion));
-    ArcMaximiser source(4, rootFinder(companion));
+    // On the heap: under ASan its never-written bytes are 0xbe, so an uninitialised enum in it is
+    // certain to be an invalid value (on the stack it may happen to be a valid one).
+    const auto source = std::make_unique<ArcMaximiser>(4, rootFinder(companion));
     if (used) {
         target.maximise(randomCoefficients(rng, 2), circle);
-        source.maximise(randomCoefficients(rng, 4), circle);
+        source->maximise(randomCoefficients(rng, 4), circle);
     }
-    target = std::move(source);
+    target = std::move(*source);
     QCOMPARE(target.harmonics(), 4);
     QCOMPARE(target.rootFinder(), rootFinder(companion));
     ArcMaximiser moved(std::move(target));
