@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace msts {
 
@@ -32,9 +33,12 @@ public:
         Empty, // an empty cell, as in every output a user reads
         Exact, // as std::to_chars writes it ("inf", "nan"): the shard files, which must round-trip
     };
-    // emptied (optional) counts the numbers written as empty cells.
-    explicit CsvRow(std::string &out, std::int64_t *emptied = nullptr, NonFinite nonFinite = NonFinite::Empty)
-        : m_out(out), m_emptied(emptied), m_nonFinite(nonFinite)
+    // emptiedByColumn (optional) counts the numbers written as empty cells, by column index (the
+    // row's first cell is column 0): the writer names the columns from its header, so that run.json
+    // can say which column lost its values. It grows as needed.
+    explicit CsvRow(std::string &out, std::vector<std::int64_t> *emptiedByColumn = nullptr,
+                    NonFinite nonFinite = NonFinite::Empty)
+        : m_out(out), m_emptied(emptiedByColumn), m_nonFinite(nonFinite)
     {
     }
 
@@ -50,8 +54,12 @@ public:
     {
         separate();
         if (!std::isfinite(value) && m_nonFinite == NonFinite::Empty) {
-            if (m_emptied)
-                ++*m_emptied;
+            if (m_emptied) {
+                const std::size_t column = m_cells - 1;
+                if (m_emptied->size() <= column)
+                    m_emptied->resize(column + 1, 0);
+                ++(*m_emptied)[column];
+            }
             return *this;
         }
         char text[32];
@@ -76,14 +84,15 @@ public:
 private:
     void separate()
     {
-        if (!m_first)
+        if (m_cells > 0)
             m_out += ',';
-        m_first = false;
+        ++m_cells;
     }
     std::string &m_out;
-    std::int64_t *m_emptied;
+    std::vector<std::int64_t> *m_emptied;
     NonFinite m_nonFinite;
-    bool m_first = true;
+    std::size_t m_cells = 0; // cells begun so far; the current one is m_cells - 1
+
 };
 
 } // namespace msts

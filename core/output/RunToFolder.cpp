@@ -40,6 +40,7 @@ RunOutcome runToFolder(Simulation &simulation, const std::string &dir, RunSummar
     outcome.ok = true;
     outcome.wallTimeS = info.wallTimeS;
     outcome.nonFiniteCells = writer.nonFiniteCells();
+    outcome.nonFiniteByColumn = writer.nonFiniteByColumn();
     return outcome;
 }
 

@@ -15,7 +15,8 @@ struct RunOutcome {
     std::string error;      // names the file or folder when !ok
     std::string targetPath; // absolute
     double wallTimeS = 0.0;
-    std::int64_t nonFiniteCells = 0;
+    std::int64_t nonFiniteCells = 0; // cells written empty because not finite, in all ...
+    std::vector<NonFiniteColumn> nonFiniteByColumn; // ... and by column (RunWriter)
 };
 
 // Steps `simulation` from where it is (normally step 0) to its end, or to lastStep when that is

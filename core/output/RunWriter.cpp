@@ -31,6 +31,31 @@ const char *const kMeasurementsHeader =
     "step,time_s,target,transmitter,receiver,status,delay_s,doppler_hz,sigma_delay_s,sigma_doppler_hz,snr_db\n";
 const char *const kDecisionsHeader = "step,time_s,policy,cost_kind,cost,compute_us\n";
 
+// The headers in the order RunWriter::Impl::files holds the files, with the names the files get
+// in run.json's nonfinite_by_column ("tracks.nees": tracks.csv's column nees).
+const std::array<std::pair<const char *, const char *>, 4> kNamedHeaders{{
+    {"tracks", kTracksHeader},
+    {"platforms", kPlatformsHeader},
+    {"measurements", kMeasurementsHeader},
+    {"decisions", kDecisionsHeader},
+}};
+
+std::vector<std::string> qualifiedColumnNames(const char *file, const char *header)
+{
+    std::vector<std::string> names;
+    std::string column;
+    for (const char *c = header; *c; ++c) {
+        if (*c == ',' || *c == '\n') {
+            names.emplace_back(file);
+            names.back().append(".").append(column);
+            column.clear();
+        } else {
+            column += *c;
+        }
+    }
+    return names;
+}
+
 // A buffer is handed to its file once it holds this much.
 constexpr std::size_t kFlushBytes = 1 << 18;
 
@@ -40,6 +65,7 @@ QString qs(const std::string &s) { return QString::fromStdString(s); }
 struct CsvFile {
     QFile file;
     std::string buffer;
+    std::vector<std::int64_t> nonFinite; // cells written empty because not finite, by column
 };
 
 } // namespace
@@ -58,7 +84,6 @@ struct RunWriter::Impl {
     std::vector<std::string> targetNames, transmitterNames, receiverNames; // CSV-quoted
     std::string policyName;
     std::string error;
-    std::int64_t nonFinite = 0;
     int steps = 0;
     bool opened = false;
     bool failed = false;
@@ -104,7 +129,27 @@ RunWriter::~RunWriter()
 
 const std::string &RunWriter::targetPath() const { return m_impl->targetPath; }
 const std::string &RunWriter::errorString() const { return m_impl->error; }
-std::int64_t RunWriter::nonFiniteCells() const { return m_impl->nonFinite; }
+std::int64_t RunWriter::nonFiniteCells() const
+{
+    std::int64_t total = 0;
+    for (const CsvFile &f : m_impl->files)
+        for (const std::int64_t cells : f.nonFinite)
+            total += cells;
+    return total;
+}
+
+std::vector<NonFiniteColumn> RunWriter::nonFiniteByColumn() const
+{
+    std::vector<NonFiniteColumn> columns;
+    for (std::size_t f = 0; f < kNamedHeaders.size(); ++f) {
+        const std::vector<std::int64_t> &counts = m_impl->files[f].nonFinite;
+        const std::vector<std::string> names = qualifiedColumnNames(kNamedHeaders[f].first, kNamedHeaders[f].second);
+        for (std::size_t c = 0; c < counts.size() && c < names.size(); ++c)
+            if (counts[c] > 0)
+                columns.push_back({names[c], counts[c]});
+    }
+    return columns;
+}
 int RunWriter::stepsWritten() const { return m_impl->steps; }
 
 bool RunWriter::open(const Scenario &scenario)
@@ -162,7 +207,7 @@ bool RunWriter::writeStep(const StepRecord &record)
         std::string &out = d.tracks().buffer;
         for (std::size_t t = 0; t < T; ++t) {
             const TrackRecord &tr = record.tracks[t];
-            CsvRow row(out, &d.nonFinite);
+            CsvRow row(out, &d.tracks().nonFinite);
             row.integer(record.step).number(record.timeS).field(d.targetNames[t]);
             for (int s = 0; s < 4; ++s)
                 row.number(tr.truth[s]);
@@ -180,7 +225,7 @@ bool RunWriter::writeStep(const StepRecord &record)
         for (std::size_t p = 0; p < M + N; ++p) {
             const PlatformRecord &pr = record.platforms[p];
             const bool transmitter = p < M;
-            CsvRow row(out, &d.nonFinite);
+            CsvRow row(out, &d.platforms().nonFinite);
             row.integer(record.step)
                 .number(record.timeS)
                 .field(transmitter ? d.transmitterNames[p] : d.receiverNames[p - M])
@@ -202,7 +247,7 @@ bool RunWriter::writeStep(const StepRecord &record)
             for (std::size_t j = 0; j < M; ++j)
                 for (std::size_t i = 0; i < N; ++i) {
                     const MeasurementRecord &mr = record.measurements[(t * M + j) * N + i];
-                    CsvRow row(out, &d.nonFinite);
+                    CsvRow row(out, &d.measurements().nonFinite);
                     row.integer(record.step)
                         .number(record.timeS)
                         .field(d.targetNames[t])
@@ -220,11 +265,11 @@ bool RunWriter::writeStep(const StepRecord &record)
                     row.end();
                 }
 
-        CsvRow row(d.decisions().buffer, &d.nonFinite);
+        CsvRow row(d.decisions().buffer, &d.decisions().nonFinite);
         row.integer(record.step).number(record.timeS).field(d.policyName);
         if (record.costKind == CostKind::None)
             row.empty(2);
-        else
+        else // a cost that is not finite: the kind stays, the cost cell is empty and counted
             row.field(costKindName(record.costKind)).number(record.cost);
         row.number(record.computeUs);
         row.end();
@@ -259,7 +304,11 @@ bool RunWriter::commit(const RunInfo &info)
     counters[QStringLiteral("prior_fallbacks")] = static_cast<qint64>(info.counters.priorFallbacks);
     counters[QStringLiteral("rejected_updates")] = static_cast<qint64>(info.counters.rejectedUpdates);
     counters[QStringLiteral("invalid_headings")] = static_cast<qint64>(info.counters.invalidHeadings);
-    counters[QStringLiteral("nonfinite_cells")] = static_cast<qint64>(d.nonFinite);
+    counters[QStringLiteral("nonfinite_cells")] = static_cast<qint64>(nonFiniteCells());
+    QJsonObject byColumn;
+    for (const NonFiniteColumn &column : nonFiniteByColumn())
+        byColumn[qs(column.column)] = static_cast<qint64>(column.cells);
+    counters[QStringLiteral("nonfinite_by_column")] = byColumn;
     QJsonArray targets;
     for (std::size_t t = 0; t < d.scenario.targets.size(); ++t) {
         QJsonObject target;

@@ -12,13 +12,14 @@
 // temporary folder is removed and nothing is left behind.
 //
 // No NaN or infinity reaches a file: a non-finite number is written as an empty cell and counted
-// (run.json counters.nonfinite_cells).
+// (run.json counters.nonfinite_cells, and by column in counters.nonfinite_by_column).
 #include "sim/Simulation.h"
 #include "sim/StepRecord.h"
 
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace msts {
 
@@ -27,6 +28,12 @@ struct RunInfo {
     std::uint64_t runIndex = 0;
     RunCounters counters;
     double wallTimeS = 0.0;
+};
+
+// The cells of one column written empty because the value was not finite.
+struct NonFiniteColumn {
+    std::string column; // "FILE.COLUMN", the file without ".csv": "decisions.cost", "tracks.nees"
+    std::int64_t cells = 0;
 };
 
 class RunWriter {
@@ -49,8 +56,10 @@ public:
     const std::string &targetPath() const;
     // Why the last call failed: names the file or folder.
     const std::string &errorString() const;
-    // Cells written empty because the value was not finite.
+    // Cells written empty because the value was not finite: in all, and by column (the columns
+    // with at least one, in FORMATS.md's order of files and columns).
     std::int64_t nonFiniteCells() const;
+    std::vector<NonFiniteColumn> nonFiniteByColumn() const;
     // Steps written after step 0.
     int stepsWritten() const;
 

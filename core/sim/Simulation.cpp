@@ -148,9 +148,7 @@ const StepRecord &Simulation::step()
     const auto stopped = std::chrono::steady_clock::now();
     record.computeUs = std::chrono::duration<double, std::micro>(stopped - started).count();
     record.costKind = decision.costKind;
-    record.cost = decision.cost;
-    if (record.costKind != CostKind::None && !std::isfinite(record.cost))
-        record.costKind = CostKind::None; // never a non-finite number in an output
+    record.cost = decision.cost; // may be non-finite: the writers write an empty cell and count it
     m_counters.priorFallbacks += decision.priorFallbacks;
 
     // 3. receivers move with theta_k; transmitters move to p_j,k.

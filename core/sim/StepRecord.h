@@ -41,7 +41,7 @@ struct StepRecord {
     std::vector<PlatformRecord> platforms;     // transmitters, then receivers
     std::vector<MeasurementRecord> measurements; // target-major, then transmitter, then receiver
     CostKind costKind = CostKind::None;
-    double cost = 0.0;       // meaningful unless costKind is None
+    double cost = 0.0;       // meaningful unless costKind is None; may be non-finite (an empty cell)
     double computeUs = 0.0;  // the policy's own compute time
 };
 

@@ -394,6 +394,8 @@ void TestRunWriter::runJsonRecordsTheRun()
     QCOMPARE(counters["rejected_updates"].toInteger(), qint64(m_run.counters.rejectedUpdates));
     QCOMPARE(counters["invalid_headings"].toInteger(), qint64(m_run.counters.invalidHeadings));
     QCOMPARE(counters["nonfinite_cells"].toInteger(), qint64(0));
+    QVERIFY(counters["nonfinite_by_column"].isObject());
+    QVERIFY(counters["nonfinite_by_column"].toObject().isEmpty());
     const QJsonArray targets = run["targets"].toArray();
     QCOMPARE(targets.size(), 2);
     QCOMPARE(targets[0].toObject()["name"].toString(), QStringLiteral("Target"));
@@ -476,6 +478,10 @@ void TestRunWriter::nonFiniteNumbersBecomeEmptyCells()
     QCOMPARE(decisions[1][4], std::string());
     const QJsonObject run = QJsonDocument::fromJson(readAll(dir + "/run.json")).object();
     QCOMPARE(run["counters"].toObject()["nonfinite_cells"].toInteger(), qint64(5));
+    // By column, named FILE.COLUMN, only the columns that lost a value.
+    const QJsonObject expected{{"tracks.est_x_m", 1},     {"tracks.nees", 1},    {"platforms.heading_deg", 1},
+                               {"measurements.snr_db", 1}, {"decisions.cost", 1}};
+    QCOMPARE(run["counters"].toObject()["nonfinite_by_column"].toObject(), expected);
 }
 
 void TestRunWriter::rowsAreStreamedBeforeTheCommit()
