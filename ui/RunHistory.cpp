@@ -33,6 +33,10 @@ void RunHistory::reset(const Scenario &scenario)
     m_stride = 1;
     ++m_generation;
     m_hasLatest = false;
+    m_refused = 0;
+    m_targets = T;
+    m_transmitters = M;
+    m_receivers = N;
     m_latest = StepRecord{};
     m_timeS.clear();
     m_computeUs.clear();
@@ -49,8 +53,20 @@ void RunHistory::reset(const Scenario &scenario)
     m_targetMarkers.assign(T, {});
 }
 
-void RunHistory::append(const StepRecord &record)
+bool RunHistory::fits(const StepRecord &record) const
 {
+    // Step 0 has no measurements (a fabricated one may have them all).
+    const std::size_t channels = m_targets * m_transmitters * m_receivers;
+    return record.tracks.size() == m_targets && record.platforms.size() == m_transmitters + m_receivers
+        && (record.measurements.size() == channels || (record.step == 0 && record.measurements.empty()));
+}
+
+bool RunHistory::append(const StepRecord &record)
+{
+    if (!fits(record)) {
+        ++m_refused;
+        return false;
+    }
     m_latest = record;
     m_hasLatest = true;
     const std::size_t M = m_transmitterTrack.size();
@@ -66,6 +82,7 @@ void RunHistory::append(const StepRecord &record)
         keep(record);
     if (pointCount() > kMaxPoints)
         thin();
+    return true;
 }
 
 void RunHistory::keep(const StepRecord &record)

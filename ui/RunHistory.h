@@ -17,8 +17,15 @@ public:
     // The paper's figures mark every 300 s of a UAV's track.
     static constexpr double kMarkerIntervalS = 300.0;
 
+    // Empties the history for a run of `scenario`, whose shape (targets, transmitters, receivers)
+    // every appended record must have.
     void reset(const Scenario &scenario);
-    void append(const StepRecord &record);
+    // Keeps the record; false (and nothing kept, the record counted in refusedRecords()) when its
+    // shape is not that of the scenario of the last reset: a record of an earlier run, or of a
+    // scenario edited since, would otherwise be read out of bounds.
+    bool append(const StepRecord &record);
+    // Records refused by append() since the last reset.
+    int refusedRecords() const { return m_refused; }
 
     bool isEmpty() const { return m_hasLatest == false; }
     int lastStep() const { return m_latest.step; }
@@ -55,6 +62,7 @@ public:
     int channelCount() const { return static_cast<int>(m_snrDb.size()); }
 
 private:
+    bool fits(const StepRecord &record) const;
     void keep(const StepRecord &record);
     void thin();
 
@@ -62,6 +70,8 @@ private:
     int m_stride = 1;
     int m_generation = 0;
     bool m_hasLatest = false;
+    int m_refused = 0;
+    std::size_t m_targets = 0, m_transmitters = 0, m_receivers = 0; // the shape of the last reset
     StepRecord m_latest;
 
     std::vector<double> m_timeS;

@@ -764,7 +764,11 @@ void TestUiMap::runOverlays()
     for (auto *t : after)
         QCOMPARE(t->path().elementCount(), K + 50);
 
-    // Reset: overlays gone, platforms back at their scenario positions and editable.
+    // Reset: overlays gone, platforms back at their scenario positions and editable. The placed
+    // target undone first: the fabricated steps below have the paper scenario's one target, and
+    // RunHistory refuses records of another shape than the scenario it was reset with.
+    f.document.undoStack()->undo();
+    QCOMPARE(f.document.count(EntityKind::Target), 1);
     history.reset(f.document.scenario());
     f.scene->refreshRun();
     QVERIFY(!f.scene->isShowingRun());

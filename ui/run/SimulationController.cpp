@@ -159,8 +159,9 @@ void SimulationController::drain()
     const qint64 budgetNs = static_cast<qint64>(kDrainBudgetMs * 1e6);
     while (m_batchNext < m_batch.count) {
         const StepRecord &record = m_batch.records[m_batchNext++];
-        m_history.append(record);
-        if (record.step > 0) {
+        // A batch of a replaced run was dropped above; the history refuses any other record whose
+        // shape is not the current scenario's, and then it is not counted either.
+        if (m_history.append(record) && record.step > 0) {
             if (m_computeUs.size() < static_cast<std::size_t>(kComputeWindow)) {
                 m_computeUs.push_back(record.computeUs);
             } else {
