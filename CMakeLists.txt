@@ -24,6 +24,17 @@ if(MSTS_TSAN)
   add_link_options(-fsanitize=thread)
 endif()
 
+# The whole suite once more under AddressSanitizer and UndefinedBehaviorSanitizer, in its own build
+# folder: tests/run-sanitized.sh (which CI runs through the README's test command) configures
+# build-asan with this option, builds it and runs ctest there, failing on any report. Every report
+# ends the process (-fno-sanitize-recover=all), so a test cannot pass over one. -O1 keeps the build
+# and the run fast enough for CI; these flags come after the build type's -O3, so -O1 wins.
+option(MSTS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(MSTS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
 # Warnings on and clean, for every target of the project.
 add_library(msts_warnings INTERFACE)
 target_compile_options(msts_warnings INTERFACE -Wall -Wextra -Wpedantic)

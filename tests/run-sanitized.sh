@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The whole test suite once more under AddressSanitizer and UndefinedBehaviorSanitizer, in its own
+# build folder (default build-asan; the MSTS_SANITIZE option of the top-level CMakeLists.txt).
+# The README's test command (and so CI, .ci/run) runs it after the normal build and tests.
+#
+# It fails on any report, also from a process a test starts (the msts command line, whose exit
+# code a test may expect to be 1 or 2, so that the report's own exit code could pass unnoticed):
+# every report is written to BUILD/sanitizer-reports/, which must stay empty, and is printed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build-asan}
+
+cmake -S . -B "$build" -G Ninja -DMSTS_SANITIZE=ON
+cmake --build "$build"
+
+reports="$PWD/$build/sanitizer-reports"
+rm -rf "$reports"
+mkdir -p "$reports"
+# halt_on_error: the first report ends the process (the build also has -fno-sanitize-recover=all).
+# detect_leaks: leaks are reports too; tests/lsan.supp lists the few of Qt's own, each with why.
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1:log_path=$reports/asan"
+export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$reports/ubsan"
+
+status=0
+ctest --test-dir "$build" --output-on-failure -j2 || status=$?
+if compgen -G "$reports/*" > /dev/null; then
+    for report in "$reports"/*; do
+        echo "==== sanitizer report $report"
+        cat "$report"
+    done
+    echo "run-sanitized.sh: sanitizer reports above (in $reports)" >&2
+    exit 1
+fi
+exit "$status"
