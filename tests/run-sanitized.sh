@@ -4,8 +4,10 @@
 # The README's test command (and so CI, .ci/run) runs it after the normal build and tests.
 #
 # It fails on any report, also from a process a test starts (the msts command line, whose exit
-# code a test may expect to be 1 or 2, so that the report's own exit code could pass unnoticed):
-# every report is written to BUILD/sanitizer-reports/, which must stay empty, and is printed.
+# code a test may expect to be 1 or 2): a report aborts the process (abort_on_error), so that it
+# ends by a signal, which no test accepts; AddressSanitizer's reports (also leaks) are written to
+# BUILD/sanitizer-reports/, which must stay empty, UndefinedBehaviorSanitizer's (which ignores
+# log_path beside AddressSanitizer) go to stderr and are looked for in ctest's log. All are printed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build-asan}
@@ -18,18 +20,19 @@ rm -rf "$reports"
 mkdir -p "$reports"
 # halt_on_error: the first report ends the process (the build also has -fno-sanitize-recover=all).
 # detect_leaks: leaks are reports too; tests/lsan.supp lists the few of Qt's own, each with why.
-export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1:log_path=$reports/asan"
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1:log_path=$reports/asan"
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
-export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$reports/ubsan"
+export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
 
 status=0
 ctest --test-dir "$build" --output-on-failure -j2 || status=$?
-if compgen -G "$reports/*" > /dev/null; then
+log="$build/Testing/Temporary/LastTest.log"
+if compgen -G "$reports/*" > /dev/null || grep -q "runtime error:" "$log" 2>/dev/null; then
     for report in "$reports"/*; do
-        echo "==== sanitizer report $report"
-        cat "$report"
+        [ -e "$report" ] && { echo "==== sanitizer report $report"; cat "$report"; }
     done
-    echo "run-sanitized.sh: sanitizer reports above (in $reports)" >&2
+    grep -n -A30 "runtime error:" "$log" || true
+    echo "run-sanitized.sh: sanitizer reports above (in $reports and $log)" >&2
     exit 1
 fi
 exit "$status"
