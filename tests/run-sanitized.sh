@@ -8,6 +8,10 @@
 # ends by a signal, which no test accepts; AddressSanitizer's reports (also leaks) are written to
 # BUILD/sanitizer-reports/, which must stay empty, UndefinedBehaviorSanitizer's (which ignores
 # log_path beside AddressSanitizer) go to stderr and are looked for in ctest's log. All are printed.
+#
+# Known report, temporary (its owner fixes core/policy/TrigonometricFit): tst_mia, UBSan "load of
+# value ... not a valid value for type 'ComputationInfo'" in ArcMaximiser's move-assignment
+# (TrigonometricFit.h:68, an Eigen::ComplexEigenSolver never computed, from MiaPolicy::prepare).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build-asan}
@@ -19,7 +23,7 @@ reports="$PWD/$build/sanitizer-reports"
 rm -rf "$reports"
 mkdir -p "$reports"
 # halt_on_error: the first report ends the process (the build also has -fno-sanitize-recover=all).
-# detect_leaks: leaks are reports too; tests/lsan.supp lists the few of Qt's own, each with why.
+# detect_leaks: leaks are reports too (tests/lsan.supp: for leaks of Qt's own, none needed so far).
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1:log_path=$reports/asan"
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
