@@ -42,6 +42,7 @@ RunOutcome runToFolder(Simulation &simulation, const std::string &dir, RunSummar
     outcome.warning = writer.warning();
     outcome.wallTimeS = info.wallTimeS;
     outcome.nonFiniteCells = writer.nonFiniteCells();
+    outcome.nonFiniteByColumn = writer.nonFiniteByColumn();
     return outcome;
 }
 

@@ -17,7 +17,8 @@ struct RunOutcome {
     std::string warning;    // when ok: what could not be cleaned up (AtomicFolder::warning())
     std::string targetPath; // absolute
     double wallTimeS = 0.0;
-    std::int64_t nonFiniteCells = 0;
+    std::int64_t nonFiniteCells = 0; // cells written empty because not finite, in all ...
+    std::vector<NonFiniteColumn> nonFiniteByColumn; // ... and by column (RunWriter)
 };
 
 // Steps `simulation` from where it is (normally step 0) to its end, or to lastStep when that is
