@@ -208,7 +208,7 @@ bool ScenarioBinder::commit(const Scenario &edited, const QString &label, QWidge
         m_message->refuse(label, errors, field);
         return false;
     }
-    if (serializeScenario(edited) == serializeScenario(current)) {
+    if (edited == current) {
         m_message->dismiss(); // e.g. a refused value typed back to the document's
         return true;
     }
