@@ -8,10 +8,6 @@
 # ends by a signal, which no test accepts; AddressSanitizer's reports (also leaks) are written to
 # BUILD/sanitizer-reports/, which must stay empty, UndefinedBehaviorSanitizer's (which ignores
 # log_path beside AddressSanitizer) go to stderr and are looked for in ctest's log. All are printed.
-#
-# Known report, temporary (its owner fixes core/policy/TrigonometricFit): tst_mia, UBSan "load of
-# value ... not a valid value for type 'ComputationInfo'" in ArcMaximiser's move-assignment
-# (TrigonometricFit.h:68, an Eigen::ComplexEigenSolver never computed, from MiaPolicy::prepare).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build-asan}

@@ -31,8 +31,8 @@ private slots:
         using Edit = std::function<void(Scenario &)>;
         QTest::addColumn<Edit>("edit");
         const auto row = [](const char *name, Edit edit) { QTest::newRow(name) << edit; };
-        row("name", [](Scenario &s) { s.name += "x"; });
-        row("description", [](Scenario &s) { s.description = "d"; });
+        row("name", [](Scenario &s) { s.name.push_back('x'); });
+        row("description", [](Scenario &s) { s.description.push_back('d'); });
         row("seed", [](Scenario &s) { ++s.seed; });
         row("time.step_s", [](Scenario &s) { s.time.stepS = 0.5; });
         row("time.duration_s", [](Scenario &s) { s.time.durationS += 1.0; });
@@ -41,7 +41,7 @@ private slots:
         row("measurement.noise", [](Scenario &s) { s.measurement.noise = false; });
         row("measurement.floor_delay_s", [](Scenario &s) { s.measurement.floorDelayS = 1e-9; });
         row("measurement.floor_doppler_hz", [](Scenario &s) { s.measurement.floorDopplerHz = 1.0; });
-        row("transmitters[0].name", [](Scenario &s) { s.transmitters[0].name = "Tx"; });
+        row("transmitters[0].name", [](Scenario &s) { s.transmitters[0].name.push_back('x'); });
         row("transmitters[0].position_m", [](Scenario &s) { s.transmitters[0].positionM.y() = 1.0; });
         row("transmitters[0].velocity_mps", [](Scenario &s) { s.transmitters[0].velocityMps.x() = 1.0; });
         row("transmitters[0].avg_power_w", [](Scenario &s) { s.transmitters[0].avgPowerW = 16.0; });
@@ -51,7 +51,7 @@ private slots:
         row("transmitters[0].ipp_s", [](Scenario &s) { s.transmitters[0].ippS = 0.002; });
         row("transmitters[0].pulse_alpha_per_s", [](Scenario &s) { s.transmitters[0].pulseAlphaPerS = 2e5; });
         row("transmitters[0].losses_db", [](Scenario &s) { s.transmitters[0].lossesDb = 1.0; });
-        row("receivers[1].name", [](Scenario &s) { s.receivers[1].name = "R"; });
+        row("receivers[1].name", [](Scenario &s) { s.receivers[1].name.push_back('x'); });
         row("receivers[1].position_m", [](Scenario &s) { s.receivers[1].positionM.x() += 1.0; });
         row("receivers[1].heading_deg", [](Scenario &s) { s.receivers[1].headingDeg = 1.0; });
         row("receivers[1].speed_mps", [](Scenario &s) { s.receivers[1].speedMps = 90.0; });
@@ -60,7 +60,7 @@ private slots:
         row("receivers[1].noise_figure_db", [](Scenario &s) { s.receivers[1].noiseFigureDb = 6.0; });
         row("receivers[1].mobile", [](Scenario &s) { s.receivers[1].mobile = false; });
         row("receivers removed", [](Scenario &s) { s.receivers.pop_back(); });
-        row("targets[0].name", [](Scenario &s) { s.targets[0].name = "T"; });
+        row("targets[0].name", [](Scenario &s) { s.targets[0].name.push_back('x'); });
         row("targets[0].position_m", [](Scenario &s) { s.targets[0].positionM.y() -= 1.0; });
         row("targets[0].speed_mps", [](Scenario &s) { s.targets[0].speedMps = 99.0; });
         row("targets[0].heading_deg", [](Scenario &s) { s.targets[0].headingDeg = 80.0; });
