@@ -1,5 +1,6 @@
 #include "output/MonteCarloMerge.h"
 
+#include "model/QtStrings.h"
 #include "policy/PolicyRegistry.h"
 #include "scenario/ScenarioIo.h"
 
@@ -18,7 +19,6 @@
 namespace msts {
 namespace {
 
-QString qs(const std::string &s) { return QString::fromStdString(s); }
 
 // An RFC 4180 reader that streams a file: `\n` record ends (a `\r\n` is accepted too), quoted
 // fields with doubled quotes.

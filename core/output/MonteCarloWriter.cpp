@@ -1,5 +1,6 @@
 #include "output/MonteCarloWriter.h"
 
+#include "model/QtStrings.h"
 #include "output/AtomicFolder.h"
 #include "output/CsvRow.h"
 #include "output/OutputKinds.h"
@@ -33,7 +34,6 @@ const char *const MonteCarloFiles::kRunsHeader =
 
 namespace {
 
-QString qs(const std::string &s) { return QString::fromStdString(s); }
 
 std::vector<std::string> quoted(const std::vector<std::string> &names)
 {
@@ -129,11 +129,11 @@ bool publish(AtomicFolder &folder, const QJsonObject &run, std::string &error, c
 
 } // namespace
 
-std::string monteCarloSummaryCsv(const MonteCarloSummary &summary)
+std::string monteCarloSummaryCsv(const MonteCarloSummary &summary, std::vector<std::int64_t> *emptied)
 {
     std::string out = MonteCarloFiles::kSummaryHeader;
     for (const MonteCarloSummaryRow &s : summary.rows) {
-        CsvRow row(out);
+        CsvRow row(out, emptied);
         row.field(csvField(s.policy)).field(csvField(s.target)).integer(s.runs).number(s.positionRmseM);
         if (s.hasInterval)
             row.number(s.positionRmseLowM).number(s.positionRmseHighM);
@@ -156,7 +156,8 @@ std::string monteCarloSummaryCsv(const MonteCarloSummary &summary)
     return out;
 }
 
-std::string monteCarloPerStepCsv(const MonteCarloData &data, const MonteCarloSummary &summary, const Scenario &scenario)
+std::string monteCarloPerStepCsv(const MonteCarloData &data, const MonteCarloSummary &summary, const Scenario &scenario,
+                                 std::vector<std::int64_t> *emptied)
 {
     std::string out = MonteCarloFiles::kPerStepHeader;
     const std::vector<std::string> policies = quoted(data.policies);
@@ -166,7 +167,7 @@ std::string monteCarloPerStepCsv(const MonteCarloData &data, const MonteCarloSum
         for (int t = 0; t < data.targetCount(); ++t)
             for (int k = 1; k <= data.steps; ++k) {
                 const MonteCarloStepRow &s = summary.steps[data.sumIndex(p, t, k)];
-                CsvRow row(out);
+                CsvRow row(out, emptied);
                 row.field(policies[p])
                     .field(targets[t])
                     .integer(k)
@@ -191,7 +192,8 @@ bool checkMonteCarloTarget(const std::string &dir, std::string &error)
 
 bool writeMonteCarloStudy(const std::string &dir, const MonteCarloData &data, const MonteCarloSummary &summary,
                           const MonteCarloProvenance &provenance, std::string &error, std::string *targetPath,
-                          const std::atomic<bool> *cancel, std::string *warning)
+                          const std::atomic<bool> *cancel, std::string *warning,
+                          std::vector<NonFiniteColumn> *nonFinite)
 {
     AtomicFolder folder(dir, monteCarloOutputKinds());
     if (targetPath)
@@ -204,11 +206,24 @@ bool writeMonteCarloStudy(const std::string &dir, const MonteCarloData &data, co
         error = folder.errorString();
         return false;
     }
-    if (!writeFile(folder, MonteCarloFiles::kSummaryFile, monteCarloSummaryCsv(summary), error)
-        || !writeFile(folder, MonteCarloFiles::kPerStepFile, monteCarloPerStepCsv(data, summary, provenance.scenario), error))
+    std::vector<std::int64_t> summaryEmptied, perStepEmptied;
+    if (!writeFile(folder, MonteCarloFiles::kSummaryFile, monteCarloSummaryCsv(summary, &summaryEmptied), error)
+        || !writeFile(folder, MonteCarloFiles::kPerStepFile,
+                      monteCarloPerStepCsv(data, summary, provenance.scenario, &perStepEmptied), error))
         return false;
+    // A statistic that is not finite (a mean NEES over a run whose covariance overflowed) is an
+    // empty cell; run.json says how many, by column, as a run's does.
+    std::vector<NonFiniteColumn> emptied;
+    appendNonFiniteColumns("summary", MonteCarloFiles::kSummaryHeader, summaryEmptied, emptied);
+    appendNonFiniteColumns("per_step", MonteCarloFiles::kPerStepHeader, perStepEmptied, emptied);
+    if (nonFinite)
+        *nonFinite = emptied;
 
     QJsonObject run = runJson(MonteCarloFiles::kStudyFormat, data, provenance);
+    QJsonObject emptiedJson;
+    for (const NonFiniteColumn &column : emptied)
+        emptiedJson[qs(column.column)] = static_cast<qint64>(column.cells);
+    run[QStringLiteral("nonfinite_by_column")] = emptiedJson;
     if (!provenance.mergedFrom.empty()) {
         QJsonArray sources;
         double computeWallTimeS = 0.0;

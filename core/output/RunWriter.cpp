@@ -1,5 +1,6 @@
 #include "output/RunWriter.h"
 
+#include "model/QtStrings.h"
 #include "output/AtomicFolder.h"
 #include "output/CsvRow.h"
 #include "output/OutputKinds.h"
@@ -43,26 +44,9 @@ const std::array<std::pair<const char *, const char *>, 4> kNamedHeaders{{
     {"decisions", kDecisionsHeader},
 }};
 
-std::vector<std::string> qualifiedColumnNames(const char *file, const char *header)
-{
-    std::vector<std::string> names;
-    std::string column;
-    for (const char *c = header; *c; ++c) {
-        if (*c == ',' || *c == '\n') {
-            names.emplace_back(file);
-            names.back().append(".").append(column);
-            column.clear();
-        } else {
-            column += *c;
-        }
-    }
-    return names;
-}
-
 // A buffer is handed to its file once it holds this much.
 constexpr std::size_t kFlushBytes = 1 << 18;
 
-QString qs(const std::string &s) { return QString::fromStdString(s); }
 
 // One output CSV: the rows of a few steps, handed to the file in large blocks.
 struct CsvFile {
@@ -153,13 +137,8 @@ std::int64_t RunWriter::nonFiniteCells() const
 std::vector<NonFiniteColumn> RunWriter::nonFiniteByColumn() const
 {
     std::vector<NonFiniteColumn> columns;
-    for (std::size_t f = 0; f < kNamedHeaders.size(); ++f) {
-        const std::vector<std::int64_t> &counts = m_impl->files[f].nonFinite;
-        const std::vector<std::string> names = qualifiedColumnNames(kNamedHeaders[f].first, kNamedHeaders[f].second);
-        for (std::size_t c = 0; c < counts.size() && c < names.size(); ++c)
-            if (counts[c] > 0)
-                columns.push_back({names[c], counts[c]});
-    }
+    for (std::size_t f = 0; f < kNamedHeaders.size(); ++f)
+        appendNonFiniteColumns(kNamedHeaders[f].first, kNamedHeaders[f].second, m_impl->files[f].nonFinite, columns);
     return columns;
 }
 int RunWriter::stepsWritten() const { return m_impl->steps; }

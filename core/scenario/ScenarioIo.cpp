@@ -1,5 +1,6 @@
 #include "scenario/ScenarioIo.h"
 
+#include "model/QtStrings.h"
 #include "policy/PolicyRegistry.h"
 
 #include <QFile>
@@ -1743,7 +1744,6 @@ QJsonValue toJson(const InitialEstimate &e)
     return toArray(e.value);
 }
 
-QString qs(const std::string &s) { return QString::fromStdString(s); }
 
 // "dir/paper-2010.msts.json" -> "paper-2010".
 std::string stemOf(const std::string &sourceName)

@@ -6,6 +6,7 @@
 #include "charts/HeadingChart.h"
 #include "charts/RmseComparisonChart.h"
 
+#include "model/QtStrings.h"
 #include "output/AtomicFolder.h"
 #include "output/OutputKinds.h"
 #include "output/WriteError.h"
@@ -30,7 +31,6 @@ namespace {
 
 const QString kMarkerFile = QStringLiteral("run.json");
 
-QString qs(const std::string &s) { return QString::fromStdString(s); }
 
 bool cancelled(const PaperFiguresOptions &options) { return options.cancel && options.cancel->load(); }
 
