@@ -206,6 +206,21 @@ void printScenarioErrors(const std::string &path, const ScenarioLoadResult &resu
 void printOut(const std::string &text) { std::cout << text << std::flush; }
 void printErr(const std::string &text) { std::cerr << text << std::flush; }
 
+std::string nonFiniteWarning(const std::vector<NonFiniteColumn> &columns)
+{
+    std::int64_t total = 0;
+    std::string named;
+    for (const NonFiniteColumn &column : columns) {
+        total += column.cells;
+        named += format("%s%s %lld", named.empty() ? "" : ", ", column.column.c_str(),
+                        static_cast<long long>(column.cells));
+    }
+    if (total == 0)
+        return {};
+    return format("warning: %lld non-finite values written as empty cells (%s)\n", static_cast<long long>(total),
+                  named.c_str());
+}
+
 int answerStandardOptions(const ParsedArguments &args, const std::string &command, const std::string &help)
 {
     if (!args.error.empty()) {

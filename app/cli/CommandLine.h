@@ -1,6 +1,8 @@
 #pragma once
 // The small argument parser the `msts` commands share, their exit codes and text helpers.
 // Options are `--name VALUE` or `--name=VALUE`; `--` ends the options; `-h` is `--help`.
+#include "output/CsvRow.h"
+
 #include <map>
 #include <string>
 #include <vector>
@@ -70,6 +72,10 @@ bool collectScenarioOverrides(const ParsedArguments &args, std::vector<std::stri
 
 // A scenario that did not load: every error (each names the file and the key) on stderr.
 void printScenarioErrors(const std::string &path, const ScenarioLoadResult &result);
+
+// "warning: N non-finite values written as empty cells (decisions.cost N, ...)\n", or "" when
+// nothing was emptied: the same line after a run, a study and a merge.
+std::string nonFiniteWarning(const std::vector<NonFiniteColumn> &columns);
 
 void printOut(const std::string &text);
 void printErr(const std::string &text);

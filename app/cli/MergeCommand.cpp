@@ -76,7 +76,8 @@ int mergeCommand(const std::vector<std::string> &arguments)
         provenance.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         std::string target;
         std::string warning;
-        if (!writeMonteCarloStudy(out, merger.data(), summary, provenance, error, &target, nullptr, &warning)) {
+        std::vector<NonFiniteColumn> nonFinite;
+        if (!writeMonteCarloStudy(out, merger.data(), summary, provenance, error, &target, nullptr, &warning, &nonFinite)) {
             printErr("msts merge: " + error + "\n");
             return kExitFailure;
         }
@@ -88,7 +89,7 @@ int mergeCommand(const std::vector<std::string> &arguments)
                           s.name.c_str(), static_cast<unsigned long long>(s.seed),
                           static_cast<long long>(provenance.runs), provenance.policies.size(), s.time.steps(),
                           s.time.stepS, provenance.mergedFrom.size())
-                 + monteCarloSummaryTable(summary));
+                 + monteCarloSummaryTable(summary) + nonFiniteWarning(nonFinite));
     } catch (const std::exception &e) {
         printErr(std::string("msts merge: ") + e.what() + "\n");
         return kExitFailure;

@@ -192,6 +192,7 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
     provenance.shard = options.shard;
     std::string target;
     std::string warning;
+    std::vector<NonFiniteColumn> nonFinite;
     bool written = false;
     MonteCarloSummary summary;
     if (sharded) {
@@ -199,7 +200,7 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
     } else {
         summary = summarizeMonteCarlo(outcome.data);
         written = writeMonteCarloStudy(out, outcome.data, summary, provenance, error, &target, InterruptGuard::flag(),
-                                       &warning);
+                                       &warning, &nonFinite);
     }
     if (!written) {
         if (InterruptGuard::interrupted()) {
@@ -224,7 +225,7 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
     } else {
         printOut("msts montecarlo: wrote " + target + " (summary.csv, per_step.csv, run.json)\n"
                  + summaryHeaderText(scenario, runs, options.policies.size(), outcome.threads, outcome.wallTimeS)
-                 + monteCarloSummaryTable(summary));
+                 + monteCarloSummaryTable(summary) + nonFiniteWarning(nonFinite));
     }
     if (!warning.empty())
         printErr("msts montecarlo: warning: " + warning + "\n");

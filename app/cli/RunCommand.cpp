@@ -71,14 +71,7 @@ void printSummary(const RunOutcome &outcome, const Simulation &sim, const RunSum
                    "invalid headings %lld\n",
                    static_cast<long long>(c.excludedChannels), static_cast<long long>(c.priorFallbacks),
                    static_cast<long long>(c.rejectedUpdates), static_cast<long long>(c.invalidHeadings));
-    if (outcome.nonFiniteCells > 0) {
-        std::string columns;
-        for (const NonFiniteColumn &column : outcome.nonFiniteByColumn)
-            columns += format("%s%s %lld", columns.empty() ? "" : ", ", column.column.c_str(),
-                              static_cast<long long>(column.cells));
-        text += format("warning: %lld non-finite values written as empty cells (%s)\n",
-                       static_cast<long long>(outcome.nonFiniteCells), columns.c_str());
-    }
+    text += nonFiniteWarning(outcome.nonFiniteByColumn);
     text += format("wall time: %.2f s\n", outcome.wallTimeS);
     printOut(text);
 }

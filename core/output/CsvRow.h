@@ -26,6 +26,32 @@ inline std::string csvField(const std::string &text)
     return quoted;
 }
 
+// The cells of one column written empty because the value was not finite.
+struct NonFiniteColumn {
+    std::string column; // "FILE.COLUMN", the file without ".csv": "decisions.cost", "summary.mean_nees"
+    std::int64_t cells = 0;
+};
+
+// The columns of `header` (a CSV header line) with at least one emptied cell, named "FILE.COLUMN",
+// in the header's order; emptiedByColumn as CsvRow counts it. Appended to `columns`.
+inline void appendNonFiniteColumns(const char *file, const char *header,
+                                   const std::vector<std::int64_t> &emptiedByColumn,
+                                   std::vector<NonFiniteColumn> &columns)
+{
+    std::size_t index = 0;
+    std::string column;
+    for (const char *c = header; *c; ++c) {
+        if (*c != ',' && *c != '\n') {
+            column += *c;
+            continue;
+        }
+        if (index < emptiedByColumn.size() && emptiedByColumn[index] > 0)
+            columns.push_back({std::string(file) + "." + column, emptiedByColumn[index]});
+        ++index;
+        column.clear();
+    }
+}
+
 // Appends one row to `out`, field by field.
 class CsvRow {
 public:

@@ -23,6 +23,7 @@
 //   run.json: format "msts-montecarlo-shard", with shard {index, count} and the list of blocks.
 // Every run.json records the scenario as resolved, the seed, the runs, the policies, the thread
 // count, the program version, the wall time and the per-policy counts of diverged runs.
+#include "output/CsvRow.h"
 #include "sim/MonteCarlo.h"
 
 #include <atomic>
@@ -63,8 +64,10 @@ struct MonteCarloFiles {
 };
 
 // The text of summary.csv and per_step.csv (exactly the bytes written).
-std::string monteCarloSummaryCsv(const MonteCarloSummary &summary);
-std::string monteCarloPerStepCsv(const MonteCarloData &data, const MonteCarloSummary &summary, const Scenario &scenario);
+// emptied (optional) counts, by column, the values written as empty cells because not finite.
+std::string monteCarloSummaryCsv(const MonteCarloSummary &summary, std::vector<std::int64_t> *emptied = nullptr);
+std::string monteCarloPerStepCsv(const MonteCarloData &data, const MonteCarloSummary &summary, const Scenario &scenario,
+                                 std::vector<std::int64_t> *emptied = nullptr);
 
 // True when `dir` may be written: absent, an empty folder, or provably an earlier study or shard
 // folder (AtomicFolder.h: run.json of format "msts-montecarlo" or "msts-montecarlo-shard",
@@ -77,7 +80,8 @@ bool checkMonteCarloTarget(const std::string &dir, std::string &error);
 // then receives what could not be cleaned up (the old contents of a replaced folder), or "".
 bool writeMonteCarloStudy(const std::string &dir, const MonteCarloData &data, const MonteCarloSummary &summary,
                           const MonteCarloProvenance &provenance, std::string &error, std::string *targetPath = nullptr,
-                          const std::atomic<bool> *cancel = nullptr, std::string *warning = nullptr);
+                          const std::atomic<bool> *cancel = nullptr, std::string *warning = nullptr,
+                          std::vector<NonFiniteColumn> *nonFinite = nullptr);
 
 // Writes blocks.csv, runs.csv and run.json of the shard's blocks into `dir`, atomically.
 bool writeMonteCarloShard(const std::string &dir, const MonteCarloData &data, const MonteCarloProvenance &provenance,

@@ -15,6 +15,7 @@
 //
 // No NaN or infinity reaches a file: a non-finite number is written as an empty cell and counted
 // (run.json counters.nonfinite_cells, and by column in counters.nonfinite_by_column).
+#include "output/CsvRow.h"
 #include "sim/Simulation.h"
 #include "sim/StepRecord.h"
 
@@ -30,12 +31,6 @@ struct RunInfo {
     std::uint64_t runIndex = 0;
     RunCounters counters;
     double wallTimeS = 0.0;
-};
-
-// The cells of one column written empty because the value was not finite.
-struct NonFiniteColumn {
-    std::string column; // "FILE.COLUMN", the file without ".csv": "decisions.cost", "tracks.nees"
-    std::int64_t cells = 0;
 };
 
 class RunWriter {

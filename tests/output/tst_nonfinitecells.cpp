@@ -3,6 +3,7 @@
 // written empty because its value was not finite is counted, in all (nonfinite_cells) and by
 // column (nonfinite_by_column), through runToFolder as `msts run` and the app's export use it.
 #include "OutputFiles.h"
+#include "output/MonteCarloWriter.h"
 #include "output/RunToFolder.h"
 #include "sim/Simulation.h"
 #include "TestSupport.h"
@@ -61,6 +62,7 @@ private slots:
     void everyEmptiedCellIsCountedByColumn_data();
     void everyEmptiedCellIsCountedByColumn();
     void aFiniteRunCountsNothing();
+    void aMonteCarloStudyCountsItsEmptiedStatistics();
 };
 
 void TestNonFiniteCells::everyEmptiedCellIsCountedByColumn_data()
@@ -164,6 +166,56 @@ void TestNonFiniteCells::aFiniteRunCountsNothing()
     QCOMPARE(static_cast<int>(decisions.size()), 1 + sim.stepCount());
     for (std::size_t r = 1; r < decisions.size(); ++r)
         QVERIFY(!decisions[r][columnOf(decisions, "cost")].isEmpty());
+}
+
+// A study of the run whose covariance overflows: its NEES statistics are not finite, written as
+// empty cells of summary.csv and per_step.csv, and run.json counts them by column as a run's does.
+void TestNonFiniteCells::aMonteCarloStudyCountsItsEmptiedStatistics()
+{
+    const Scenario scenario = brokenScenario(QStringLiteral("huge initial covariance"));
+    MonteCarloOptions options;
+    options.policies = {"ecm"};
+    options.runs = 3;
+    options.threads = 1;
+    const MonteCarloOutcome outcome = runMonteCarlo(scenario, options);
+    QVERIFY2(outcome.ok, outcome.error.c_str());
+    const MonteCarloSummary summary = summarizeMonteCarlo(outcome.data);
+    MonteCarloProvenance provenance;
+    provenance.scenario = scenario;
+    provenance.policies = options.policies;
+    provenance.runs = options.runs;
+    provenance.threads = 1;
+    QTemporaryDir parent;
+    QVERIFY(parent.isValid());
+    const QString dir = parent.filePath(QStringLiteral("study"));
+    std::string error;
+    std::vector<NonFiniteColumn> reported;
+    QVERIFY2(writeMonteCarloStudy(dir.toStdString(), outcome.data, summary, provenance, error, nullptr, nullptr,
+                                  nullptr, &reported),
+             error.c_str());
+
+    const QJsonObject byColumn =
+        QJsonDocument::fromJson(readAll(dir + "/run.json")).object()["nonfinite_by_column"].toObject();
+    QVERIFY(byColumn.contains("summary.mean_nees"));
+    QVERIFY(byColumn.contains("per_step.mean_nees"));
+    QCOMPARE(static_cast<qsizetype>(reported.size()), byColumn.size());
+    for (const NonFiniteColumn &c : reported)
+        QCOMPARE(byColumn[QString::fromStdString(c.column)].toInteger(), static_cast<qint64>(c.cells));
+    // Every empty cell of a statistic is counted, and nothing else (three runs: every interval
+    // exists, so no cell is empty by design).
+    for (const QString &file : {QStringLiteral("summary"), QStringLiteral("per_step")}) {
+        const Table table = readCsv(dir + '/' + file + ".csv");
+        QVERIFY(table.size() > 1);
+        for (int column = 0; column < table.front().size(); ++column) {
+            qint64 empty = 0;
+            for (std::size_t r = 1; r < table.size(); ++r)
+                empty += table[r].value(column).isEmpty() ? 1 : 0;
+            const QString key = file + '.' + QString::fromUtf8(table.front()[column]);
+            QCOMPARE(byColumn.value(key).toInteger(0), empty);
+        }
+        const QByteArray text = readAll(dir + '/' + file + ".csv").toLower();
+        QVERIFY(!text.contains("nan") && !text.contains("inf"));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestNonFiniteCells)
