@@ -6,6 +6,9 @@ foreach(source ${MSTS_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source} ${CMAKE_CURRENT_SOURCE_DIR}/TestSupport.h)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # The test code itself at -O1 whatever the build type: it only drives and checks the libraries
+  # (compiled as the build type says), and at -O3 its Eigen-heavy checks took half the build.
+  target_compile_options(${name} PRIVATE -O1)
   target_link_libraries(${name} PRIVATE msts_core Qt6::Test msts_warnings)
   if(name MATCHES "^tst_ui_")
     target_link_libraries(${name} PRIVATE msts_ui)
