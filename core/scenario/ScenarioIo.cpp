@@ -15,6 +15,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <span>
 #include <string_view>
@@ -40,6 +41,9 @@ constexpr qsizetype kMaxContainerSize = qsizetype(1) << 20; // elements of an ar
 constexpr std::size_t kMaxSuggestLength = 64;              // "did you mean" only for keys this short
 constexpr std::size_t kMaxEchoedKey = 64;                  // longer keys are shortened in messages
 constexpr std::size_t kMaxListedErrors = 100;              // of each kind; the rest are counted
+// Values QJsonDocument is given, in all (those of unknown keys are not counted: it never sees
+// them). A scenario holds a few thousand; 30 million zeros would take it 580 MB and 2.5 s.
+constexpr qsizetype kMaxValues = qsizetype(1) << 22;
 
 // ---------------------------------------------------------------------------------------------
 // The schema: the keys of every object, in the order of FORMATS.md. Used both to reject unknown
@@ -394,10 +398,14 @@ struct WantedPaths {
 
 class JsonScanner {
 public:
+    // The keys the schema knows in the object at a path; empty when it does not check them.
+    using KnownKeys = std::function<KeyList(const PathLink &object)>;
+
     // patch, when given, is a copy of text in which each number out of range is replaced by a
-    // null of the same length (so that offsets stay valid and QJsonDocument reads the rest).
-    explicit JsonScanner(const QByteArray &text, QByteArray *patch = nullptr)
-        : m_p(text.constData()), m_n(text.size()), m_patch(patch)
+    // null of the same length (so that offsets stay valid and QJsonDocument reads the rest), as
+    // is the value of a key outside knownKeys: never read, it costs QJsonDocument nothing then.
+    explicit JsonScanner(const QByteArray &text, QByteArray *patch = nullptr, KnownKeys knownKeys = {})
+        : m_p(text.constData()), m_n(text.size()), m_patch(patch), m_knownKeys(std::move(knownKeys))
     {
     }
 
@@ -512,11 +520,48 @@ private:
                             std::to_string(kMaxContainerSize) + " " + parts + "; no scenario holds one that large");
     }
 
+    // Past a value the first scan has checked, without checking it again: findPositions wants
+    // nothing inside it (one pass over the bytes, strings skipped with their escapes).
+    void skipCheckedValue()
+    {
+        int depth = 0;
+        while (m_i < m_n) {
+            const char c = m_p[m_i];
+            if (c == '"') {
+                for (++m_i; m_i < m_n && m_p[m_i] != '"'; ++m_i)
+                    if (m_p[m_i] == '\\')
+                        ++m_i;
+                ++m_i;
+            } else if (c == '{' || c == '[') {
+                ++depth;
+                ++m_i;
+            } else if (c == '}' || c == ']') {
+                if (depth == 0)
+                    return; // the end of the container holding a scalar
+                --depth;
+                ++m_i;
+            } else if (depth == 0 && (c == ',' || c == ' ' || c == '\t' || c == '\n' || c == '\r')) {
+                return;
+            } else {
+                ++m_i;
+            }
+            if (depth == 0 && (c == '"' || c == '}' || c == ']'))
+                return;
+        }
+    }
+
     // text: the value's key path when findPositions wants it, else nullptr.
     bool value(const PathLink &link, const std::string *text, int depth)
     {
+        if (m_wanted && !text) {
+            skipCheckedValue();
+            return true;
+        }
         if (depth > kMaxNesting)
             return fail(m_i, "nesting too deep");
+        if (m_patch && m_unreadDepth == 0 && ++m_values > kMaxValues)
+            return fail(m_i, (link.parent ? link.text() + ": " : std::string()) + "more than " +
+                                 std::to_string(kMaxValues) + " values in the document; no scenario holds that many");
         if (atEnd())
             return fail(endOfText(), "unexpected end of the document; expected a value");
         const char c = peek();
@@ -537,9 +582,18 @@ private:
         return fail(m_i, "unexpected " + describeAt(m_i) + "; expected a value");
     }
 
+    // Replaces text[from, to) by a null and blanks in the patch.
+    void patchNull(qsizetype from, qsizetype to)
+    {
+        char *const p = m_patch->data(); // copies the shared text once, at the first patch
+        std::memcpy(p + from, "null", 4);
+        std::memset(p + from + 4, ' ', static_cast<std::size_t>(to - from - 4));
+    }
+
     bool object(const PathLink &link, const std::string *text, int depth)
     {
         const qsizetype openAt = m_i++; // '{'
+        const KeyList known = m_patch && m_knownKeys ? m_knownKeys(link) : KeyList();
         std::unordered_map<std::string, qsizetype> seen;
         skipWhitespace();
         if (peek() == '}') {
@@ -574,9 +628,15 @@ private:
                 return fail(m_i, "expected ':' after the key " + truncated(jsonQuoted(key)) + ", got " + describeAt(m_i));
             ++m_i;
             skipWhitespace();
+            const qsizetype valueStart = m_i;
+            const bool unread = !known.empty() && std::find(known.begin(), known.end(), key) == known.end();
+            m_unreadDepth += unread;
             if (!value(child, childText, depth + 1))
                 return false;
+            m_unreadDepth -= unread;
             const qsizetype valueEnd = m_i;
+            if (unread && valueEnd - valueStart >= 4) // shorter: at most two values, kept
+                patchNull(valueStart, valueEnd);
             skipWhitespace();
             if (atEnd())
                 return fail(endOfText(), "unexpected end of the document: an object is not closed with '}'");
@@ -826,9 +886,8 @@ private:
         bool ok = false;
         const double v = token.toDouble(&ok);
         if (!ok || !std::isfinite(v)) {
-            if (m_patch) // m_patch->data() copies the shared text once, at the first bad number
-                std::memcpy(m_patch->data() + start, QByteArray("null").leftJustified(m_i - start, ' ').constData(),
-                            static_cast<std::size_t>(m_i - start));
+            if (m_patch)
+                patchNull(start, m_i);
             if (!m_wanted) // findPositions: reported by the first scan already
                 record(badNumbers, {link.text(), start, m_i - start, truncated(token.toStdString())});
         }
@@ -853,6 +912,9 @@ private:
     const char *m_p;
     qsizetype m_n;
     QByteArray *m_patch = nullptr;
+    KnownKeys m_knownKeys;
+    int m_unreadDepth = 0;   // > 0 inside the value of an unknown key
+    qsizetype m_values = 0;  // values counted against kMaxValues
     const WantedPaths *m_wanted = nullptr; // findPositions
     qsizetype m_i = 0;
 };
@@ -1762,6 +1824,23 @@ std::string stemOf(const std::string &sourceName)
 
 ScenarioError plainError(std::string message) { return {std::move(message), {}, 0}; }
 
+// The keys ScenarioReader::checkKeys knows in the object at link: the document, its objects,
+// and the elements of its arrays of objects.
+KeyList checkedKeys(const PathLink &link)
+{
+    if (!link.parent)
+        return kTopKeys;
+    const bool topMember = link.index < 0 && !link.parent->parent;
+    if (topMember && link.key != "transmitters" && link.key != "receivers" && link.key != "targets")
+        return keyOrderFor(link.key);
+    const bool topArrayElement = link.index >= 0 && link.parent->index < 0 && link.parent->parent &&
+                                 !link.parent->parent->parent;
+    if (topArrayElement &&
+        (link.parent->key == "transmitters" || link.parent->key == "receivers" || link.parent->key == "targets"))
+        return keyOrderFor(link.parent->key);
+    return {};
+}
+
 // Where the issues' key paths (and the paths above them, for issues about keys that are absent)
 // start in the text: one more scan, which records only these.
 std::unordered_map<std::string, qsizetype> issuePositions(JsonScanner &scan, const std::vector<Issue> &issues)
@@ -1824,8 +1903,8 @@ ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sour
     const LineIndex lines(json);
 
     // 1. The strict pre-scan: syntax, numbers out of range, duplicate keys.
-    QByteArray patched = json; // shares json's bytes until the scan patches a number
-    JsonScanner scan(json, &patched);
+    QByteArray patched = json; // shares json's bytes until the scan patches a value
+    JsonScanner scan(json, &patched, checkedKeys);
     if (!scan.run()) {
         const auto [line, column] = lines.at(scan.errorOffset);
         result.errors.push_back({sourceName + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +

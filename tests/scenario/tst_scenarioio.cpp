@@ -240,6 +240,8 @@ private slots:
     void largeContainers_data();
     void largeContainers();
     void manyErrorsAreCounted();
+    void valuesOfUnknownKeysAreNotKept();
+    void tooManyValues();
 };
 
 void TestScenarioIo::scenarioFilesLoad_data()
@@ -1336,6 +1338,58 @@ void TestScenarioIo::manyErrorsAreCounted()
     QCOMPARE(r.errors.size(), std::size_t(101));
     QVERIFY2(r.errors[0].message.starts_with(std::string(kSource) + ":3: colour"), r.errors[0].message.c_str());
     QCOMPARE(r.errors.back().message, std::string(kSource) + ": 900 more errors not listed");
+}
+
+QByteArray millionZeros()
+{
+    QByteArray a = "[0";
+    a.reserve(2 * 1000000 + 2);
+    for (int i = 1; i < 1000000; ++i)
+        a += ",0";
+    return a + "]";
+}
+
+void TestScenarioIo::valuesOfUnknownKeysAreNotKept()
+{
+    // Eight million values under unknown keys (more than a document may hold where it is read),
+    // at the top and in a receiver: each key is reported, and so is an error after them.
+    const QByteArray zeros = millionZeros();
+    QByteArray document = kMinimal;
+    QByteArray top;
+    for (int i = 0; i < 7; ++i)
+        top += "\"bulk" + QByteArray::number(i) + "\": " + zeros + ",\n";
+    document.replace("\"version\": 1,", "\"version\": 1,\n" + top + "\"seed\": -1,");
+    document.replace("\"name\": \"Rx\",", "\"name\": \"Rx\", \"samples\": " + zeros + ",");
+    const ScenarioLoadResult r = parseScenario(document, kSource);
+    QCOMPARE(r.errors.size(), std::size_t(9));
+    for (int i = 0; i < 7; ++i)
+        QVERIFY2(r.errors[i].message.starts_with(std::string(kSource) + ":" + std::to_string(4 + i) + ": bulk" +
+                                                 std::to_string(i) + ": unknown key"),
+                 r.errors[i].message.c_str());
+    QVERIFY2(r.errors[7].message.starts_with(std::string(kSource) + ":11: seed: "), r.errors[7].message.c_str());
+    QVERIFY2(r.errors[8].message.starts_with(std::string(kSource) + ":13: receivers[0].samples: unknown key"),
+             r.errors[8].message.c_str());
+}
+
+void TestScenarioIo::tooManyValues()
+{
+    // Five million values where the schema reads (the elements of receivers' positions): the scan
+    // stops at the 4194305th value of the document, naming its key path.
+    const QByteArray zeros = millionZeros();
+    QByteArray receivers = "\"receivers\": [";
+    for (int i = 0; i < 5; ++i)
+        receivers += (i ? ", { \"position_m\": " : "{ \"position_m\": ") + zeros + " }";
+    QByteArray document = kMinimal;
+    document.replace("\"receivers\": [ { \"name\": \"Rx\", \"position_m\": [1000, 0] } ]", receivers + "]");
+    const ScenarioLoadResult r = parseScenario(document, kSource);
+    QCOMPARE(r.errors.size(), std::size_t(1));
+    // Values before it: the document, format, version, transmitters, its object, name, position_m
+    // and its 2 elements (9), receivers, then per receiver its object, position_m and 10^6 zeros.
+    const qsizetype before = 9 + 1 + 4 * (2 + 1000000) + 2;
+    const qsizetype index = (qsizetype(1) << 22) - before; // the element of receivers[4] beyond
+    QCOMPARE(QString::fromStdString(r.errors[0].message).section(": ", 1),
+             QString("receivers[4].position_m[%1]: more than 4194304 values in the document; no scenario holds that "
+                     "many").arg(index));
 }
 
 QTEST_GUILESS_MAIN(TestScenarioIo)
