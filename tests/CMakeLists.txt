@@ -16,6 +16,18 @@ foreach(source ${MSTS_TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE
     MSTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MSTS_CLI_PATH="$<TARGET_FILE:msts>")
+  # Precompiled headers, built by the first test of each kind and reused by the others.
+  if(name MATCHES "^tst_ui_")
+    set(kind UiTests)
+  else()
+    set(kind CoreTests)
+  endif()
+  if(NOT DEFINED pch_host_${kind})
+    target_precompile_headers(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/pch/${kind}.h)
+    set(pch_host_${kind} ${name})
+  else()
+    target_precompile_headers(${name} REUSE_FROM ${pch_host_${kind}})
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
 endforeach()

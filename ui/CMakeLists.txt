@@ -12,3 +12,4 @@ qt_add_resources(msts_ui "msts_scenarios"
   FILES ${PROJECT_SOURCE_DIR}/scenarios/paper-2010.msts.json)
 target_include_directories(msts_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(msts_ui PUBLIC msts_core Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent PRIVATE msts_warnings)
+target_precompile_headers(msts_ui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/Precompiled.h)

@@ -358,9 +358,13 @@ void TestCli::benchPrintsTheTableAndRatios()
 {
     QStringList arguments{QStringLiteral("bench"), QStringLiteral("--steps"), QStringLiteral("20"),
                           QStringLiteral("--repeat"), QStringLiteral("3")};
-    // The default scenario is the source tree's paper-2010; until it exists, the minimal one.
-    if (!QFileInfo::exists(QStringLiteral(MSTS_SOURCE_DIR "/scenarios/paper-2010.msts.json")))
+    // The default scenario is the source tree's paper-2010, found near the executable when the
+    // build folder is inside the source tree; otherwise given.
+    const QString paper = QStringLiteral(MSTS_SOURCE_DIR "/scenarios/paper-2010.msts.json");
+    if (!QFileInfo::exists(paper))
         arguments << m_minimal;
+    else if (!QStringLiteral(MSTS_CLI_PATH).startsWith(QStringLiteral(MSTS_SOURCE_DIR "/")))
+        arguments << paper;
     const CliResult r = runMsts(arguments, 500000);
     QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
     for (const char *text : {"median us", "p95 us", "quasi-newton", "grid", "mia", "random", "fixed", "Ekf::update",
