@@ -1,0 +1,616 @@
+#include "scenario/ScenarioReader.h"
+
+#include "policy/PolicyRegistry.h"
+#include "scenario/JsonScanner.h"
+#include "scenario/JsonText.h"
+#include "scenario/ScenarioSchema.h"
+
+#include <QJsonArray>
+#include <QJsonValue>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string_view>
+#include <utility>
+
+namespace msts::scenariofile {
+namespace {
+
+class ScenarioReader {
+public:
+    std::vector<Issue> issues; // the first kMaxListedErrors
+    std::size_t unlisted = 0;  // issues beyond those, only counted
+
+    // Reads the whole document; the result is meaningful only when no issues were found.
+    Scenario read(const QJsonObject &root, const std::string &defaultName)
+    {
+        Scenario s;
+        if (!readHeader(root))
+            return s; // another format or version: the rest would only add noise
+        checkKeys(root, std::string(), kTopKeys);
+
+        s.name = defaultName;
+        readString(root, std::string(), "name", s.name);
+        readString(root, std::string(), "description", s.description);
+        if (const auto v = member(root, "seed")) {
+            double seed = 0.0;
+            if (number(*v, "seed", seed)) {
+                if (seed != std::trunc(seed) || seed < 0.0 || seed >= 9007199254740992.0)
+                    error("seed", "must be an integer in [0, 2^53) (got " + describe(*v) + ")");
+                else
+                    s.seed = static_cast<std::uint64_t>(seed);
+            }
+        }
+
+        if (const auto o = section(root, "time")) {
+            checkKeys(*o, "time", kTimeKeys);
+            readNumber(*o, "time", "step_s", openClosed(0.0, 60.0), s.time.stepS);
+            readNumber(*o, "time", "duration_s", greaterThan(0.0), s.time.durationS);
+        }
+        checkStepCount(s.time);
+
+        if (const auto o = section(root, "environment")) {
+            checkKeys(*o, "environment", kEnvironmentKeys);
+            readNumber(*o, "environment", "noise_temperature_k", openClosed(0.0, 1e4), s.noiseTemperatureK);
+        }
+
+        if (const auto o = section(root, "measurement")) {
+            checkKeys(*o, "measurement", kMeasurementKeys);
+            std::string kind = "delay";
+            if (readChoice(*o, "measurement", "kind", {"delay", "tdoa"}, kind))
+                s.measurement.kind = kind == "tdoa" ? MeasurementKind::Tdoa : MeasurementKind::Delay;
+            readBool(*o, "measurement", "noise", s.measurement.noise);
+            readNumber(*o, "measurement", "floor_delay_s", atLeast(0.0), s.measurement.floorDelayS);
+            readNumber(*o, "measurement", "floor_doppler_hz", atLeast(0.0), s.measurement.floorDopplerHz);
+        }
+
+        readList(root, "transmitters", "transmitter", 16, [&](const QJsonObject &o, const std::string &p) {
+            s.transmitters.push_back(readTransmitter(o, p));
+        });
+        readList(root, "receivers", "receiver", 64, [&](const QJsonObject &o, const std::string &p) {
+            s.receivers.push_back(readReceiver(o, p));
+        });
+        readList(root, "targets", "target", 32, [&](const QJsonObject &o, const std::string &p) {
+            s.targets.push_back(readTarget(o, p));
+        });
+        checkUniqueNames();
+
+        if (const auto o = section(root, "filter")) {
+            checkKeys(*o, "filter", kFilterKeys);
+            readVec4(*o, "filter", "process_noise", atLeast(0.0), s.filter.processNoise);
+            readVec4(*o, "filter", "initial_covariance", greaterThan(0.0), s.filter.initialCovariance);
+            if (const auto v = member(*o, "initial_estimate"))
+                readInitialEstimate(*v, "filter.initial_estimate", s.filter.initialEstimate);
+        }
+
+        if (const auto o = section(root, "policy"))
+            readPolicy(*o, root, s);
+
+        if (const auto o = section(root, "metrics")) {
+            checkKeys(*o, "metrics", kMetricsKeys);
+            readNumber(*o, "metrics", "divergence_m", greaterThan(0.0), s.divergenceM);
+        }
+        return s;
+    }
+
+private:
+    std::vector<std::pair<std::string, std::string>> m_names; // (name, key path of the name)
+
+    void error(std::string path, std::string message, std::vector<std::string> related = {})
+    {
+        if (full()) {
+            ++unlisted;
+            return;
+        }
+        issues.push_back({std::move(path), std::move(message), std::move(related)});
+    }
+    // True when further issues are only counted (a document of a million unknown keys would
+    // otherwise keep a million messages, and compute a million suggestions).
+    bool full() const { return issues.size() >= kMaxListedErrors; }
+
+    static std::optional<QJsonValue> member(const QJsonObject &o, std::string_view key)
+    {
+        const auto it = o.constFind(QLatin1StringView(key.data(), static_cast<qsizetype>(key.size())));
+        if (it == o.constEnd())
+            return std::nullopt;
+        return it.value();
+    }
+
+    void checkKeys(const QJsonObject &o, const std::string &path, KeyList allowed)
+    {
+        for (auto it = o.constBegin(); it != o.constEnd(); ++it) {
+            const std::string key = it.key().toStdString();
+            if (std::find(allowed.begin(), allowed.end(), key) != allowed.end())
+                continue;
+            if (full()) {
+                ++unlisted;
+                continue;
+            }
+            std::string message = "unknown key";
+            std::string_view best;
+            std::size_t bestDistance = 3;
+            for (const std::string_view candidate : allowed) {
+                const std::optional<std::size_t> distance = editDistance(key, candidate);
+                if (!distance)
+                    continue; // a key this long is no typo of a known one
+                std::size_t d = *distance;
+                // A near miss, or the key without its unit suffix ("speed" for "speed_mps").
+                const bool unitMissing = key.size() >= 3 && candidate.size() > key.size() &&
+                                         candidate.compare(0, key.size(), key) == 0 && candidate[key.size()] == '_';
+                if (unitMissing)
+                    d = std::min<std::size_t>(d, 2);
+                if (d < bestDistance && (unitMissing || d <= std::max<std::size_t>(1, candidate.size() / 3))) {
+                    bestDistance = d;
+                    best = candidate;
+                }
+            }
+            if (!best.empty())
+                message += " (did you mean " + jsonQuoted(best) + "?)";
+            else
+                message += " (known here: " + joinKeys(allowed) + ")";
+            error(childPath(path, displayKey(key)), message);
+        }
+    }
+
+    static std::string joinKeys(KeyList keys)
+    {
+        std::string s;
+        for (std::size_t i = 0; i < keys.size(); ++i)
+            s += (i ? ", " : "") + std::string(keys[i]);
+        return s;
+    }
+
+    static std::string typeName(const QJsonValue &v)
+    {
+        switch (v.type()) {
+        case QJsonValue::Null: return "null";
+        case QJsonValue::Bool: return "a boolean";
+        case QJsonValue::Double: return "a number";
+        case QJsonValue::String: return "a string";
+        case QJsonValue::Array: return "an array";
+        case QJsonValue::Object: return "an object";
+        case QJsonValue::Undefined: break;
+        }
+        return "nothing";
+    }
+
+    // format and version; false when the document is of another format or version.
+    bool readHeader(const QJsonObject &root)
+    {
+        bool sameFormat = true;
+        if (const auto v = member(root, "format")) {
+            if (!v->isString() || v->toString().toStdString() != kFormat) {
+                error("format", "must be " + jsonQuoted(kFormat) + " (got " + describe(*v) + ")");
+                sameFormat = false;
+            }
+        } else {
+            error("format", "required key is missing (must be " + jsonQuoted(kFormat) + ")");
+        }
+        if (const auto v = member(root, "version")) {
+            if (!v->isDouble() || v->toDouble() != std::trunc(v->toDouble())) {
+                error("version", "must be the integer " + std::to_string(kVersion) + " (got " + describe(*v) + ")");
+                sameFormat = false;
+            } else if (v->toDouble() != kVersion) {
+                error("version", "unsupported version " + describe(*v) + "; this program reads version " +
+                                     std::to_string(kVersion));
+                sameFormat = false;
+            }
+        } else {
+            error("version", "required key is missing (must be " + std::to_string(kVersion) + ")");
+        }
+        return sameFormat;
+    }
+
+    std::optional<QJsonObject> section(const QJsonObject &root, std::string_view key)
+    {
+        const auto v = member(root, key);
+        if (!v)
+            return std::nullopt;
+        if (!v->isObject()) {
+            error(std::string(key), "must be an object (got " + describe(*v) + ")");
+            return std::nullopt;
+        }
+        return v->toObject();
+    }
+
+    // A finite JSON number; an error naming path otherwise.
+    bool number(const QJsonValue &v, const std::string &path, double &out)
+    {
+        if (!v.isDouble()) {
+            error(path, "must be a number (got " + describe(v) + ")");
+            return false;
+        }
+        const double d = v.toDouble();
+        if (!std::isfinite(d)) {
+            error(path, "must be a finite number (got " + describe(v) + ")");
+            return false;
+        }
+        out = d;
+        return true;
+    }
+
+    bool checkedNumber(const QJsonValue &v, const std::string &path, const Range &range, double &out)
+    {
+        double d = 0.0;
+        if (!number(v, path, d))
+            return false;
+        if (!range.contains(d)) {
+            error(path, "must be " + range.text() + " (got " + describe(v) + ")");
+            return false;
+        }
+        out = d;
+        return true;
+    }
+
+    // Absent keys keep the default; present ones must be valid (never silently replaced).
+    bool readNumber(const QJsonObject &o, const std::string &path, std::string_view key, const Range &range,
+                    double &out)
+    {
+        const auto v = member(o, key);
+        return v && checkedNumber(*v, childPath(path, key), range, out);
+    }
+
+    bool readInteger(const QJsonObject &o, const std::string &path, std::string_view key, const Range &range,
+                     int &out)
+    {
+        const auto v = member(o, key);
+        if (!v)
+            return false;
+        const std::string p = childPath(path, key);
+        double d = 0.0;
+        if (!number(*v, p, d))
+            return false;
+        if (d != std::trunc(d) || !range.contains(d)) {
+            error(p, "must be an integer " + range.text() + " (got " + describe(*v) + ")");
+            return false;
+        }
+        out = static_cast<int>(d);
+        return true;
+    }
+
+    bool readBool(const QJsonObject &o, const std::string &path, std::string_view key, bool &out)
+    {
+        const auto v = member(o, key);
+        if (!v)
+            return false;
+        if (!v->isBool()) {
+            error(childPath(path, key), "must be true or false (got " + describe(*v) + ")");
+            return false;
+        }
+        out = v->toBool();
+        return true;
+    }
+
+    bool readString(const QJsonObject &o, const std::string &path, std::string_view key, std::string &out)
+    {
+        const auto v = member(o, key);
+        if (!v)
+            return false;
+        if (!v->isString()) {
+            error(childPath(path, key), "must be a string (got " + describe(*v) + ")");
+            return false;
+        }
+        out = v->toString().toStdString();
+        return true;
+    }
+
+    bool readChoice(const QJsonObject &o, const std::string &path, std::string_view key,
+                    const std::vector<std::string> &choices, std::string &out)
+    {
+        const auto v = member(o, key);
+        if (!v)
+            return false;
+        const std::string value = v->isString() ? v->toString().toStdString() : std::string();
+        if (!v->isString() || std::find(choices.begin(), choices.end(), value) == choices.end()) {
+            std::string list;
+            for (std::size_t i = 0; i < choices.size(); ++i)
+                list += (i ? ", " : "") + jsonQuoted(choices[i]);
+            error(childPath(path, key), "must be one of " + list + " (got " + describe(*v) + ")");
+            return false;
+        }
+        out = value;
+        return true;
+    }
+
+    // An array of exactly N numbers, each in range; out changes only when all are valid.
+    template <int N>
+    bool numberArray(const QJsonValue &v, const std::string &path, const Range &range,
+                     Eigen::Matrix<double, N, 1> &out, const char *what)
+    {
+        if (!v.isArray() || v.toArray().size() != N) {
+            error(path, std::string("must be an array of ") + std::to_string(N) + " numbers" + what + " (got " +
+                            describe(v) + ")");
+            return false;
+        }
+        const QJsonArray a = v.toArray();
+        Eigen::Matrix<double, N, 1> value;
+        bool ok = true;
+        for (int i = 0; i < N; ++i)
+            ok = checkedNumber(a.at(i), indexPath(path, i), range, value(i)) && ok;
+        if (ok)
+            out = value;
+        return ok;
+    }
+
+    bool readVec2(const QJsonObject &o, const std::string &path, std::string_view key, const Range &range,
+                  Vec2 &out, bool required)
+    {
+        const auto v = member(o, key);
+        if (!v) {
+            if (required)
+                error(childPath(path, key), "required key is missing (an array [x, y] in m)");
+            return false;
+        }
+        return numberArray<2>(*v, childPath(path, key), range, out, "");
+    }
+
+    bool readVec4(const QJsonObject &o, const std::string &path, std::string_view key, const Range &range,
+                  Vec4 &out)
+    {
+        const auto v = member(o, key);
+        return v && numberArray<4>(*v, childPath(path, key), range, out, "");
+    }
+
+    void readInitialEstimate(const QJsonValue &v, const std::string &path, InitialEstimate &out)
+    {
+        if (v.isString() && v.toString() == QLatin1StringView("truth")) {
+            out = {InitialEstimateKind::Truth, Vec4::Zero()};
+            return;
+        }
+        if (v.isString() && v.toString() == QLatin1StringView("perturbed")) {
+            out = {InitialEstimateKind::Perturbed, Vec4::Zero()};
+            return;
+        }
+        if (!v.isArray()) {
+            error(path, "must be \"truth\", \"perturbed\" or an array [x, y, vx, vy] (got " + describe(v) + ")");
+            return;
+        }
+        Vec4 value = Vec4::Zero();
+        if (!numberArray<4>(v, path, anyNumber(), value, " [x, y, vx, vy]"))
+            return;
+        bool ok = true;
+        for (int i = 0; i < 2; ++i) {
+            if (std::abs(value(i)) > kPositionLimitM) {
+                error(indexPath(path, i), "must be " + closed(-kPositionLimitM, kPositionLimitM).text() +
+                                              " (got " + shortestNumber(value(i)) + ")");
+                ok = false;
+            }
+        }
+        if (ok)
+            out = {InitialEstimateKind::Explicit, value};
+    }
+
+    void readName(const QJsonObject &o, const std::string &path, std::string &out)
+    {
+        const std::string p = childPath(path, "name");
+        const auto v = member(o, "name");
+        if (!v) {
+            error(p, "required key is missing (a non-empty string)");
+            return;
+        }
+        if (!v->isString()) {
+            error(p, "must be a non-empty string (got " + describe(*v) + ")");
+            return;
+        }
+        out = v->toString().toStdString();
+        if (out.empty()) {
+            error(p, "must not be empty");
+            return;
+        }
+        m_names.emplace_back(out, p);
+    }
+
+    void checkUniqueNames()
+    {
+        for (std::size_t i = 0; i < m_names.size(); ++i)
+            for (std::size_t j = 0; j < i; ++j)
+                if (m_names[i].first == m_names[j].first) {
+                    error(m_names[i].second, "duplicate name " + jsonQuoted(m_names[i].first) + " (also " +
+                                                 m_names[j].second +
+                                                 "); names must be unique across transmitters, receivers and targets",
+                          {m_names[j].second});
+                    break;
+                }
+    }
+
+    template <typename ReadElement>
+    void readList(const QJsonObject &root, std::string_view key, std::string_view noun, int maxCount,
+                  ReadElement readElement)
+    {
+        const std::string path(key);
+        const auto v = member(root, key);
+        if (!v) {
+            error(path, "required key is missing (an array of 1 to " + std::to_string(maxCount) + " " +
+                            std::string(noun) + "s)");
+            return;
+        }
+        if (!v->isArray()) {
+            error(path, "must be an array of " + std::string(noun) + " objects (got " + describe(*v) + ")");
+            return;
+        }
+        const QJsonArray a = v->toArray();
+        if (a.isEmpty() || a.size() > maxCount)
+            error(path, "must list 1 to " + std::to_string(maxCount) + " " + std::string(noun) + "s (got " +
+                            std::to_string(a.size()) + ")");
+        // Elements past the limit are not read: the count is the error there (and a list of a
+        // million would otherwise give a million more).
+        for (qsizetype i = 0; i < std::min<qsizetype>(a.size(), maxCount); ++i) {
+            const std::string p = indexPath(path, i);
+            if (!a.at(i).isObject()) {
+                error(p, "must be a " + std::string(noun) + " object (got " + describe(a.at(i)) + ")");
+                continue;
+            }
+            readElement(a.at(i).toObject(), p);
+        }
+    }
+
+    static Range positionRange() { return closed(-kPositionLimitM, kPositionLimitM); }
+
+    Transmitter readTransmitter(const QJsonObject &o, const std::string &p)
+    {
+        Transmitter t;
+        checkKeys(o, p, kTransmitterKeys);
+        readName(o, p, t.name);
+        readVec2(o, p, "position_m", positionRange(), t.positionM, true);
+        readVec2(o, p, "velocity_mps", anyNumber(), t.velocityMps, false);
+        readNumber(o, p, "avg_power_w", openClosed(0.0, 1e9), t.avgPowerW);
+        readNumber(o, p, "carrier_hz", closed(1e6, 1e12), t.carrierHz);
+        readNumber(o, p, "gain_db", closed(-50.0, 80.0), t.gainDb);
+        readInteger(o, p, "pulses", closed(1.0, 1e6), t.pulses);
+        const bool ippOk = readNumber(o, p, "ipp_s", openClosed(0.0, 1.0), t.ippS) || !member(o, "ipp_s");
+        const bool alphaOk = readNumber(o, p, "pulse_alpha_per_s", greaterThan(0.0), t.pulseAlphaPerS) ||
+                             !member(o, "pulse_alpha_per_s");
+        if (ippOk && alphaOk && t.pulseAlphaPerS * t.ippS < 10.0)
+            error(childPath(p, "pulse_alpha_per_s"),
+                  "pulse_alpha_per_s * ipp_s must be >= 10 (got " + shortestNumber(t.pulseAlphaPerS) + " * " +
+                      shortestNumber(t.ippS) + " = " + shortestNumber(t.pulseAlphaPerS * t.ippS) + ")",
+                  {childPath(p, "ipp_s")});
+        readNumber(o, p, "losses_db", closed(0.0, 100.0), t.lossesDb);
+        return t;
+    }
+
+    Receiver readReceiver(const QJsonObject &o, const std::string &p)
+    {
+        Receiver r;
+        checkKeys(o, p, kReceiverKeys);
+        readName(o, p, r.name);
+        readVec2(o, p, "position_m", positionRange(), r.positionM, true);
+        readNumber(o, p, "heading_deg", anyNumber(), r.headingDeg);
+        // A mobile receiver must move; one that stays put may have any speed >= 0 (it is unused).
+        // When `mobile` itself is invalid (reported), only the weaker rule is checked.
+        const bool mobileKnown = readBool(o, p, "mobile", r.mobile) || !member(o, "mobile");
+        readNumber(o, p, "speed_mps", mobileKnown && r.mobile ? openClosed(0.0, 1000.0) : atLeast(0.0),
+                   r.speedMps);
+        readNumber(o, p, "max_turn_deg_per_step", openClosed(0.0, 180.0), r.maxTurnDegPerStep);
+        readNumber(o, p, "gain_db", closed(-50.0, 80.0), r.gainDb);
+        readNumber(o, p, "noise_figure_db", closed(0.0, 50.0), r.noiseFigureDb);
+        return r;
+    }
+
+    Target readTarget(const QJsonObject &o, const std::string &p)
+    {
+        Target t;
+        checkKeys(o, p, kTargetKeys);
+        readName(o, p, t.name);
+        readVec2(o, p, "position_m", positionRange(), t.positionM, true);
+        readNumber(o, p, "speed_mps", closed(0.0, 1e4), t.speedMps);
+        readNumber(o, p, "heading_deg", anyNumber(), t.headingDeg);
+        readNumber(o, p, "rcs_m2", openClosed(0.0, 1e6), t.rcsM2);
+        readVec4(o, p, "process_noise", atLeast(0.0), t.processNoise);
+        readNumber(o, p, "weight", greaterThan(0.0), t.weight);
+        if (const auto v = member(o, "initial_estimate")) {
+            InitialEstimate estimate;
+            const std::size_t before = issues.size();
+            readInitialEstimate(*v, childPath(p, "initial_estimate"), estimate);
+            if (issues.size() == before)
+                t.initialEstimate = estimate;
+        }
+        return t;
+    }
+
+    void readPolicy(const QJsonObject &o, const QJsonObject &root, Scenario &s)
+    {
+        const std::string p = "policy";
+        checkKeys(o, p, kPolicyKeys);
+        if (const auto v = member(o, "name")) {
+            const auto &known = policyNames();
+            const std::string name = v->isString() ? v->toString().toStdString() : std::string();
+            if (!v->isString() || std::find(known.begin(), known.end(), name) == known.end())
+                error("policy.name", "unknown policy " + describe(*v) + " (known: " + joinNames(known) + ")");
+            else
+                s.policy.name = name;
+        }
+        if (const auto v = member(o, "ecm_weights")) {
+            Vec4 w = s.policy.ecmWeights;
+            if (numberArray<4>(*v, "policy.ecm_weights", atLeast(0.0), w, "")) {
+                if ((w.array() == 0.0).all())
+                    error("policy.ecm_weights", "must not be all zero (got " + describe(*v) + ")");
+                else
+                    s.policy.ecmWeights = w;
+            }
+        }
+        std::string solver;
+        if (readChoice(o, p, "solver", {"grid", "quasi-newton", "auto"}, solver))
+            s.policy.solver = solver == "grid"           ? SolverKind::Grid
+                              : solver == "quasi-newton" ? SolverKind::QuasiNewton
+                                                         : SolverKind::Auto;
+        const bool gridOk = readInteger(o, p, "grid_points", closed(2.0, 721.0), s.policy.gridPoints) ||
+                            !member(o, "grid_points");
+        if (const auto v = member(o, "mia_samples")) {
+            // M: the transmitters as listed (a wrong list is reported on its own).
+            const auto tx = member(root, "transmitters");
+            const qsizetype m = tx && tx->isArray() ? std::max<qsizetype>(1, tx->toArray().size()) : 1;
+            const double lo = 4.0 * static_cast<double>(m) + 1.0;
+            if (v->isString() && v->toString() == QLatin1StringView("auto")) {
+                s.policy.miaSamples = 0;
+            } else if (!v->isDouble() || !std::isfinite(v->toDouble()) || v->toDouble() != std::trunc(v->toDouble()) ||
+                       !closed(lo, 1000.0).contains(v->toDouble())) {
+                error("policy.mia_samples", "must be \"auto\" or an integer " + closed(lo, 1000.0).text() + " (got " +
+                                                describe(*v) + "); at least 4M + 1 = " + shortestNumber(lo) +
+                                                " for M = " + std::to_string(m) +
+                                                (m == 1 ? " transmitter" : " transmitters"),
+                      {"transmitters"});
+            } else {
+                s.policy.miaSamples = static_cast<int>(v->toDouble());
+            }
+        }
+        readNumber(o, p, "standoff_m", atLeast(0.0), s.policy.standoffM);
+        int horizon = 1;
+        if (readInteger(o, p, "horizon_steps", atLeast(1.0), horizon)) {
+            if (horizon != 1)
+                error("policy.horizon_steps",
+                      "receding horizon is not implemented yet; must be 1 (got " + std::to_string(horizon) + ")");
+            else
+                s.policy.horizonSteps = horizon;
+        }
+
+        // The grid solver evaluates grid_points^(mobile receivers) heading combinations.
+        const int mobile = s.mobileReceiverCount();
+        if (gridOk && s.resolvedSolver() == SolverKind::Grid) {
+            const double evaluations = std::pow(static_cast<double>(s.policy.gridPoints), mobile);
+            if (evaluations > kMaxGridEvaluations)
+                error("policy.grid_points",
+                      "the grid solver with " + std::to_string(s.policy.gridPoints) + " points for each of " +
+                          std::to_string(mobile) + " mobile receivers evaluates " +
+                          std::to_string(s.policy.gridPoints) + "^" + std::to_string(mobile) + " = " +
+                          shortestNumber(evaluations) + " headings, more than " +
+                          shortestNumber(kMaxGridEvaluations) +
+                          "; use \"solver\": \"quasi-newton\" (or \"auto\"), or fewer grid points",
+                      {"policy.solver"});
+        }
+    }
+
+    void checkStepCount(const TimeConfig &time)
+    {
+        const double ratio = time.durationS / time.stepS;
+        const double steps = std::round(ratio);
+        const std::vector<std::string> related{"time.step_s"};
+        if (std::abs(ratio - steps) > 1e-9 * std::max(1.0, ratio))
+            error("time.duration_s", "must be a whole number of steps: duration_s / step_s = " +
+                                         shortestNumber(time.durationS) + " / " + shortestNumber(time.stepS) + " = " +
+                                         shortestNumber(ratio),
+                  related);
+        else if (steps < 1.0)
+            error("time.duration_s", "must be at least one step (step_s = " + shortestNumber(time.stepS) + ")",
+                  related);
+        else if (steps > kMaxSteps)
+            error("time.duration_s", "must be at most " + shortestNumber(kMaxSteps) +
+                                         " steps (got duration_s / step_s = " + shortestNumber(steps) + ")",
+                  related);
+    }
+};
+
+} // namespace
+
+ReadScenario readScenario(const QJsonObject &root, const std::string &defaultName)
+{
+    ScenarioReader reader;
+    ReadScenario result;
+    result.scenario = reader.read(root, defaultName);
+    result.issues = std::move(reader.issues);
+    result.unlisted = reader.unlisted;
+    return result;
+}
+
+} // namespace msts::scenariofile

@@ -1,0 +1,30 @@
+#pragma once
+// Reads a scenario document's JSON into a Scenario, checking every key, type and range of
+// FORMATS.md and the rules between fields; each issue names its key path.
+#include "model/Scenario.h"
+
+#include <QJsonObject>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace msts::scenariofile {
+
+// One problem found, with the key path it is about.
+struct Issue {
+    std::string path;
+    std::string message;
+    std::vector<std::string> related; // other key paths the issue depends on (for --set attribution)
+};
+
+struct ReadScenario {
+    Scenario scenario;         // meaningful only when there are no issues
+    std::vector<Issue> issues; // the first kMaxListedErrors
+    std::size_t unlisted = 0;  // issues beyond those, only counted
+};
+
+// defaultName: the name when the document gives none (the file's stem).
+ReadScenario readScenario(const QJsonObject &root, const std::string &defaultName);
+
+} // namespace msts::scenariofile
