@@ -48,7 +48,7 @@ ScenarioError plainError(std::string message) { return {std::move(message), {}, 
 KeyList checkedKeys(const PathLink &link)
 {
     if (!link.parent)
-        return kTopKeys;
+        return keysOf(SchemaObject::Document);
     const bool topMember = link.index < 0 && !link.parent->parent;
     if (topMember && link.key != "transmitters" && link.key != "receivers" && link.key != "targets")
         return keyOrderFor(link.key);

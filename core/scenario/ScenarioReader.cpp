@@ -17,6 +17,13 @@
 namespace msts::scenariofile {
 namespace {
 
+using O = SchemaObject;
+
+const FieldSchema &field(SchemaObject object, std::string_view key) { return schemaField(object, key); }
+
+// The most elements a list of the document may hold.
+int listLimit(std::string_view key) { return static_cast<int>(field(O::Document, key).range.hi); }
+
 class ScenarioReader {
 public:
     std::vector<Issue> issues; // the first kMaxListedErrors
@@ -28,7 +35,7 @@ public:
         Scenario s;
         if (!readHeader(root))
             return s; // another format or version: the rest would only add noise
-        checkKeys(root, std::string(), kTopKeys);
+        checkKeys(root, std::string(), keysOf(SchemaObject::Document));
 
         s.name = defaultName;
         readString(root, std::string(), "name", s.name);
@@ -44,42 +51,42 @@ public:
         }
 
         if (const auto o = section(root, "time")) {
-            checkKeys(*o, "time", kTimeKeys);
-            readNumber(*o, "time", "step_s", openClosed(0.0, 60.0), s.time.stepS);
-            readNumber(*o, "time", "duration_s", greaterThan(0.0), s.time.durationS);
+            checkKeys(*o, "time", keysOf(SchemaObject::Time));
+            readNumber(*o, "time", field(O::Time, "step_s"), s.time.stepS);
+            readNumber(*o, "time", field(O::Time, "duration_s"), s.time.durationS);
         }
         checkStepCount(s.time);
 
         if (const auto o = section(root, "environment")) {
-            checkKeys(*o, "environment", kEnvironmentKeys);
-            readNumber(*o, "environment", "noise_temperature_k", openClosed(0.0, 1e4), s.noiseTemperatureK);
+            checkKeys(*o, "environment", keysOf(SchemaObject::Environment));
+            readNumber(*o, "environment", field(O::Environment, "noise_temperature_k"), s.noiseTemperatureK);
         }
 
         if (const auto o = section(root, "measurement")) {
-            checkKeys(*o, "measurement", kMeasurementKeys);
-            std::string kind = "delay";
-            if (readChoice(*o, "measurement", "kind", {"delay", "tdoa"}, kind))
-                s.measurement.kind = kind == "tdoa" ? MeasurementKind::Tdoa : MeasurementKind::Delay;
+            checkKeys(*o, "measurement", keysOf(SchemaObject::Measurement));
+            std::string kind;
+            if (readChoice(*o, "measurement", "kind", kMeasurementKindNames, kind))
+                s.measurement.kind = *measurementKindNamed(kind);
             readBool(*o, "measurement", "noise", s.measurement.noise);
-            readNumber(*o, "measurement", "floor_delay_s", atLeast(0.0), s.measurement.floorDelayS);
-            readNumber(*o, "measurement", "floor_doppler_hz", atLeast(0.0), s.measurement.floorDopplerHz);
+            readNumber(*o, "measurement", field(O::Measurement, "floor_delay_s"), s.measurement.floorDelayS);
+            readNumber(*o, "measurement", field(O::Measurement, "floor_doppler_hz"), s.measurement.floorDopplerHz);
         }
 
-        readList(root, "transmitters", "transmitter", 16, [&](const QJsonObject &o, const std::string &p) {
+        readList(root, "transmitters", "transmitter", listLimit("transmitters"), [&](const QJsonObject &o, const std::string &p) {
             s.transmitters.push_back(readTransmitter(o, p));
         });
-        readList(root, "receivers", "receiver", 64, [&](const QJsonObject &o, const std::string &p) {
+        readList(root, "receivers", "receiver", listLimit("receivers"), [&](const QJsonObject &o, const std::string &p) {
             s.receivers.push_back(readReceiver(o, p));
         });
-        readList(root, "targets", "target", 32, [&](const QJsonObject &o, const std::string &p) {
+        readList(root, "targets", "target", listLimit("targets"), [&](const QJsonObject &o, const std::string &p) {
             s.targets.push_back(readTarget(o, p));
         });
         checkUniqueNames();
 
         if (const auto o = section(root, "filter")) {
-            checkKeys(*o, "filter", kFilterKeys);
-            readVec4(*o, "filter", "process_noise", atLeast(0.0), s.filter.processNoise);
-            readVec4(*o, "filter", "initial_covariance", greaterThan(0.0), s.filter.initialCovariance);
+            checkKeys(*o, "filter", keysOf(SchemaObject::Filter));
+            readVec4(*o, "filter", field(O::Filter, "process_noise"), s.filter.processNoise);
+            readVec4(*o, "filter", field(O::Filter, "initial_covariance"), s.filter.initialCovariance);
             if (const auto v = member(*o, "initial_estimate"))
                 readInitialEstimate(*v, "filter.initial_estimate", s.filter.initialEstimate);
         }
@@ -88,8 +95,8 @@ public:
             readPolicy(*o, root, s);
 
         if (const auto o = section(root, "metrics")) {
-            checkKeys(*o, "metrics", kMetricsKeys);
-            readNumber(*o, "metrics", "divergence_m", greaterThan(0.0), s.divergenceM);
+            checkKeys(*o, "metrics", keysOf(SchemaObject::Metrics));
+            readNumber(*o, "metrics", field(O::Metrics, "divergence_m"), s.divergenceM);
         }
         return s;
     }
@@ -251,6 +258,16 @@ private:
         return v && checkedNumber(*v, childPath(path, key), range, out);
     }
 
+    bool readNumber(const QJsonObject &o, const std::string &path, const FieldSchema &f, double &out)
+    {
+        return readNumber(o, path, f.key, f.range, out);
+    }
+
+    bool readInteger(const QJsonObject &o, const std::string &path, const FieldSchema &f, int &out)
+    {
+        return readInteger(o, path, f.key, f.range, out);
+    }
+
     bool readInteger(const QJsonObject &o, const std::string &path, std::string_view key, const Range &range,
                      int &out)
     {
@@ -296,7 +313,7 @@ private:
     }
 
     bool readChoice(const QJsonObject &o, const std::string &path, std::string_view key,
-                    const std::vector<std::string> &choices, std::string &out)
+                    KeyList choices, std::string &out)
     {
         const auto v = member(o, key);
         if (!v)
@@ -333,6 +350,16 @@ private:
         return ok;
     }
 
+    bool readVec2(const QJsonObject &o, const std::string &path, const FieldSchema &f, Vec2 &out, bool required)
+    {
+        return readVec2(o, path, f.key, f.range, out, required);
+    }
+
+    bool readVec4(const QJsonObject &o, const std::string &path, const FieldSchema &f, Vec4 &out)
+    {
+        return readVec4(o, path, f.key, f.range, out);
+    }
+
     bool readVec2(const QJsonObject &o, const std::string &path, std::string_view key, const Range &range,
                   Vec2 &out, bool required)
     {
@@ -354,11 +381,11 @@ private:
 
     void readInitialEstimate(const QJsonValue &v, const std::string &path, InitialEstimate &out)
     {
-        if (v.isString() && v.toString() == QLatin1StringView("truth")) {
+        if (v.isString() && v.toString() == QLatin1StringView(kInitialEstimateWords[0])) {
             out = {InitialEstimateKind::Truth, Vec4::Zero()};
             return;
         }
-        if (v.isString() && v.toString() == QLatin1StringView("perturbed")) {
+        if (v.isString() && v.toString() == QLatin1StringView(kInitialEstimateWords[1])) {
             out = {InitialEstimateKind::Perturbed, Vec4::Zero()};
             return;
         }
@@ -369,10 +396,12 @@ private:
         Vec4 value = Vec4::Zero();
         if (!numberArray<4>(v, path, anyNumber(), value, " [x, y, vx, vy]"))
             return;
+        // The range is the position's; the velocity may be any number.
+        const Range &position = field(O::Filter, "initial_estimate").range;
         bool ok = true;
         for (int i = 0; i < 2; ++i) {
-            if (std::abs(value(i)) > kPositionLimitM) {
-                error(indexPath(path, i), "must be " + closed(-kPositionLimitM, kPositionLimitM).text() +
+            if (!position.contains(value(i))) {
+                error(indexPath(path, i), "must be " + position.text() +
                                               " (got " + shortestNumber(value(i)) + ")");
                 ok = false;
             }
@@ -445,60 +474,58 @@ private:
         }
     }
 
-    static Range positionRange() { return closed(-kPositionLimitM, kPositionLimitM); }
-
     Transmitter readTransmitter(const QJsonObject &o, const std::string &p)
     {
         Transmitter t;
-        checkKeys(o, p, kTransmitterKeys);
+        checkKeys(o, p, keysOf(SchemaObject::Transmitter));
         readName(o, p, t.name);
-        readVec2(o, p, "position_m", positionRange(), t.positionM, true);
-        readVec2(o, p, "velocity_mps", anyNumber(), t.velocityMps, false);
-        readNumber(o, p, "avg_power_w", openClosed(0.0, 1e9), t.avgPowerW);
-        readNumber(o, p, "carrier_hz", closed(1e6, 1e12), t.carrierHz);
-        readNumber(o, p, "gain_db", closed(-50.0, 80.0), t.gainDb);
-        readInteger(o, p, "pulses", closed(1.0, 1e6), t.pulses);
-        const bool ippOk = readNumber(o, p, "ipp_s", openClosed(0.0, 1.0), t.ippS) || !member(o, "ipp_s");
-        const bool alphaOk = readNumber(o, p, "pulse_alpha_per_s", greaterThan(0.0), t.pulseAlphaPerS) ||
+        readVec2(o, p, field(O::Transmitter, "position_m"), t.positionM, true);
+        readVec2(o, p, field(O::Transmitter, "velocity_mps"), t.velocityMps, false);
+        readNumber(o, p, field(O::Transmitter, "avg_power_w"), t.avgPowerW);
+        readNumber(o, p, field(O::Transmitter, "carrier_hz"), t.carrierHz);
+        readNumber(o, p, field(O::Transmitter, "gain_db"), t.gainDb);
+        readInteger(o, p, field(O::Transmitter, "pulses"), t.pulses);
+        const bool ippOk = readNumber(o, p, field(O::Transmitter, "ipp_s"), t.ippS) || !member(o, "ipp_s");
+        const bool alphaOk = readNumber(o, p, field(O::Transmitter, "pulse_alpha_per_s"), t.pulseAlphaPerS) ||
                              !member(o, "pulse_alpha_per_s");
         if (ippOk && alphaOk && t.pulseAlphaPerS * t.ippS < 10.0)
             error(childPath(p, "pulse_alpha_per_s"),
                   "pulse_alpha_per_s * ipp_s must be >= 10 (got " + shortestNumber(t.pulseAlphaPerS) + " * " +
                       shortestNumber(t.ippS) + " = " + shortestNumber(t.pulseAlphaPerS * t.ippS) + ")",
                   {childPath(p, "ipp_s")});
-        readNumber(o, p, "losses_db", closed(0.0, 100.0), t.lossesDb);
+        readNumber(o, p, field(O::Transmitter, "losses_db"), t.lossesDb);
         return t;
     }
 
     Receiver readReceiver(const QJsonObject &o, const std::string &p)
     {
         Receiver r;
-        checkKeys(o, p, kReceiverKeys);
+        checkKeys(o, p, keysOf(SchemaObject::Receiver));
         readName(o, p, r.name);
-        readVec2(o, p, "position_m", positionRange(), r.positionM, true);
-        readNumber(o, p, "heading_deg", anyNumber(), r.headingDeg);
+        readVec2(o, p, field(O::Receiver, "position_m"), r.positionM, true);
+        readNumber(o, p, field(O::Receiver, "heading_deg"), r.headingDeg);
         // A mobile receiver must move; one that stays put may have any speed >= 0 (it is unused).
         // When `mobile` itself is invalid (reported), only the weaker rule is checked.
         const bool mobileKnown = readBool(o, p, "mobile", r.mobile) || !member(o, "mobile");
-        readNumber(o, p, "speed_mps", mobileKnown && r.mobile ? openClosed(0.0, 1000.0) : atLeast(0.0),
+        readNumber(o, p, "speed_mps", mobileKnown && r.mobile ? field(O::Receiver, "speed_mps").range : atLeast(0.0),
                    r.speedMps);
-        readNumber(o, p, "max_turn_deg_per_step", openClosed(0.0, 180.0), r.maxTurnDegPerStep);
-        readNumber(o, p, "gain_db", closed(-50.0, 80.0), r.gainDb);
-        readNumber(o, p, "noise_figure_db", closed(0.0, 50.0), r.noiseFigureDb);
+        readNumber(o, p, field(O::Receiver, "max_turn_deg_per_step"), r.maxTurnDegPerStep);
+        readNumber(o, p, field(O::Receiver, "gain_db"), r.gainDb);
+        readNumber(o, p, field(O::Receiver, "noise_figure_db"), r.noiseFigureDb);
         return r;
     }
 
     Target readTarget(const QJsonObject &o, const std::string &p)
     {
         Target t;
-        checkKeys(o, p, kTargetKeys);
+        checkKeys(o, p, keysOf(SchemaObject::Target));
         readName(o, p, t.name);
-        readVec2(o, p, "position_m", positionRange(), t.positionM, true);
-        readNumber(o, p, "speed_mps", closed(0.0, 1e4), t.speedMps);
-        readNumber(o, p, "heading_deg", anyNumber(), t.headingDeg);
-        readNumber(o, p, "rcs_m2", openClosed(0.0, 1e6), t.rcsM2);
-        readVec4(o, p, "process_noise", atLeast(0.0), t.processNoise);
-        readNumber(o, p, "weight", greaterThan(0.0), t.weight);
+        readVec2(o, p, field(O::Target, "position_m"), t.positionM, true);
+        readNumber(o, p, field(O::Target, "speed_mps"), t.speedMps);
+        readNumber(o, p, field(O::Target, "heading_deg"), t.headingDeg);
+        readNumber(o, p, field(O::Target, "rcs_m2"), t.rcsM2);
+        readVec4(o, p, field(O::Target, "process_noise"), t.processNoise);
+        readNumber(o, p, field(O::Target, "weight"), t.weight);
         if (const auto v = member(o, "initial_estimate")) {
             InitialEstimate estimate;
             const std::size_t before = issues.size();
@@ -512,7 +539,7 @@ private:
     void readPolicy(const QJsonObject &o, const QJsonObject &root, Scenario &s)
     {
         const std::string p = "policy";
-        checkKeys(o, p, kPolicyKeys);
+        checkKeys(o, p, keysOf(SchemaObject::Policy));
         if (const auto v = member(o, "name")) {
             const auto &known = policyNames();
             const std::string name = v->isString() ? v->toString().toStdString() : std::string();
@@ -523,7 +550,7 @@ private:
         }
         if (const auto v = member(o, "ecm_weights")) {
             Vec4 w = s.policy.ecmWeights;
-            if (numberArray<4>(*v, "policy.ecm_weights", atLeast(0.0), w, "")) {
+            if (numberArray<4>(*v, "policy.ecm_weights", field(O::Policy, "ecm_weights").range, w, "")) {
                 if ((w.array() == 0.0).all())
                     error("policy.ecm_weights", "must not be all zero (got " + describe(*v) + ")");
                 else
@@ -531,22 +558,21 @@ private:
             }
         }
         std::string solver;
-        if (readChoice(o, p, "solver", {"grid", "quasi-newton", "auto"}, solver))
-            s.policy.solver = solver == "grid"           ? SolverKind::Grid
-                              : solver == "quasi-newton" ? SolverKind::QuasiNewton
-                                                         : SolverKind::Auto;
-        const bool gridOk = readInteger(o, p, "grid_points", closed(2.0, 721.0), s.policy.gridPoints) ||
+        if (readChoice(o, p, "solver", kSolverNames, solver))
+            s.policy.solver = *solverNamed(solver);
+        const bool gridOk = readInteger(o, p, field(O::Policy, "grid_points"), s.policy.gridPoints) ||
                             !member(o, "grid_points");
         if (const auto v = member(o, "mia_samples")) {
             // M: the transmitters as listed (a wrong list is reported on its own).
             const auto tx = member(root, "transmitters");
             const qsizetype m = tx && tx->isArray() ? std::max<qsizetype>(1, tx->toArray().size()) : 1;
             const double lo = 4.0 * static_cast<double>(m) + 1.0;
+            const double hi = field(O::Policy, "mia_samples").range.hi;
             if (v->isString() && v->toString() == QLatin1StringView("auto")) {
                 s.policy.miaSamples = 0;
             } else if (!v->isDouble() || !std::isfinite(v->toDouble()) || v->toDouble() != std::trunc(v->toDouble()) ||
-                       !closed(lo, 1000.0).contains(v->toDouble())) {
-                error("policy.mia_samples", "must be \"auto\" or an integer " + closed(lo, 1000.0).text() + " (got " +
+                       !closed(lo, hi).contains(v->toDouble())) {
+                error("policy.mia_samples", "must be \"auto\" or an integer " + closed(lo, hi).text() + " (got " +
                                                 describe(*v) + "); at least 4M + 1 = " + shortestNumber(lo) +
                                                 " for M = " + std::to_string(m) +
                                                 (m == 1 ? " transmitter" : " transmitters"),
@@ -555,9 +581,9 @@ private:
                 s.policy.miaSamples = static_cast<int>(v->toDouble());
             }
         }
-        readNumber(o, p, "standoff_m", atLeast(0.0), s.policy.standoffM);
+        readNumber(o, p, field(O::Policy, "standoff_m"), s.policy.standoffM);
         int horizon = 1;
-        if (readInteger(o, p, "horizon_steps", atLeast(1.0), horizon)) {
+        if (readInteger(o, p, field(O::Policy, "horizon_steps"), horizon)) {
             if (horizon != 1)
                 error("policy.horizon_steps",
                       "receding horizon is not implemented yet; must be 1 (got " + std::to_string(horizon) + ")");

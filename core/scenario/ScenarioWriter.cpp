@@ -131,8 +131,8 @@ QJsonArray toArray(const Vec4 &v) { return {v(0), v(1), v(2), v(3)}; }
 QJsonValue toJson(const InitialEstimate &e)
 {
     switch (e.kind) {
-    case InitialEstimateKind::Truth: return QStringLiteral("truth");
-    case InitialEstimateKind::Perturbed: return QStringLiteral("perturbed");
+    case InitialEstimateKind::Truth: return QLatin1StringView(kInitialEstimateWords[0]).toString();
+    case InitialEstimateKind::Perturbed: return QLatin1StringView(kInitialEstimateWords[1]).toString();
     case InitialEstimateKind::Explicit: break;
     }
     return toArray(e.value);
@@ -183,18 +183,16 @@ QJsonObject scenarioToJson(const Scenario &s)
             o.insert("initial_estimate", toJson(*t.initialEstimate));
         targets.append(o);
     }
-    const char *solver = s.policy.solver == SolverKind::Grid          ? "grid"
-                         : s.policy.solver == SolverKind::QuasiNewton ? "quasi-newton"
-                                                                      : "auto";
+    const auto name = [](std::string_view n) { return QString::fromLatin1(n.data(), static_cast<qsizetype>(n.size())); };
     return QJsonObject{
-        {"format", QString::fromLatin1(kFormat.data(), static_cast<qsizetype>(kFormat.size()))},
+        {"format", name(kFormat)},
         {"version", kVersion},
         {"name", qs(s.name)},
         {"description", qs(s.description)},
         {"seed", static_cast<qint64>(s.seed)},
         {"time", QJsonObject{{"step_s", s.time.stepS}, {"duration_s", s.time.durationS}}},
         {"environment", QJsonObject{{"noise_temperature_k", s.noiseTemperatureK}}},
-        {"measurement", QJsonObject{{"kind", s.measurement.kind == MeasurementKind::Tdoa ? "tdoa" : "delay"},
+        {"measurement", QJsonObject{{"kind", name(nameOf(s.measurement.kind))},
                                     {"noise", s.measurement.noise},
                                     {"floor_delay_s", s.measurement.floorDelayS},
                                     {"floor_doppler_hz", s.measurement.floorDopplerHz}}},
@@ -206,7 +204,7 @@ QJsonObject scenarioToJson(const Scenario &s)
                                {"initial_estimate", toJson(s.filter.initialEstimate)}}},
         {"policy", QJsonObject{{"name", qs(s.policy.name)},
                                {"ecm_weights", toArray(s.policy.ecmWeights)},
-                               {"solver", solver},
+                               {"solver", name(nameOf(s.policy.solver))},
                                {"grid_points", s.policy.gridPoints},
                                {"mia_samples", s.policy.miaSamples > 0 ? QJsonValue(s.policy.miaSamples)
                                                                        : QJsonValue(QStringLiteral("auto"))},

@@ -1,0 +1,193 @@
+#include "scenario/ScenarioSchema.h"
+
+#include <stdexcept>
+#include <vector>
+
+namespace msts::scenariofile {
+namespace {
+
+using O = SchemaObject;
+using T = FieldType;
+
+constexpr Range kPosition = closed(-kPositionLimitM, kPositionLimitM);
+constexpr Range kGain = closed(-50.0, 80.0);
+
+// The table. Ranges are the reader's checks, exactly; where a check depends on other fields
+// (ScenarioReader's cross-field rules), `rule` says so in words.
+const std::array kFields{
+    FieldSchema{O::Document, "format", T::Text, "", {}, "must be \"msts-scenario\"", "", "The file format: always \"msts-scenario\"."},
+    FieldSchema{O::Document, "version", T::Integer, "", closed(1, 1), "", "", "The format's version: 1."},
+    FieldSchema{O::Document, "name", T::Text, "", {}, "", "", "The scenario's name; the file name without .msts.json when absent."},
+    FieldSchema{O::Document, "description", T::Text, "", {}, "", "", "What the scenario shows, in a sentence or two."},
+    FieldSchema{O::Document, "seed", T::Integer, "", {0.0, 9007199254740992.0, false, true}, "", "",
+                "Seed of every random stream of a run (noise, perturbed starts, random headings)."},
+    FieldSchema{O::Document, "time", T::Section, "", {}, "", "", "The time grid."},
+    FieldSchema{O::Document, "environment", T::Section, "", {}, "", "", "The propagation environment."},
+    FieldSchema{O::Document, "measurement", T::Section, "", {}, "", "", "What each receiver measures."},
+    FieldSchema{O::Document, "transmitters", T::List, "", closed(1, 16), "", "", "The illuminators: 1 to 16."},
+    FieldSchema{O::Document, "receivers", T::List, "", closed(1, 64), "", "", "The UAV receivers: 1 to 64."},
+    FieldSchema{O::Document, "targets", T::List, "", closed(1, 32), "", "", "The targets tracked: 1 to 32."},
+    FieldSchema{O::Document, "filter", T::Section, "", {}, "", "", "The tracking filter (an EKF per target)."},
+    FieldSchema{O::Document, "policy", T::Section, "", {}, "", "", "How the mobile receivers choose their headings."},
+    FieldSchema{O::Document, "metrics", T::Section, "", {}, "", "", "How runs are judged."},
+
+    FieldSchema{O::Time, "step_s", T::Number, "s", openClosed(0.0, 60.0), "", "1 s", "The time step T between measurements."},
+    FieldSchema{O::Time, "duration_s", T::Number, "s", greaterThan(0.0),
+                "a whole number of steps, at most 1e6", "1500 s", "How long a run lasts."},
+
+    FieldSchema{O::Environment, "noise_temperature_k", T::Number, "K", openClosed(0.0, 1e4), "", "290 K",
+                "Reference temperature T0 of the receivers' thermal noise k T0 B F."},
+
+    FieldSchema{O::Measurement, "kind", T::Choice, "", {}, "", "delay",
+                "delay: each channel's bistatic delay and Doppler; tdoa: delays relative to the direct path.",
+                kMeasurementKindNames},
+    FieldSchema{O::Measurement, "noise", T::Boolean, "", {}, "", "true",
+                "false: noise-free measurements, for exact checks (the filter still uses R)."},
+    FieldSchema{O::Measurement, "floor_delay_s", T::Number, "s", atLeast(0.0), "", "0 (none)",
+                "Smallest delay standard deviation, whatever the SNR."},
+    FieldSchema{O::Measurement, "floor_doppler_hz", T::Number, "Hz", atLeast(0.0), "", "0 (none)",
+                "Smallest Doppler standard deviation, whatever the SNR."},
+
+    FieldSchema{O::Transmitter, "name", T::Name, "", {}, "", "Base", "The transmitter's name, unique in the scenario."},
+    FieldSchema{O::Transmitter, "position_m", T::Point, "m", kPosition, "", "(0, 0)", "Its position [x, y] at t = 0."},
+    FieldSchema{O::Transmitter, "velocity_mps", T::Point, "m/s", anyNumber(), "", "(0, 0)",
+                "Its constant velocity [vx, vy]; (0, 0) on the ground."},
+    FieldSchema{O::Transmitter, "avg_power_w", T::Number, "W", openClosed(0.0, 1e9), "", "15 W", "Average transmitted power P_t."},
+    FieldSchema{O::Transmitter, "carrier_hz", T::Number, "Hz", closed(1e6, 1e12), "", "10 GHz", "Carrier frequency f_c."},
+    FieldSchema{O::Transmitter, "gain_db", T::Number, "dB", kGain, "", "40 dB", "Transmit antenna gain G_t."},
+    FieldSchema{O::Transmitter, "pulses", T::Integer, "", closed(1.0, 1e6), "", "31", "Pulses N per measurement (the coherent train)."},
+    FieldSchema{O::Transmitter, "ipp_s", T::Number, "s", openClosed(0.0, 1.0), "", "1 ms", "Inter-pulse period."},
+    FieldSchema{O::Transmitter, "pulse_alpha_per_s", T::Number, "1/s", greaterThan(0.0),
+                "pulse_alpha_per_s * ipp_s >= 10", "1e5 /s", "Gaussian pulse parameter alpha: the pulse width's inverse."},
+    FieldSchema{O::Transmitter, "losses_db", T::Number, "dB", closed(0.0, 100.0), "", "0 dB", "System losses L."},
+
+    FieldSchema{O::Receiver, "name", T::Name, "", {}, "", "UAV 1, UAV 2", "The receiver's name, unique in the scenario."},
+    FieldSchema{O::Receiver, "position_m", T::Point, "m", kPosition, "", "(10, 20) and (10, 10) km", "Its start position [x, y]."},
+    FieldSchema{O::Receiver, "heading_deg", T::Number, "deg", anyNumber(), "", "0 deg",
+                "Heading at the start, counter-clockwise from east (0 = east, 90 = north)."},
+    FieldSchema{O::Receiver, "speed_mps", T::Number, "m/s", openClosed(0.0, 1000.0), "(0, 1000] when mobile; >= 0 when static",
+                "80 sqrt 2 = 113.137 m/s", "Constant ground speed V."},
+    FieldSchema{O::Receiver, "max_turn_deg_per_step", T::Number, "deg", openClosed(0.0, 180.0), "", "20 deg per step",
+                "Largest heading change C per step: the policy chooses within +- this of the previous heading."},
+    FieldSchema{O::Receiver, "gain_db", T::Number, "dB", kGain, "", "30 dB", "Receive antenna gain G_r."},
+    FieldSchema{O::Receiver, "noise_figure_db", T::Number, "dB", closed(0.0, 50.0), "", "5 dB",
+                "Receiver noise figure F: the noise power is k T0 B F."},
+    FieldSchema{O::Receiver, "mobile", T::Boolean, "", {}, "", "true",
+                "true: flies at its speed, steered by the policy; false: stays at its position."},
+
+    FieldSchema{O::Target, "name", T::Name, "", {}, "", "Target", "The target's name, unique in the scenario."},
+    FieldSchema{O::Target, "position_m", T::Point, "m", kPosition, "", "(0, 50) km", "Its true position [x, y] at t = 0."},
+    FieldSchema{O::Target, "speed_mps", T::Number, "m/s", closed(0.0, 1e4), "", "100 m/s", "Its initial speed."},
+    FieldSchema{O::Target, "heading_deg", T::Number, "deg", anyNumber(), "", "85 deg",
+                "Its initial heading, counter-clockwise from east."},
+    FieldSchema{O::Target, "rcs_m2", T::Number, "m2", openClosed(0.0, 1e6), "", "100 m2", "Radar cross-section sigma."},
+    FieldSchema{O::Target, "process_noise", T::Quadruple, "", atLeast(0.0), "", "diag(50, 50, 3, 3)",
+                "Diagonal of the process noise Q that moves the truth each step."},
+    FieldSchema{O::Target, "weight", T::Number, "", greaterThan(0.0), "", "1",
+                "The target's weight in the policies' costs, against the other targets."},
+    FieldSchema{O::Target, "initial_estimate", T::InitialEstimate, "", kPosition, "", "",
+                "Where this target's filter starts; absent: the filter's initial_estimate.", kInitialEstimateWords},
+
+    FieldSchema{O::Filter, "process_noise", T::Quadruple, "", atLeast(0.0), "", "diag(50, 50, 3, 3)",
+                "Diagonal of the Q the filter assumes per step (may differ from the targets', to study mismatch)."},
+    FieldSchema{O::Filter, "initial_covariance", T::Quadruple, "", greaterThan(0.0), "", "I",
+                "Diagonal of P0|0, the filter's initial uncertainty (and the spread of a perturbed start)."},
+    FieldSchema{O::Filter, "initial_estimate", T::InitialEstimate, "", kPosition, "", "truth",
+                "Where each filter starts: at the truth, drawn from N(truth, P0), or at [x, y, vx, vy].",
+                kInitialEstimateWords},
+
+    FieldSchema{O::Policy, "name", T::Choice, "", {}, "", "ecm, mii, mia",
+                "How the mobile receivers choose their headings each step (MODEL.md sec. 7); choices: the policies."},
+    FieldSchema{O::Policy, "ecm_weights", T::Quadruple, "", atLeast(0.0), "not all zero", "diag(1, 1, 1, 1)",
+                "Diagonal of W in ECM's cost tr(W P): weighs each state's error against the others."},
+    FieldSchema{O::Policy, "solver", T::Choice, "", {}, "", "grid",
+                "How ECM and MII search: an exhaustive grid, quasi-Newton, or auto (the grid up to 2 mobile UAVs).",
+                kSolverNames},
+    FieldSchema{O::Policy, "grid_points", T::Integer, "", closed(2.0, 721.0),
+                "with the grid solver, grid_points ^ (mobile receivers) <= 1e7", "41",
+                "Headings G tried per mobile receiver across +- its turn limit."},
+    FieldSchema{O::Policy, "mia_samples", T::Integer, "", closed(5.0, 1000.0), "\"auto\" or >= 4M + 1 for M transmitters",
+                "L = 10", "Headings L sampled per receiver to fit MIA's closed-form model; auto: max(10, 4M + 2)."},
+    FieldSchema{O::Policy, "standoff_m", T::Number, "m", atLeast(0.0), "", "0 (off)",
+                "Least distance between each receiver's next position and the predicted target (MODEL.md 7.6)."},
+    FieldSchema{O::Policy, "horizon_steps", T::Integer, "", atLeast(1.0), "must be 1 (receding horizon is not implemented yet)",
+                "1", "Steps ahead the policy plans over (MODEL.md 7.7)."},
+
+    FieldSchema{O::Metrics, "divergence_m", T::Number, "m", greaterThan(0.0), "", "5 km",
+                "A run counts as diverged when any step's position error exceeds this."},
+};
+
+constexpr std::array kObjectKeys{std::pair{O::Document, std::string_view()},   std::pair{O::Time, std::string_view("time")},
+                                 std::pair{O::Environment, std::string_view("environment")},
+                                 std::pair{O::Measurement, std::string_view("measurement")},
+                                 std::pair{O::Transmitter, std::string_view("transmitters")},
+                                 std::pair{O::Receiver, std::string_view("receivers")},
+                                 std::pair{O::Target, std::string_view("targets")},
+                                 std::pair{O::Filter, std::string_view("filter")},
+                                 std::pair{O::Policy, std::string_view("policy")},
+                                 std::pair{O::Metrics, std::string_view("metrics")}};
+
+// keysOf's lists, made once from the table.
+const std::vector<std::string_view> &keyTable(SchemaObject object)
+{
+    static const auto tables = [] {
+        std::array<std::vector<std::string_view>, kObjectKeys.size()> t;
+        for (const FieldSchema &f : kFields)
+            t[static_cast<std::size_t>(f.object)].push_back(f.key);
+        return t;
+    }();
+    return tables[static_cast<std::size_t>(object)];
+}
+
+} // namespace
+
+std::span<const FieldSchema> scenarioSchema() { return kFields; }
+
+const FieldSchema &schemaField(SchemaObject object, std::string_view key)
+{
+    for (const FieldSchema &f : kFields)
+        if (f.object == object && f.key == key)
+            return f;
+    throw std::logic_error("scenario schema: no field " + std::string(objectKey(object)) + "." + std::string(key));
+}
+
+KeyList keysOf(SchemaObject object) { return keyTable(object); }
+
+std::string_view objectKey(SchemaObject object) { return kObjectKeys[static_cast<std::size_t>(object)].second; }
+
+KeyList keyOrderFor(std::string_view parentKey)
+{
+    for (const auto &[object, key] : kObjectKeys)
+        if (key == parentKey)
+            return keysOf(object);
+    return {};
+}
+
+std::string_view nameOf(MeasurementKind kind) { return kMeasurementKindNames[kind == MeasurementKind::Tdoa ? 1 : 0]; }
+
+std::string_view nameOf(SolverKind kind)
+{
+    return kSolverNames[kind == SolverKind::Grid ? 0 : kind == SolverKind::QuasiNewton ? 1 : 2];
+}
+
+std::optional<MeasurementKind> measurementKindNamed(std::string_view name)
+{
+    if (name == kMeasurementKindNames[0])
+        return MeasurementKind::Delay;
+    if (name == kMeasurementKindNames[1])
+        return MeasurementKind::Tdoa;
+    return std::nullopt;
+}
+
+std::optional<SolverKind> solverNamed(std::string_view name)
+{
+    if (name == kSolverNames[0])
+        return SolverKind::Grid;
+    if (name == kSolverNames[1])
+        return SolverKind::QuasiNewton;
+    if (name == kSolverNames[2])
+        return SolverKind::Auto;
+    return std::nullopt;
+}
+
+} // namespace msts::scenariofile

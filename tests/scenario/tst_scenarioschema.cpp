@@ -1,0 +1,199 @@
+// The scenario schema (core/scenario/ScenarioSchema): every bounded number of the table is
+// refused just outside its range and accepted just inside it by the reader, with the message
+// FORMATS.md shows; the writer writes every object's keys in the table's order and no other;
+// enumeration names round-trip.
+#include "scenario/ScenarioIo.h"
+#include "scenario/ScenarioSchema.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+using namespace msts;
+using namespace msts::scenariofile;
+
+namespace {
+
+QByteArray paperScenario()
+{
+    QFile file(QStringLiteral(MSTS_SOURCE_DIR "/scenarios/paper-2010.msts.json"));
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+// The key path of a field's value, or of its first element for arrays of numbers.
+std::string valuePath(const FieldSchema &f)
+{
+    std::string path;
+    switch (f.object) {
+    case SchemaObject::Document: break;
+    case SchemaObject::Transmitter:
+    case SchemaObject::Receiver:
+    case SchemaObject::Target: path = std::string(objectKey(f.object)) + "[0]."; break;
+    default: path = std::string(objectKey(f.object)) + "."; break;
+    }
+    path += f.key;
+    if (f.type == FieldType::Point || f.type == FieldType::Quadruple)
+        path += "[0]";
+    return path;
+}
+
+std::string numberText(double v)
+{
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    return buffer;
+}
+
+bool mentions(const ScenarioLoadResult &r, const std::string &prefix)
+{
+    return std::any_of(r.errors.begin(), r.errors.end(),
+                       [&](const ScenarioError &e) { return e.message.starts_with(prefix); });
+}
+
+std::string allMessages(const ScenarioLoadResult &r)
+{
+    std::string s;
+    for (const ScenarioError &e : r.errors)
+        s += e.message + "\n";
+    return s;
+}
+
+} // namespace
+
+class TestScenarioSchema : public QObject {
+    Q_OBJECT
+private slots:
+    void boundsAreTheReadersChecks_data();
+    void boundsAreTheReadersChecks();
+    void writerFollowsTheKeyOrder();
+    void everyWrittenKeyIsInTheSchema();
+    void enumerationNamesRoundTrip();
+    void unknownFieldIsAProgrammingError();
+};
+
+void TestScenarioSchema::boundsAreTheReadersChecks_data()
+{
+    QTest::addColumn<std::string>("path");
+    QTest::addColumn<double>("outside");
+    QTest::addColumn<double>("inside");
+    QTest::addColumn<std::string>("expected");
+    int rows = 0;
+    for (const FieldSchema &f : scenarioSchema()) {
+        const bool numeric = f.type == FieldType::Number || f.type == FieldType::Integer ||
+                             f.type == FieldType::Point || f.type == FieldType::Quadruple;
+        if (!numeric || f.object == SchemaObject::Document || !f.rule.empty())
+            continue; // the document's header and seed, and rules that depend on other fields
+        const Range &r = f.range;
+        const std::string path = valuePath(f);
+        const std::string what = f.type == FieldType::Integer ? "must be an integer " : "must be ";
+        // A step of a thousandth of the bound's size (at least 1 for integers) past each bound.
+        const auto step = [&](double bound) {
+            return f.type == FieldType::Integer ? 1.0 : std::max(1e-3, std::abs(bound) * 1e-3);
+        };
+        if (std::isfinite(r.lo)) {
+            const double outside = r.loOpen ? r.lo : r.lo - step(r.lo);
+            const double inside = r.loOpen ? r.lo + step(r.lo) : r.lo;
+            QTest::addRow("%s below", path.c_str())
+                << path << outside << inside << path + ": " + what + r.text() + " (got " + shortestNumber(outside) + ")";
+            ++rows;
+        }
+        if (std::isfinite(r.hi)) {
+            const double outside = r.hiOpen ? r.hi : r.hi + step(r.hi);
+            const double inside = r.hiOpen ? r.hi - step(r.hi) : r.hi;
+            QTest::addRow("%s above", path.c_str())
+                << path << outside << inside << path + ": " + what + r.text() + " (got " + shortestNumber(outside) + ")";
+            ++rows;
+        }
+    }
+    QVERIFY2(rows >= 30, qPrintable(QString::number(rows))); // the table's bounded numbers, all of them
+}
+
+void TestScenarioSchema::boundsAreTheReadersChecks()
+{
+    QFETCH(std::string, path);
+    QFETCH(double, outside);
+    QFETCH(double, inside);
+    QFETCH(std::string, expected);
+    const QByteArray paper = paperScenario();
+    QVERIFY(!paper.isEmpty());
+    const std::string set = path + "=" + numberText(outside);
+    const ScenarioLoadResult refused = parseScenario(paper, "paper", {set});
+    QVERIFY2(mentions(refused, "--set " + set + ": " + expected), (expected + "\ngot:\n" + allMessages(refused)).c_str());
+    const std::string inSet = path + "=" + numberText(inside);
+    const ScenarioLoadResult accepted = parseScenario(paper, "paper", {inSet});
+    QVERIFY2(!mentions(accepted, "--set " + inSet + ": " + path + ":"), allMessages(accepted).c_str());
+}
+
+void TestScenarioSchema::writerFollowsTheKeyOrder()
+{
+    const ScenarioLoadResult r = parseScenario(paperScenario(), "paper");
+    QVERIFY(r.ok());
+    const std::string text = serializeScenario(*r.scenario).toStdString();
+    // Each object's keys appear in the table's order, after the key the object sits under.
+    for (const SchemaObject object :
+         {SchemaObject::Document, SchemaObject::Time, SchemaObject::Environment, SchemaObject::Measurement,
+          SchemaObject::Transmitter, SchemaObject::Receiver, SchemaObject::Target, SchemaObject::Filter,
+          SchemaObject::Policy, SchemaObject::Metrics}) {
+        std::size_t at = object == SchemaObject::Document ? 0 : text.find("\"" + std::string(objectKey(object)) + "\": ");
+        QVERIFY(at != std::string::npos);
+        for (const std::string_view key : keysOf(object)) {
+            const std::size_t next = text.find("\"" + std::string(key) + "\": ", at);
+            QVERIFY2(next != std::string::npos && next >= at,
+                     (std::string(objectKey(object)) + "." + std::string(key) + " out of order").c_str());
+            at = next;
+        }
+    }
+}
+
+void TestScenarioSchema::everyWrittenKeyIsInTheSchema()
+{
+    const ScenarioLoadResult r = parseScenario(paperScenario(), "paper");
+    QVERIFY(r.ok());
+    const QJsonObject root = QJsonDocument::fromJson(serializeScenario(*r.scenario)).object();
+    const auto check = [](const QJsonObject &o, SchemaObject object) {
+        const KeyList keys = keysOf(object);
+        for (const QString &k : o.keys())
+            QVERIFY2(std::find(keys.begin(), keys.end(), k.toStdString()) != keys.end(), qPrintable(k));
+        // and every field of the table is written (initial_estimate of a target only when set)
+        for (const std::string_view k : keys)
+            QVERIFY2(o.contains(QString::fromLatin1(k.data(), qsizetype(k.size()))) ||
+                         (object == SchemaObject::Target && k == "initial_estimate"),
+                     std::string(k).c_str());
+    };
+    check(root, SchemaObject::Document);
+    check(root["time"].toObject(), SchemaObject::Time);
+    check(root["environment"].toObject(), SchemaObject::Environment);
+    check(root["measurement"].toObject(), SchemaObject::Measurement);
+    check(root["transmitters"].toArray().at(0).toObject(), SchemaObject::Transmitter);
+    check(root["receivers"].toArray().at(0).toObject(), SchemaObject::Receiver);
+    check(root["targets"].toArray().at(0).toObject(), SchemaObject::Target);
+    check(root["filter"].toObject(), SchemaObject::Filter);
+    check(root["policy"].toObject(), SchemaObject::Policy);
+    check(root["metrics"].toObject(), SchemaObject::Metrics);
+}
+
+void TestScenarioSchema::enumerationNamesRoundTrip()
+{
+    for (const MeasurementKind k : {MeasurementKind::Delay, MeasurementKind::Tdoa})
+        QCOMPARE(measurementKindNamed(nameOf(k)), std::optional(k));
+    for (const SolverKind k : {SolverKind::Grid, SolverKind::QuasiNewton, SolverKind::Auto})
+        QCOMPARE(solverNamed(nameOf(k)), std::optional(k));
+    QCOMPARE(solverNamed("newton"), std::optional<SolverKind>());
+    QCOMPARE(nameOf(SolverKind::QuasiNewton), std::string_view("quasi-newton"));
+    QCOMPARE(nameOf(MeasurementKind::Tdoa), std::string_view("tdoa"));
+}
+
+void TestScenarioSchema::unknownFieldIsAProgrammingError()
+{
+    QVERIFY_THROWS_EXCEPTION(std::logic_error, schemaField(SchemaObject::Receiver, "colour"));
+    QCOMPARE(schemaField(SchemaObject::Policy, "grid_points").range.hi, 721.0);
+}
+
+QTEST_GUILESS_MAIN(TestScenarioSchema)
+#include "tst_scenarioschema.moc"
