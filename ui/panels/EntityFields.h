@@ -2,6 +2,7 @@
 // What the property editor's pages share: the position limit, lookups of a field of the entity a
 // page shows, the position and name tooltips, and the page's layout.
 #include "FormLayout.h"
+#include "SchemaFields.h"
 
 #include "model/Scenario.h"
 
@@ -11,7 +12,6 @@
 
 namespace msts::ui::panels {
 
-constexpr double kPositionLimitKm = 10000.0; // FORMATS.md: positions within 1e7 m
 
 // A field of the shown entity, or nullptr when another kind is shown.
 template <typename Entity, typename Lookup, typename T>
@@ -39,7 +39,10 @@ inline QString positionTip(const QString &axis, const QString &key, const QStrin
                         QObject::tr("%1 coordinate of %2, shown in km (the file stores metres). x is east, "
                                     "y is north of the map origin.")
                             .arg(axis == QLatin1String("x") ? QObject::tr("East") : QObject::tr("North"), what),
-                        QObject::tr("|%1| ≤ 10 000 km").arg(axis), paper);
+                        QObject::tr("%1 in %2").arg(axis, validText(scenariofile::schemaField(
+                                                                scenariofile::SchemaObject::Receiver, "position_m"),
+                                                            kShownKm)),
+                        paper);
 }
 
 inline QString nameTip(const QString &what)

@@ -1,6 +1,7 @@
 #include "FilterPanel.h"
 
 #include "PanelSupport.h"
+#include "SchemaFields.h"
 #include "StateAxes.h"
 
 #include <QFormLayout>
@@ -41,11 +42,13 @@ FilterPanel::FilterPanel(ScenarioBinder *b, QList<QLabel *> *alignedLabels, QWid
 
     FormSection metrics(tr("Metrics"), alignedLabels);
     auto *divergence =
-        metrics.row(QStringLiteral("metrics.divergence_m"), tr("Divergence"), makeNumber(0.0, 1e4, 3, tr("km"), 0.5),
+        metrics.row(QStringLiteral("metrics.divergence_m"), tr("Divergence"),
+                    makeNumber(field(SchemaObject::Metrics, "divergence_m"), 3, Shown{tr("km"), 3, 1e4}, 0.5),
                     fieldToolTip(tr("Divergence threshold"), QStringLiteral("metrics.divergence_m"),
                                  tr("A run counts as diverged when any step's position error exceeds "
                                     "this. Shown in km (the file stores metres)."),
-                                 tr("> 0 km"), tr("5 km")));
+                                 validText(field(SchemaObject::Metrics, "divergence_m"), Shown{tr("km"), 3, 1e4}),
+                                 paperText(field(SchemaObject::Metrics, "divergence_m"))));
     b->bindNumber(
         divergence, tr("divergence threshold"), [](Scenario &s) { return &s.divergenceM; }, 3);
     layout->addWidget(metrics.group());
@@ -80,13 +83,16 @@ void FilterPanel::addInitialEstimate(FormSection &filter, ScenarioBinder *b)
     QList<NumberSpinBox *> estimateBoxes;
     for (int i = 0; i < 4; ++i) {
         const bool isPosition = i < 2;
-        auto *box = filter.row(
-            QStringLiteral("filter.initial_estimate.%1").arg(i), tr("Estimate %1").arg(axes()[i]),
-            isPosition ? makeNumber(-1e4, 1e4, 3, estimateUnits[i]) : makeNumber(-1e5, 1e5, 3, estimateUnits[i]),
-            fieldToolTip(tr("Initial estimate, %1").arg(axes()[i]),
-                         QStringLiteral("filter.initial_estimate[%1]").arg(i),
-                         tr("The filter's initial state x̂₀, used with \"Explicit values\"."),
-                         isPosition ? tr("|%1| ≤ 10 000 km").arg(axes()[i]) : tr("any finite number")));
+        auto *box =
+            filter.row(QStringLiteral("filter.initial_estimate.%1").arg(i), tr("Estimate %1").arg(axes()[i]),
+                       isPosition ? makeNumber(field(SchemaObject::Filter, "initial_estimate"), 3, kShownKm)
+                                  : makeNumber(-1e5, 1e5, 3, estimateUnits[i]),
+                       fieldToolTip(tr("Initial estimate, %1").arg(axes()[i]),
+                                    QStringLiteral("filter.initial_estimate[%1]").arg(i),
+                                    tr("The filter's initial state x̂₀, used with \"Explicit values\"."),
+                                    isPosition ? validText(field(SchemaObject::Filter, "initial_estimate"), kShownKm)
+                                               : tr("any finite number"),
+                                    paperText(field(SchemaObject::Filter, "initial_estimate"))));
         b->bindNumber(
             box, tr("initial estimate %1").arg(axes()[i]),
             [i](Scenario &s) -> std::optional<double> {
@@ -112,24 +118,28 @@ void FilterPanel::addInitialEstimate(FormSection &filter, ScenarioBinder *b)
 void FilterPanel::addNoiseAndCovariance(FormSection &filter, ScenarioBinder *b)
 {
     for (int i = 0; i < 4; ++i) {
-        auto *q = filter.row(QStringLiteral("filter.process_noise.%1").arg(i), tr("Q %1").arg(axes()[i]),
-                             makeNumber(0.0, 1e12, 4, varianceUnits()[i]),
-                             fieldToolTip(tr("Filter process noise, %1").arg(axes()[i]),
-                                          QStringLiteral("filter.process_noise[%1]").arg(i),
-                                          tr("Diagonal of the Q the filter assumes per step (may differ from the "
-                                             "targets' true Q, to study mismatch)."),
-                                          tr("≥ 0 %1").arg(varianceUnits()[i]), tr("Q = diag(50, 50, 3, 3)")));
+        auto *q = filter.row(
+            QStringLiteral("filter.process_noise.%1").arg(i), tr("Q %1").arg(axes()[i]),
+            makeNumber(field(SchemaObject::Filter, "process_noise"), 4, Shown{varianceUnits()[i], 0, 1e12}),
+            fieldToolTip(tr("Filter process noise, %1").arg(axes()[i]),
+                         QStringLiteral("filter.process_noise[%1]").arg(i),
+                         tr("Diagonal of the Q the filter assumes per step (may differ from the "
+                            "targets' true Q, to study mismatch)."),
+                         validText(field(SchemaObject::Filter, "process_noise"), Shown{varianceUnits()[i], 0, 1e12}),
+                         paperText(field(SchemaObject::Filter, "process_noise"))));
         b->bindNumber(q, tr("filter process noise %1").arg(axes()[i]),
                       [i](Scenario &s) { return &s.filter.processNoise[i]; });
     }
     for (int i = 0; i < 4; ++i) {
-        auto *p = filter.row(QStringLiteral("filter.initial_covariance.%1").arg(i), tr("P₀ %1").arg(axes()[i]),
-                             makeNumber(0.0, 1e12, 4, varianceUnits()[i]),
-                             fieldToolTip(tr("Initial covariance, %1").arg(axes()[i]),
-                                          QStringLiteral("filter.initial_covariance[%1]").arg(i),
-                                          tr("Diagonal of P₀|₀, the filter's initial uncertainty (and the spread of a "
-                                             "perturbed start)."),
-                                          tr("> 0 %1").arg(varianceUnits()[i]), tr("P₀ = I")));
+        auto *p = filter.row(
+            QStringLiteral("filter.initial_covariance.%1").arg(i), tr("P₀ %1").arg(axes()[i]),
+            makeNumber(field(SchemaObject::Filter, "initial_covariance"), 4, Shown{varianceUnits()[i], 0, 1e12}),
+            fieldToolTip(
+                tr("Initial covariance, %1").arg(axes()[i]), QStringLiteral("filter.initial_covariance[%1]").arg(i),
+                tr("Diagonal of P₀|₀, the filter's initial uncertainty (and the spread of a "
+                   "perturbed start)."),
+                validText(field(SchemaObject::Filter, "initial_covariance"), Shown{varianceUnits()[i], 0, 1e12}),
+                paperText(field(SchemaObject::Filter, "initial_covariance"))));
         b->bindNumber(p, tr("initial covariance %1").arg(axes()[i]),
                       [i](Scenario &s) { return &s.filter.initialCovariance[i]; });
     }

@@ -1,6 +1,7 @@
 #include "HeadingPolicyPanel.h"
 
 #include "PanelSupport.h"
+#include "SchemaFields.h"
 #include "PolicyPanel.h"
 #include "StateAxes.h"
 #include "policy/PolicyRegistry.h"
@@ -39,17 +40,11 @@ bool isKnownPolicy(const std::string &name)
     return name == "ecm" || name == "mii" || name == "mia" || name == "random" || name == "fixed";
 }
 
+// The solver's name in the file (the combo box's data).
 QString solverKey(SolverKind kind)
 {
-    switch (kind) {
-    case SolverKind::Grid:
-        return QStringLiteral("grid");
-    case SolverKind::QuasiNewton:
-        return QStringLiteral("quasi-newton");
-    case SolverKind::Auto:
-        break;
-    }
-    return QStringLiteral("auto");
+    const std::string_view name = scenariofile::nameOf(kind);
+    return QString::fromLatin1(name.data(), static_cast<qsizetype>(name.size()));
 }
 
 } // namespace
@@ -100,23 +95,23 @@ void HeadingPolicyPanel::addSearchSettings(FormSection &policy, ScenarioBinder *
                                            tr("How ECM and MII search the headings: an exhaustive grid over each UAV's "
                                               "turn range, or bound-constrained quasi-Newton with the analytic "
                                               "gradient. Auto: the grid up to 2 mobile UAVs, quasi-Newton above."),
-                                           tr("grid, quasi-newton or auto"), tr("grid (low dimension)")));
-    m_solver->addItem(tr("Auto"), QStringLiteral("auto"));
-    m_solver->addItem(tr("Grid (exhaustive)"), QStringLiteral("grid"));
-    m_solver->addItem(tr("Quasi-Newton (gradient)"), QStringLiteral("quasi-newton"));
+                                           tr("grid, quasi-newton or auto"),
+                                           paperText(field(SchemaObject::Policy, "solver"))));
+    m_solver->addItem(tr("Auto"), solverKey(SolverKind::Auto));
+    m_solver->addItem(tr("Grid (exhaustive)"), solverKey(SolverKind::Grid));
+    m_solver->addItem(tr("Quasi-Newton (gradient)"), solverKey(SolverKind::QuasiNewton));
     b->bindChoice(
         m_solver, tr("solver"), [](Scenario &s) -> QVariant { return solverKey(s.policy.solver); },
         [](Scenario &s, const QVariant &v) {
-            const QString k = v.toString();
-            s.policy.solver = k == QLatin1String("grid")           ? SolverKind::Grid
-                              : k == QLatin1String("quasi-newton") ? SolverKind::QuasiNewton
-                                                                   : SolverKind::Auto;
+            s.policy.solver = scenariofile::solverNamed(v.toString().toStdString()).value_or(SolverKind::Auto);
         });
-    m_grid = policy.row(QStringLiteral("policy.grid_points"), tr("Grid points"), makeInteger(2, 721, tr("per UAV")),
-                            fieldToolTip(tr("Grid points"), QStringLiteral("policy.grid_points"),
-                                         tr("Headings G tried per mobile UAV across ± its turn limit. The grid "
-                                            "evaluates G^N points for N mobile UAVs."),
-                                         tr("an integer in [2, 721]; with the grid solver G^N ≤ 1e7"), tr("41")));
+    m_grid = policy.row(QStringLiteral("policy.grid_points"), tr("Grid points"),
+                        makeInteger(field(SchemaObject::Policy, "grid_points"), tr("per UAV")),
+                        fieldToolTip(tr("Grid points"), QStringLiteral("policy.grid_points"),
+                                     tr("Headings G tried per mobile UAV across ± its turn limit. The grid "
+                                        "evaluates G^N points for N mobile UAVs."),
+                                     validText(field(SchemaObject::Policy, "grid_points"), Shown{}),
+                                     paperText(field(SchemaObject::Policy, "grid_points"))));
     b->bindInteger(m_grid, tr("grid points"), [](Scenario &s) { return &s.policy.gridPoints; });
 }
 
@@ -128,7 +123,8 @@ void HeadingPolicyPanel::addMiaSamples(FormSection &policy, ScenarioBinder *b, Q
     samplesLayout->setContentsMargins(0, 0, 0, 0);
     m_samplesAuto = new QCheckBox(tr("Auto"));
     m_samplesAuto->setObjectName(QStringLiteral("policy.mia_samples.auto"));
-    m_samples = makeInteger(1, 1000);
+    // From 1: the least valid count depends on the transmitters, and the validator says so.
+    m_samples = makeInteger(1, static_cast<int>(field(SchemaObject::Policy, "mia_samples").range.hi));
     m_samples->setObjectName(QStringLiteral("policy.mia_samples"));
     samplesLayout->addWidget(m_samplesAuto);
     samplesLayout->addWidget(m_samples, 1);
@@ -150,21 +146,24 @@ void HeadingPolicyPanel::addMiaSamples(FormSection &policy, ScenarioBinder *b, Q
 
 void HeadingPolicyPanel::addStandoffAndHorizon(FormSection &policy, ScenarioBinder *b)
 {
-    m_standoff =
-        policy.row(QStringLiteral("policy.standoff_m"), tr("Standoff"), makeNumber(0.0, 1e4, 3, tr("km"), 0.5),
-                   fieldToolTip(tr("Standoff distance"), QStringLiteral("policy.standoff_m"),
-                                tr("Minimum distance d_min between each UAV's next position and the "
-                                   "predicted target, for the optimising policies (MODEL.md 7.6). 0 is "
-                                   "off. Keeps UAVs from overflying the target, where the EKF can "
-                                   "diverge. Shown in km (the file stores metres)."),
-                                tr("≥ 0 km"), tr("0 (off); 2 km avoids divergence")));
+    m_standoff = policy.row(QStringLiteral("policy.standoff_m"), tr("Standoff"),
+                            makeNumber(field(SchemaObject::Policy, "standoff_m"), 3, Shown{tr("km"), 3, 1e4}, 0.5),
+                            fieldToolTip(tr("Standoff distance"), QStringLiteral("policy.standoff_m"),
+                                         tr("Minimum distance d_min between each UAV's next position and the "
+                                            "predicted target, for the optimising policies (MODEL.md 7.6). 0 is "
+                                            "off. Keeps UAVs from overflying the target, where the EKF can "
+                                            "diverge. Shown in km (the file stores metres)."),
+                                         validText(field(SchemaObject::Policy, "standoff_m"), Shown{tr("km"), 3, 1e4}),
+                                         paperText(field(SchemaObject::Policy, "standoff_m"))));
     b->bindNumber(
         m_standoff, tr("standoff"), [](Scenario &s) { return &s.policy.standoffM; }, 3);
-    auto *horizon = policy.row(QStringLiteral("policy.horizon_steps"), tr("Horizon steps"), makeInteger(1, 1000),
+    auto *horizon = policy.row(QStringLiteral("policy.horizon_steps"), tr("Horizon steps"),
+                               makeInteger(field(SchemaObject::Policy, "horizon_steps")),
                                fieldToolTip(tr("Receding horizon"), QStringLiteral("policy.horizon_steps"),
                                             tr("Steps ahead ECM would plan over (MODEL.md 7.7). Not implemented yet, "
                                                "so it stays 1."),
-                                            tr("1"), tr("1")));
+                                            validText(field(SchemaObject::Policy, "horizon_steps"), Shown{}),
+                                            paperText(field(SchemaObject::Policy, "horizon_steps"))));
     horizon->setEnabled(false);
     b->bindInteger(horizon, tr("horizon"), [](Scenario &s) { return &s.policy.horizonSteps; });
 }
@@ -174,14 +173,15 @@ QGroupBox *HeadingPolicyPanel::addEcmWeights(ScenarioBinder *b, QList<QLabel *> 
     FormSection weights(tr("ECM weights W"), alignedLabels);
     weights.group()->setObjectName(QStringLiteral("policy.ecm_weights"));
     for (int i = 0; i < 4; ++i) {
-        auto *w = weights.row(QStringLiteral("policy.ecm_weights.%1").arg(i), tr("Weight %1").arg(axes()[i]),
-                              makeNumber(0.0, 1e6, 4, QString(), 0.1),
-                              fieldToolTip(tr("ECM weight, %1").arg(axes()[i]),
-                                           QStringLiteral("policy.ecm_weights[%1]").arg(i),
-                                           tr("Diagonal of W in ECM's cost tr(W P): weighs the %1 error against the "
-                                              "others (position against velocity).")
-                                               .arg(axes()[i]),
-                                           tr("≥ 0, not all four 0"), tr("W = diag(1, 1, 1, 1)")));
+        auto *w = weights.row(
+            QStringLiteral("policy.ecm_weights.%1").arg(i), tr("Weight %1").arg(axes()[i]),
+            makeNumber(field(SchemaObject::Policy, "ecm_weights"), 4, Shown{QString(), 0, 1e6}, 0.1),
+            fieldToolTip(tr("ECM weight, %1").arg(axes()[i]), QStringLiteral("policy.ecm_weights[%1]").arg(i),
+                         tr("Diagonal of W in ECM's cost tr(W P): weighs the %1 error against the "
+                            "others (position against velocity).")
+                             .arg(axes()[i]),
+                         validText(field(SchemaObject::Policy, "ecm_weights"), Shown{QString(), 0, 1e6}),
+                         paperText(field(SchemaObject::Policy, "ecm_weights"))));
         b->bindNumber(w, tr("ECM weight %1").arg(axes()[i]), [i](Scenario &s) { return &s.policy.ecmWeights[i]; });
     }
     m_weights = weights.group();

@@ -1,6 +1,7 @@
 #include "MeasurementPanel.h"
 
 #include "PanelSupport.h"
+#include "SchemaFields.h"
 
 #include <QCheckBox>
 #include <QGroupBox>
@@ -23,16 +24,20 @@ MeasurementPanel::MeasurementPanel(ScenarioBinder *b, QList<QLabel *> *alignedLa
                                               tr("Delay: each channel measures its bistatic delay and Doppler (paper "
                                                  "eq. 1). TDOA: delays relative to the direct path (paper footnote 1, "
                                                  "MODEL.md sec. 4)."),
-                                              tr("delay or tdoa"), tr("delay")));
-    kind->addItem(tr("Delay and Doppler"), QStringLiteral("delay"));
-    kind->addItem(tr("TDOA and Doppler"), QStringLiteral("tdoa"));
+                                              tr("delay or tdoa"),
+                                              paperText(field(SchemaObject::Measurement, "kind"))));
+    // The combo box's data: the kind's name in the file.
+    const auto key = [](MeasurementKind k) {
+        const std::string_view name = scenariofile::nameOf(k);
+        return QString::fromLatin1(name.data(), static_cast<qsizetype>(name.size()));
+    };
+    kind->addItem(tr("Delay and Doppler"), key(MeasurementKind::Delay));
+    kind->addItem(tr("TDOA and Doppler"), key(MeasurementKind::Tdoa));
     b->bindChoice(
-        kind, tr("measurement kind"),
-        [](Scenario &s) -> QVariant {
-            return s.measurement.kind == MeasurementKind::Tdoa ? QStringLiteral("tdoa") : QStringLiteral("delay");
-        },
+        kind, tr("measurement kind"), [key](Scenario &s) -> QVariant { return key(s.measurement.kind); },
         [](Scenario &s, const QVariant &v) {
-            s.measurement.kind = v.toString() == QLatin1String("tdoa") ? MeasurementKind::Tdoa : MeasurementKind::Delay;
+            s.measurement.kind =
+                scenariofile::measurementKindNamed(v.toString().toStdString()).value_or(MeasurementKind::Delay);
         });
     auto *noise = measurement.row(QStringLiteral("measurement.noise"), tr("Noise"), new QCheckBox(tr("On")),
                                   fieldToolTip(tr("Measurement noise"), QStringLiteral("measurement.noise"),
@@ -41,24 +46,31 @@ MeasurementPanel::MeasurementPanel(ScenarioBinder *b, QList<QLabel *> *alignedLa
                                                tr("true or false"), tr("true")));
     b->bindBool(noise, tr("measurement noise"), [](Scenario &s) { return &s.measurement.noise; });
     auto *floorDelay = measurement.row(
-        QStringLiteral("measurement.floor_delay_s"), tr("Delay floor"), makeNumber(0.0, 1e9, 4, tr("ns"), 0.1),
+        QStringLiteral("measurement.floor_delay_s"), tr("Delay floor"),
+        makeNumber(field(SchemaObject::Measurement, "floor_delay_s"), 4, Shown{tr("ns"), -9, 1e9}, 0.1),
         fieldToolTip(tr("Delay accuracy floor"), QStringLiteral("measurement.floor_delay_s"),
                      tr("Smallest delay standard deviation, whatever the SNR. Shown in "
                         "ns (the file stores seconds)."),
-                     tr("≥ 0 ns"), tr("0 (none)")));
+                     validText(field(SchemaObject::Measurement, "floor_delay_s"), Shown{tr("ns"), -9, 1e9}),
+                     paperText(field(SchemaObject::Measurement, "floor_delay_s"))));
     b->bindNumber(
         floorDelay, tr("delay floor"), [](Scenario &s) { return &s.measurement.floorDelayS; }, -9);
     auto *floorDoppler = measurement.row(
-        QStringLiteral("measurement.floor_doppler_hz"), tr("Doppler floor"), makeNumber(0.0, 1e6, 4, tr("Hz"), 0.1),
+        QStringLiteral("measurement.floor_doppler_hz"), tr("Doppler floor"),
+        makeNumber(field(SchemaObject::Measurement, "floor_doppler_hz"), 4, Shown{tr("Hz"), 0, 1e6}, 0.1),
         fieldToolTip(tr("Doppler accuracy floor"), QStringLiteral("measurement.floor_doppler_hz"),
-                     tr("Smallest Doppler standard deviation, whatever the SNR."), tr("≥ 0 Hz"), tr("0 (none)")));
+                     tr("Smallest Doppler standard deviation, whatever the SNR."),
+                     validText(field(SchemaObject::Measurement, "floor_doppler_hz"), Shown{tr("Hz"), 0, 1e6}),
+                     paperText(field(SchemaObject::Measurement, "floor_doppler_hz"))));
     b->bindNumber(floorDoppler, tr("Doppler floor"), [](Scenario &s) { return &s.measurement.floorDopplerHz; });
     auto *temperature = measurement.row(
-        QStringLiteral("environment.noise_temperature_k"), tr("Noise temp."), makeNumber(0.0, 1e4, 2, tr("K"), 10.0),
+        QStringLiteral("environment.noise_temperature_k"), tr("Noise temp."),
+        makeNumber(field(SchemaObject::Environment, "noise_temperature_k"), 2, Shown{tr("K"), 0, 1e4}, 10.0),
         fieldToolTip(tr("Noise temperature"), QStringLiteral("environment.noise_temperature_k"),
                      tr("Reference temperature T₀ of the receivers' thermal noise "
                         "k T₀ B F."),
-                     tr("(0, 10 000] K"), tr("290 K")));
+                     validText(field(SchemaObject::Environment, "noise_temperature_k"), Shown{tr("K"), 0, 1e4}),
+                     paperText(field(SchemaObject::Environment, "noise_temperature_k"))));
     b->bindNumber(temperature, tr("noise temperature"), [](Scenario &s) { return &s.noiseTemperatureK; });
     layout->addWidget(measurement.group());
 }

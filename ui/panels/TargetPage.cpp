@@ -2,6 +2,7 @@
 
 #include "EntityFields.h"
 #include "PanelSupport.h"
+#include "SchemaFields.h"
 #include "PropertyEditor.h"
 #include "StateAxes.h"
 
@@ -27,12 +28,12 @@ QGroupBox *identitySection(ScenarioBinder *b, const std::function<Target *(Scena
     b->bindText(name, tr("name"), member(lookup, &Target::name));
     auto *px = identity.row(
         QStringLiteral("target.position_m.x"), tr("Position x"),
-        makeNumber(-kPositionLimitKm, kPositionLimitKm, 3, tr("km")),
+        makeNumber(field(SchemaObject::Target, "position_m"), 3, Shown{tr("km"), 3, 1e4}),
         positionTip(QStringLiteral("x"), QStringLiteral("position_m[0]"), tr("the target's start"), tr("0 km")));
     b->bindNumber(px, tr("position x"), component(lookup, &Target::positionM, 0), 3);
     auto *py = identity.row(
         QStringLiteral("target.position_m.y"), tr("Position y"),
-        makeNumber(-kPositionLimitKm, kPositionLimitKm, 3, tr("km")),
+        makeNumber(field(SchemaObject::Target, "position_m"), 3, Shown{tr("km"), 3, 1e4}),
         positionTip(QStringLiteral("y"), QStringLiteral("position_m[1]"), tr("the target's start"), tr("50 km")));
     b->bindNumber(py, tr("position y"), component(lookup, &Target::positionM, 1), 3);
     return identity.group();
@@ -43,26 +44,34 @@ QGroupBox *motionSection(ScenarioBinder *b, const std::function<Target *(Scenari
 {
     FormSection motion(tr("Motion and signature"), labels);
     auto *heading =
-        motion.row(QStringLiteral("target.heading_deg"), tr("Heading"), makeNumber(-360.0, 360.0, 2, tr("°"), 5.0),
+        motion.row(QStringLiteral("target.heading_deg"), tr("Heading"),
+                   makeNumber(field(SchemaObject::Target, "heading_deg"), 2, Shown{tr("°"), 0, 360.0}, 5.0),
                    fieldToolTip(tr("Initial heading"), QStringLiteral("heading_deg"),
                                 tr("Course at the start, in degrees counter-clockwise from east. The target "
                                    "then moves with near-constant velocity (random accelerations of Q)."),
-                                tr("any angle"), tr("85°")));
+                                validText(field(SchemaObject::Target, "heading_deg"), Shown{tr("°"), 0, 360.0}),
+                                paperText(field(SchemaObject::Target, "heading_deg"))));
     b->bindNumber(heading, tr("heading"), member(lookup, &Target::headingDeg));
-    auto *speed = motion.row(QStringLiteral("target.speed_mps"), tr("Speed"), makeNumber(0.0, 1e4, 3, tr("m/s")),
+    auto *speed = motion.row(QStringLiteral("target.speed_mps"), tr("Speed"),
+                             makeNumber(field(SchemaObject::Target, "speed_mps"), 3, Shown{tr("m/s"), 0, 1e4}),
                              fieldToolTip(tr("Initial speed"), QStringLiteral("speed_mps"), tr("Speed at the start."),
-                                          tr("[0, 10 000] m/s"), tr("100 m/s")));
+                                          validText(field(SchemaObject::Target, "speed_mps"), Shown{tr("m/s"), 0, 1e4}),
+                                          paperText(field(SchemaObject::Target, "speed_mps"))));
     b->bindNumber(speed, tr("speed"), member(lookup, &Target::speedMps));
-    auto *rcs = motion.row(QStringLiteral("target.rcs_m2"), tr("RCS"), makeNumber(0.0, 1e6, 3, tr("m²")),
+    auto *rcs = motion.row(QStringLiteral("target.rcs_m2"), tr("RCS"),
+                           makeNumber(field(SchemaObject::Target, "rcs_m2"), 3, Shown{tr("m²"), 0, 1e6}),
                            fieldToolTip(tr("Radar cross-section"), QStringLiteral("rcs_m2"),
-                                        tr("Bistatic radar cross-section σ, taken as constant."), tr("(0, 1e6] m²"),
-                                        tr("100 m²")));
+                                        tr("Bistatic radar cross-section σ, taken as constant."),
+                                        validText(field(SchemaObject::Target, "rcs_m2"), Shown{tr("m²"), 0, 1e6}),
+                                        paperText(field(SchemaObject::Target, "rcs_m2"))));
     b->bindNumber(rcs, tr("RCS"), member(lookup, &Target::rcsM2));
-    auto *weight = motion.row(QStringLiteral("target.weight"), tr("Weight"), makeNumber(0.0, 1e6, 3, QString(), 0.1),
+    auto *weight = motion.row(QStringLiteral("target.weight"), tr("Weight"),
+                              makeNumber(field(SchemaObject::Target, "weight"), 3, Shown{QString(), 0, 1e6}, 0.1),
                               fieldToolTip(tr("Weight"), QStringLiteral("weight"),
                                            tr("Weight w_t of this target in the policy's cost when several targets are "
                                               "tracked (MODEL.md sec. 8)."),
-                                           tr("> 0"), tr("1 (one target)")));
+                                           validText(field(SchemaObject::Target, "weight"), Shown{QString(), 0, 1e6}),
+                                           paperText(field(SchemaObject::Target, "weight"))));
     b->bindNumber(weight, tr("weight"), member(lookup, &Target::weight));
     return motion.group();
 }
@@ -73,14 +82,14 @@ QGroupBox *processNoiseSection(ScenarioBinder *b, const std::function<Target *(S
     FormSection noise(tr("True process noise Q per step"), labels);
     const QStringList paperQ{QStringLiteral("50"), QStringLiteral("50"), QStringLiteral("3"), QStringLiteral("3")};
     for (int i = 0; i < 4; ++i) {
-        auto *q =
-            noise.row(QStringLiteral("target.process_noise.%1").arg(i), tr("Q %1").arg(axes()[i]),
-                      makeNumber(0.0, 1e12, 4, varianceUnits()[i]),
-                      fieldToolTip(tr("Process noise, %1").arg(axes()[i]), QStringLiteral("process_noise[%1]").arg(i),
-                                   tr("Diagonal entry of the covariance Q of the random accelerations that move "
-                                      "the true target each step (state order x, y, vx, vy)."),
-                                   tr("≥ 0 %1").arg(varianceUnits()[i]),
-                                   tr("Q = diag(50, 50, 3, 3): %1 %2").arg(paperQ[i], varianceUnits()[i])));
+        auto *q = noise.row(
+            QStringLiteral("target.process_noise.%1").arg(i), tr("Q %1").arg(axes()[i]),
+            makeNumber(field(SchemaObject::Target, "process_noise"), 4, Shown{varianceUnits()[i], 0, 1e12}),
+            fieldToolTip(tr("Process noise, %1").arg(axes()[i]), QStringLiteral("process_noise[%1]").arg(i),
+                         tr("Diagonal entry of the covariance Q of the random accelerations that move "
+                            "the true target each step (state order x, y, vx, vy)."),
+                         validText(field(SchemaObject::Target, "process_noise"), Shown{varianceUnits()[i], 0, 1e12}),
+                         paperText(field(SchemaObject::Target, "process_noise"))));
         b->bindNumber(q, tr("process noise %1").arg(axes()[i]), component(lookup, &Target::processNoise, i));
     }
     return noise.group();
@@ -146,12 +155,14 @@ QGroupBox *initialEstimateSection(ScenarioBinder *b, const std::function<Target 
         const bool isPosition = i < 2;
         auto *box = estimate.row(
             QStringLiteral("target.initial_estimate.%1").arg(i), tr("Estimate %1").arg(axes()[i]),
-            isPosition ? makeNumber(-kPositionLimitKm, kPositionLimitKm, 3, estimateUnits[i])
+            isPosition ? makeNumber(field(SchemaObject::Target, "initial_estimate"), 3, kShownKm)
                        : makeNumber(-1e5, 1e5, 3, estimateUnits[i]),
             fieldToolTip(tr("Initial estimate, %1").arg(axes()[i]), QStringLiteral("initial_estimate[%1]").arg(i),
                          tr("The filter's initial state x̂₀ for this target, used with \"Explicit "
                             "values\"; otherwise shows where the filter starts (its mean)."),
-                         isPosition ? tr("|%1| ≤ 10 000 km").arg(axes()[i]) : tr("any finite number")));
+                         isPosition ? validText(field(SchemaObject::Target, "initial_estimate"), kShownKm)
+                                    : tr("any finite number"),
+                         paperText(field(SchemaObject::Target, "initial_estimate"))));
         b->bindNumber(
             box, tr("initial estimate %1").arg(axes()[i]),
             [lookup, i](Scenario &s) -> std::optional<double> {

@@ -1,6 +1,7 @@
 #include "TimePanel.h"
 
 #include "PanelSupport.h"
+#include "SchemaFields.h"
 
 #include <QGroupBox>
 #include <QLabel>
@@ -21,15 +22,19 @@ TimePanel::TimePanel(ScenarioBinder *b, QList<QLabel *> *alignedLabels, QWidget 
     QList<QLabel *> &labels = *alignedLabels;
 
     FormSection time(tr("Time"), &labels);
-    auto *step = time.row(QStringLiteral("time.step_s"), tr("Time step"), makeNumber(0.0, 60.0, 3, tr("s"), 0.5),
+    auto *step = time.row(QStringLiteral("time.step_s"), tr("Time step"),
+                          makeNumber(field(SchemaObject::Time, "step_s"), 3, Shown{tr("s"), 0, 60.0}, 0.5),
                           fieldToolTip(tr("Time step"), QStringLiteral("time.step_s"),
                                        tr("Δt between decisions and measurements."),
-                                       tr("(0, 60] s; the duration must be a whole number of steps"), tr("1 s")));
+                                       validText(field(SchemaObject::Time, "step_s"), Shown{tr("s"), 0, 60.0}),
+                                       paperText(field(SchemaObject::Time, "step_s"))));
     b->bindNumber(step, tr("time step"), [](Scenario &s) { return &s.time.stepS; });
     auto *duration =
-        time.row(QStringLiteral("time.duration_s"), tr("Duration"), makeNumber(0.0, 1e8, 3, tr("s"), 100.0),
+        time.row(QStringLiteral("time.duration_s"), tr("Duration"),
+                 makeNumber(field(SchemaObject::Time, "duration_s"), 3, Shown{tr("s"), 0, 1e8}, 100.0),
                  fieldToolTip(tr("Duration"), QStringLiteral("time.duration_s"), tr("Simulated time of a run."),
-                              tr("> 0 s, a whole number of at most 1 000 000 steps"), tr("1500 s")));
+                              validText(field(SchemaObject::Time, "duration_s"), Shown{tr("s"), 0, 1e8}),
+                              paperText(field(SchemaObject::Time, "duration_s"))));
     b->bindNumber(duration, tr("duration"), [](Scenario &s) { return &s.time.durationS; });
     auto *steps = time.row(QStringLiteral("time.steps"), tr("Steps"), new QLabel,
                            fieldToolTip(tr("Steps"), QStringLiteral("duration_s / step_s"),

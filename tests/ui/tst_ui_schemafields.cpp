@@ -1,0 +1,113 @@
+// The panels' number fields take their ranges and tooltips from the scenario schema
+// (ui/panels/SchemaFields): every spin box named after a schema field has the schema's bounds in
+// the unit its suffix shows, and its tooltip gives the schema's paper value.
+#include "ScenarioDocument.h"
+#include "TestSupport.h"
+#include "panels/PolicyPanel.h"
+#include "panels/PropertyEditor.h"
+#include "scenario/ScenarioSchema.h"
+
+#include <QAbstractSpinBox>
+#include <QDoubleSpinBox>
+#include <QSpinBox>
+#include <QTest>
+
+#include <cmath>
+#include <memory>
+#include <optional>
+
+using namespace msts;
+using namespace msts::ui;
+using scenariofile::FieldSchema;
+using scenariofile::SchemaObject;
+
+namespace {
+
+// "receiver.gain_db" -> the receivers' gain_db; "policy.grid_points" -> policy.grid_points;
+// "transmitter.position_m.x" -> position_m. Other names (rows that are not fields): none.
+const FieldSchema *fieldNamed(const QString &name)
+{
+    const QStringList parts = name.split(QLatin1Char('.'));
+    if (parts.size() < 2)
+        return nullptr;
+    static const QHash<QString, SchemaObject> objects{
+        {QStringLiteral("transmitter"), SchemaObject::Transmitter}, {QStringLiteral("receiver"), SchemaObject::Receiver},
+        {QStringLiteral("target"), SchemaObject::Target},           {QStringLiteral("time"), SchemaObject::Time},
+        {QStringLiteral("environment"), SchemaObject::Environment}, {QStringLiteral("measurement"), SchemaObject::Measurement},
+        {QStringLiteral("filter"), SchemaObject::Filter},           {QStringLiteral("policy"), SchemaObject::Policy},
+        {QStringLiteral("metrics"), SchemaObject::Metrics}};
+    if (!objects.contains(parts[0]))
+        return nullptr;
+    for (const FieldSchema &f : scenariofile::scenarioSchema())
+        if (f.object == objects[parts[0]] && QString::fromLatin1(f.key.data(), qsizetype(f.key.size())) == parts[1])
+            return &f;
+    return nullptr;
+}
+
+// The power of ten a suffix shows the file's unit in (km for metres: 3), written here once more,
+// independently of the panels.
+std::optional<int> exponentOf(const QString &suffix, const FieldSchema &f)
+{
+    const QString s = suffix.trimmed();
+    if (s == QStringLiteral("km"))
+        return 3;
+    if (s == QStringLiteral("GHz"))
+        return 9;
+    if (s == QStringLiteral("ms"))
+        return -3;
+    if (s == QStringLiteral("ns"))
+        return -9;
+    if (s.isEmpty() || s == QString::fromLatin1(f.unit.data(), qsizetype(f.unit.size())) || s.startsWith(QChar(0x00B0)) ||
+        s == QStringLiteral("m²") || s == QStringLiteral("per UAV") || s.contains(QStringLiteral("m²/s")))
+        return 0;
+    return std::nullopt;
+}
+
+} // namespace
+
+class TestUiSchemaFields : public QObject {
+    Q_OBJECT
+private slots:
+    void boundsAndTooltipsAreTheSchemas();
+};
+
+void TestUiSchemaFields::boundsAndTooltipsAreTheSchemas()
+{
+    ScenarioDocument document;
+    document.reset(test::paperScenario());
+    PropertyEditor editor(&document);
+    PolicyPanel policy(&document);
+    int checked = 0;
+    for (QWidget *root : {static_cast<QWidget *>(&editor), static_cast<QWidget *>(&policy)}) {
+        for (QAbstractSpinBox *box : root->findChildren<QAbstractSpinBox *>()) {
+            const FieldSchema *f = fieldNamed(box->objectName());
+            if (!f || f->key == "mia_samples" || f->key == "initial_estimate")
+                continue; // MIA's least count depends on M; an estimate's velocity is unbounded
+            double lo = 0, hi = 0;
+            QString suffix;
+            if (auto *d = qobject_cast<QDoubleSpinBox *>(box)) {
+                lo = d->minimum(), hi = d->maximum(), suffix = d->suffix();
+            } else if (auto *i = qobject_cast<QSpinBox *>(box)) {
+                lo = i->minimum(), hi = i->maximum(), suffix = i->suffix();
+            }
+            const std::optional<int> exponent = exponentOf(suffix, *f);
+            QVERIFY2(exponent, qPrintable(box->objectName() + ": unexpected suffix " + suffix));
+            const double scale = std::pow(10.0, *exponent);
+            if (std::isfinite(f->range.lo))
+                QVERIFY2(std::abs(lo - f->range.lo / scale) <= 1e-9 * std::max(1.0, std::abs(lo)),
+                         qPrintable(box->objectName() + QStringLiteral(": minimum %1").arg(lo)));
+            if (std::isfinite(f->range.hi))
+                QVERIFY2(std::abs(hi - f->range.hi / scale) <= 1e-9 * std::max(1.0, std::abs(hi)),
+                         qPrintable(box->objectName() + QStringLiteral(": maximum %1").arg(hi)));
+            // (a position's paper value is given per axis: "x = 10 km" and "y = 20 km")
+            const QString paper = QString::fromUtf8(f->paper.data(), qsizetype(f->paper.size()));
+            QVERIFY2(f->type == scenariofile::FieldType::Point || box->toolTip().contains(paper),
+                     qPrintable(box->objectName() + ": " + box->toolTip()));
+            ++checked;
+        }
+    }
+    QVERIFY2(checked >= 35, qPrintable(QString::number(checked))); // every number row of the panels
+}
+
+QTEST_MAIN(TestUiSchemaFields)
+#include "tst_ui_schemafields.moc"
