@@ -245,7 +245,16 @@ ScenarioLoadResult loadScenarioFile(const std::string &path, const std::vector<s
 
 std::vector<ScenarioError> validateScenario(const Scenario &scenario)
 {
-    return parseScenario(serializeScenario(scenario), "scenario").errors;
+    // The reader's checks on the scenario's values as JSON, without writing text and scanning it:
+    // the same rules as a file's, so the same messages (with no line: there is no file).
+    const ReadScenario read = readScenario(scenarioToJson(scenario), scenario.name);
+    std::vector<ScenarioError> errors;
+    for (const Issue &issue : read.issues)
+        errors.push_back({"scenario: " + issue.path + ": " + issue.message, issue.path, 0});
+    if (read.unlisted > 0)
+        errors.push_back(plainError("scenario: " + std::to_string(read.unlisted) + " more error" +
+                                    (read.unlisted == 1 ? "" : "s") + " not listed"));
+    return errors;
 }
 
 bool saveScenarioFile(const Scenario &scenario, const std::string &path, std::string *error)
