@@ -21,7 +21,7 @@ msts_layer(filter msts_radar)
 msts_layer(policy msts_filter)
 target_link_libraries(msts_policy PRIVATE NLopt::nlopt)
 msts_layer(sim msts_policy)
-msts_layer(scenario msts_policy)
+msts_layer(scenario msts_model)
 msts_layer(output msts_sim msts_scenario)
 
 # Everything above, for the executables, the app and the tests.

@@ -4,6 +4,7 @@
 #include "Commands.h"
 #include "LoaderBench.h"
 #include "PolicyBench.h"
+#include "policy/PolicyRegistry.h"
 
 #include "scenario/ScenarioIo.h"
 
@@ -147,7 +148,7 @@ int benchCommand(const std::vector<std::string> &arguments)
                  + " not found near the executable or in the current folder; pass its path\n");
         return kExitUsage;
     }
-    const ScenarioLoadResult loaded = loadScenarioFile(path, args.all("set"));
+    const ScenarioLoadResult loaded = loadScenarioFile(path, policyNames(), args.all("set"));
     if (!loaded.ok()) {
         printScenarioErrors(path, loaded);
         return kExitUsage;

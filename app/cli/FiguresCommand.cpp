@@ -150,7 +150,7 @@ int figuresCommand(const std::vector<std::string> &arguments)
         return usage(error);
 
     const std::string &path = args.positional.front();
-    const ScenarioLoadResult loaded = loadScenarioFile(path, overrides);
+    const ScenarioLoadResult loaded = loadScenarioFile(path, policyNames(), overrides);
     if (!loaded.ok()) {
         printScenarioErrors(path, loaded);
         return kExitUsage;

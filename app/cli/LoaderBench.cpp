@@ -1,6 +1,7 @@
 #include "LoaderBench.h"
 
 #include "CommandLine.h"
+#include "policy/PolicyRegistry.h"
 
 #include "scenario/ScenarioIo.h"
 
@@ -110,7 +111,7 @@ Measured measure(const LoaderCase &c)
         ::alarm(kChildTimeLimitS);
         std::string summary;
         try {
-            const ScenarioLoadResult r = loadScenarioFile(c.path);
+            const ScenarioLoadResult r = loadScenarioFile(c.path, policyNames());
             if (r.ok()) {
                 summary = "valid";
             } else {

@@ -139,7 +139,7 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
     if (!collectScenarioOverrides(args, overrides, error))
         return usage(error);
     const std::string &path = args.positional.front();
-    const ScenarioLoadResult loaded = loadScenarioFile(path, overrides);
+    const ScenarioLoadResult loaded = loadScenarioFile(path, policyNames(), overrides);
     if (!loaded.ok()) {
         printScenarioErrors(path, loaded);
         return kExitUsage;

@@ -112,7 +112,7 @@ int runCommand(const std::vector<std::string> &arguments)
         return kExitUsage;
     }
     const std::string &path = args.positional.front();
-    const ScenarioLoadResult loaded = loadScenarioFile(path, overrides);
+    const ScenarioLoadResult loaded = loadScenarioFile(path, policyNames(), overrides);
     if (!loaded.ok()) {
         printScenarioErrors(path, loaded);
         return kExitUsage;

@@ -1,6 +1,7 @@
 // msts validate: checks scenario files, printing every error (FORMATS.md "Validation").
 #include "CommandLine.h"
 #include "Commands.h"
+#include "policy/PolicyRegistry.h"
 
 #include "scenario/ScenarioIo.h"
 
@@ -38,7 +39,7 @@ int validateCommand(const std::vector<std::string> &arguments)
     }
     bool allValid = true;
     for (const std::string &path : args.positional) {
-        const ScenarioLoadResult result = loadScenarioFile(path, args.all("set"));
+        const ScenarioLoadResult result = loadScenarioFile(path, policyNames(), args.all("set"));
         if (result.ok()) {
             printOut(path + ": ok\n");
             continue;

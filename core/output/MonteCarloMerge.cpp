@@ -6,6 +6,7 @@
 #include "model/QtStrings.h"
 #include "output/ShardCsv.h"
 #include "output/ShardManifest.h"
+#include "policy/PolicyRegistry.h"
 #include "scenario/ScenarioIo.h"
 
 #include <QDir>
@@ -108,7 +109,7 @@ bool MonteCarloMerger::add(const std::string &dir)
     const std::int64_t seed = run.value(QStringLiteral("seed")).toInteger(-1);
 
     if (!m_started) {
-        const ScenarioLoadResult loaded = parseScenario(QJsonDocument(scenarioObject).toJson(), runFile);
+        const ScenarioLoadResult loaded = parseScenario(QJsonDocument(scenarioObject).toJson(), runFile, policyNames());
         if (!loaded.ok())
             return fail(loaded.errors.empty() ? runFile + ": invalid scenario" : loaded.errors.front().message);
         if (loaded.scenario->time.steps() != steps)

@@ -115,7 +115,7 @@ bool readBounded(const std::string &path, qsizetype limit, QByteArray &bytes, st
 
 // ---------------------------------------------------------------------------------------------
 
-ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sourceName,
+ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sourceName, const PolicyNames &policies,
                                  const std::vector<std::string> &overrides)
 {
     ScenarioLoadResult result;
@@ -180,7 +180,7 @@ ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sour
     applyOverrides(root, overrides, applied, overrideErrors);
 
     // 3. Validation.
-    ReadScenario reader = readScenario(root.toObject(), stemOf(sourceName));
+    ReadScenario reader = readScenario(root.toObject(), stemOf(sourceName), policies);
     Scenario &scenario = reader.scenario;
 
     std::vector<ScenarioError> fileErrors;
@@ -226,7 +226,8 @@ ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sour
     return result;
 }
 
-ScenarioLoadResult loadScenarioFile(const std::string &path, const std::vector<std::string> &overrides)
+ScenarioLoadResult loadScenarioFile(const std::string &path, const PolicyNames &policies,
+                                    const std::vector<std::string> &overrides)
 {
     if (QFileInfo(qs(path)).isDir()) {
         ScenarioLoadResult result;
@@ -240,14 +241,14 @@ ScenarioLoadResult loadScenarioFile(const std::string &path, const std::vector<s
         result.errors.push_back(plainError(std::move(error)));
         return result;
     }
-    return parseScenario(bytes, path, overrides);
+    return parseScenario(bytes, path, policies, overrides);
 }
 
-std::vector<ScenarioError> validateScenario(const Scenario &scenario)
+std::vector<ScenarioError> validateScenario(const Scenario &scenario, const PolicyNames &policies)
 {
     // The reader's checks on the scenario's values as JSON, without writing text and scanning it:
     // the same rules as a file's, so the same messages (with no line: there is no file).
-    const ReadScenario read = readScenario(scenarioToJson(scenario), scenario.name);
+    const ReadScenario read = readScenario(scenarioToJson(scenario), scenario.name, policies);
     std::vector<ScenarioError> errors;
     for (const Issue &issue : read.issues)
         errors.push_back({"scenario: " + issue.path + ": " + issue.message, issue.path, 0});

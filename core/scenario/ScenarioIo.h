@@ -24,6 +24,10 @@ struct ScenarioError {
     int line = 0;        // 1-based line in the file when known, else 0
 };
 
+// The heading policies `policy.name` may take, as messages list them: the caller's registry
+// (policyNames() of policy/PolicyRegistry.h), so that the file format does not depend on them.
+using PolicyNames = std::vector<std::string>;
+
 struct ScenarioLoadResult {
     std::optional<Scenario> scenario; // set exactly when there are no errors
     std::vector<ScenarioError> errors;
@@ -35,20 +39,20 @@ struct ScenarioLoadResult {
 // validation: KEY is like `policy.standoff_m`, `receivers[1].speed_mps` or `receivers.1.speed_mps`;
 // VALUE is read as JSON when it is a JSON value, else as a plain string (`policy.name=mii`).
 // A missing top-level `name` resolves to the file name without `.msts.json`.
-ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sourceName,
+ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sourceName, const PolicyNames &policies,
                                  const std::vector<std::string> &overrides = {});
 
 // Reads the file and parses it; an unreadable file is an error naming it, and so is one of more
 // than 64 MiB, counted as it is read (a pipe, a FIFO or a device such as /dev/zero reads until its
 // end or just past the limit). Time and memory are linear in the file (msts bench --loader).
-ScenarioLoadResult loadScenarioFile(const std::string &path,
+ScenarioLoadResult loadScenarioFile(const std::string &path, const PolicyNames &policies,
                                     const std::vector<std::string> &overrides = {});
 
 // The errors parseScenario would report for this scenario once saved (empty when it is valid),
 // found without writing it as text; for scenarios built in code or edited in the user interface.
 // Messages start with "scenario: " and the key path, e.g.
 //   "scenario: receivers[1].speed_mps: must be in (0, 1000] (got -3)"
-std::vector<ScenarioError> validateScenario(const Scenario &scenario);
+std::vector<ScenarioError> validateScenario(const Scenario &scenario, const PolicyNames &policies);
 
 // Every field, resolved (defaults filled in), keys exactly as FORMATS.md.
 QJsonObject scenarioToJson(const Scenario &scenario);

@@ -1,6 +1,5 @@
 #include "scenario/ScenarioReader.h"
 
-#include "policy/PolicyRegistry.h"
 #include "scenario/JsonScanner.h"
 #include "scenario/JsonText.h"
 #include "scenario/ScenarioSchema.h"
@@ -26,91 +25,91 @@ int listLimit(std::string_view key) { return static_cast<int>(field(O::Document,
 
 class ScenarioReader {
 public:
-    std::vector<Issue> issues; // the first kMaxListedErrors
-    std::size_t unlisted = 0;  // issues beyond those, only counted
+  explicit ScenarioReader(const std::vector<std::string> &policies) : m_policies(policies) {}
 
-    // Reads the whole document; the result is meaningful only when no issues were found.
-    Scenario read(const QJsonObject &root, const std::string &defaultName)
-    {
-        Scenario s;
-        if (!readHeader(root))
-            return s; // another format or version: the rest would only add noise
-        checkKeys(root, std::string(), keysOf(SchemaObject::Document));
+  std::vector<Issue> issues; // the first kMaxListedErrors
+  std::size_t unlisted = 0;  // issues beyond those, only counted
 
-        s.name = defaultName;
-        readString(root, std::string(), "name", s.name);
-        readString(root, std::string(), "description", s.description);
-        if (const auto v = member(root, "seed")) {
-            double seed = 0.0;
-            if (number(*v, "seed", seed)) {
-                if (seed != std::trunc(seed) || seed < 0.0 || seed >= 9007199254740992.0)
-                    error("seed", "must be an integer in [0, 2^53) (got " + describe(*v) + ")");
-                else
-                    s.seed = static_cast<std::uint64_t>(seed);
-            }
-        }
+  // Reads the whole document; the result is meaningful only when no issues were found.
+  Scenario read(const QJsonObject &root, const std::string &defaultName)
+  {
+      Scenario s;
+      if (!readHeader(root))
+          return s; // another format or version: the rest would only add noise
+      checkKeys(root, std::string(), keysOf(SchemaObject::Document));
 
-        if (const auto o = section(root, "time")) {
-            checkKeys(*o, "time", keysOf(SchemaObject::Time));
-            readNumber(*o, "time", field(O::Time, "step_s"), s.time.stepS);
-            readNumber(*o, "time", field(O::Time, "duration_s"), s.time.durationS);
-        }
-        checkStepCount(s.time);
+      s.name = defaultName;
+      readString(root, std::string(), "name", s.name);
+      readString(root, std::string(), "description", s.description);
+      if (const auto v = member(root, "seed")) {
+          double seed = 0.0;
+          if (number(*v, "seed", seed)) {
+              if (seed != std::trunc(seed) || seed < 0.0 || seed >= 9007199254740992.0)
+                  error("seed", "must be an integer in [0, 2^53) (got " + describe(*v) + ")");
+              else
+                  s.seed = static_cast<std::uint64_t>(seed);
+          }
+      }
 
-        if (const auto o = section(root, "environment")) {
-            checkKeys(*o, "environment", keysOf(SchemaObject::Environment));
-            readNumber(*o, "environment", field(O::Environment, "noise_temperature_k"), s.noiseTemperatureK);
-        }
+      if (const auto o = section(root, "time")) {
+          checkKeys(*o, "time", keysOf(SchemaObject::Time));
+          readNumber(*o, "time", field(O::Time, "step_s"), s.time.stepS);
+          readNumber(*o, "time", field(O::Time, "duration_s"), s.time.durationS);
+      }
+      checkStepCount(s.time);
 
-        if (const auto o = section(root, "measurement")) {
-            checkKeys(*o, "measurement", keysOf(SchemaObject::Measurement));
-            std::string kind;
-            if (readChoice(*o, "measurement", "kind", kMeasurementKindNames, kind))
-                s.measurement.kind = *measurementKindNamed(kind);
-            readBool(*o, "measurement", "noise", s.measurement.noise);
-            readNumber(*o, "measurement", field(O::Measurement, "floor_delay_s"), s.measurement.floorDelayS);
-            readNumber(*o, "measurement", field(O::Measurement, "floor_doppler_hz"), s.measurement.floorDopplerHz);
-        }
+      if (const auto o = section(root, "environment")) {
+          checkKeys(*o, "environment", keysOf(SchemaObject::Environment));
+          readNumber(*o, "environment", field(O::Environment, "noise_temperature_k"), s.noiseTemperatureK);
+      }
 
-        readList(root, "transmitters", "transmitter", listLimit("transmitters"), [&](const QJsonObject &o, const std::string &p) {
-            s.transmitters.push_back(readTransmitter(o, p));
-        });
-        readList(root, "receivers", "receiver", listLimit("receivers"), [&](const QJsonObject &o, const std::string &p) {
-            s.receivers.push_back(readReceiver(o, p));
-        });
-        readList(root, "targets", "target", listLimit("targets"), [&](const QJsonObject &o, const std::string &p) {
-            s.targets.push_back(readTarget(o, p));
-        });
-        checkUniqueNames();
+      if (const auto o = section(root, "measurement")) {
+          checkKeys(*o, "measurement", keysOf(SchemaObject::Measurement));
+          std::string kind;
+          if (readChoice(*o, "measurement", "kind", kMeasurementKindNames, kind))
+              s.measurement.kind = *measurementKindNamed(kind);
+          readBool(*o, "measurement", "noise", s.measurement.noise);
+          readNumber(*o, "measurement", field(O::Measurement, "floor_delay_s"), s.measurement.floorDelayS);
+          readNumber(*o, "measurement", field(O::Measurement, "floor_doppler_hz"), s.measurement.floorDopplerHz);
+      }
 
-        if (const auto o = section(root, "filter")) {
-            checkKeys(*o, "filter", keysOf(SchemaObject::Filter));
-            readVec4(*o, "filter", field(O::Filter, "process_noise"), s.filter.processNoise);
-            readVec4(*o, "filter", field(O::Filter, "initial_covariance"), s.filter.initialCovariance);
-            if (const auto v = member(*o, "initial_estimate"))
-                readInitialEstimate(*v, "filter.initial_estimate", s.filter.initialEstimate);
-        }
+      readList(root, "transmitters", "transmitter", listLimit("transmitters"),
+               [&](const QJsonObject &o, const std::string &p) { s.transmitters.push_back(readTransmitter(o, p)); });
+      readList(root, "receivers", "receiver", listLimit("receivers"),
+               [&](const QJsonObject &o, const std::string &p) { s.receivers.push_back(readReceiver(o, p)); });
+      readList(root, "targets", "target", listLimit("targets"),
+               [&](const QJsonObject &o, const std::string &p) { s.targets.push_back(readTarget(o, p)); });
+      checkUniqueNames();
 
-        if (const auto o = section(root, "policy"))
-            readPolicy(*o, root, s);
+      if (const auto o = section(root, "filter")) {
+          checkKeys(*o, "filter", keysOf(SchemaObject::Filter));
+          readVec4(*o, "filter", field(O::Filter, "process_noise"), s.filter.processNoise);
+          readVec4(*o, "filter", field(O::Filter, "initial_covariance"), s.filter.initialCovariance);
+          if (const auto v = member(*o, "initial_estimate"))
+              readInitialEstimate(*v, "filter.initial_estimate", s.filter.initialEstimate);
+      }
 
-        if (const auto o = section(root, "metrics")) {
-            checkKeys(*o, "metrics", keysOf(SchemaObject::Metrics));
-            readNumber(*o, "metrics", field(O::Metrics, "divergence_m"), s.divergenceM);
-        }
-        return s;
+      if (const auto o = section(root, "policy"))
+          readPolicy(*o, root, s);
+
+      if (const auto o = section(root, "metrics")) {
+          checkKeys(*o, "metrics", keysOf(SchemaObject::Metrics));
+          readNumber(*o, "metrics", field(O::Metrics, "divergence_m"), s.divergenceM);
+      }
+      return s;
     }
 
 private:
-    std::vector<std::pair<std::string, std::string>> m_names; // (name, key path of the name)
+  const std::vector<std::string> &m_policies;               // the names policy.name may take
+  std::vector<std::pair<std::string, std::string>> m_names; // (name, key path of the name)
 
-    void error(std::string path, std::string message, std::vector<std::string> related = {})
-    {
-        if (full()) {
-            ++unlisted;
-            return;
-        }
-        issues.push_back({std::move(path), std::move(message), std::move(related)});
+  void error(std::string path, std::string message, std::vector<std::string> related = {})
+  {
+      if (full()) {
+          ++unlisted;
+          return;
+      }
+      issues.push_back({std::move(path), std::move(message), std::move(related)});
     }
     // True when further issues are only counted (a document of a million unknown keys would
     // otherwise keep a million messages, and compute a million suggestions).
@@ -541,7 +540,7 @@ private:
         const std::string p = "policy";
         checkKeys(o, p, keysOf(SchemaObject::Policy));
         if (const auto v = member(o, "name")) {
-            const auto &known = policyNames();
+            const std::vector<std::string> &known = m_policies;
             const std::string name = v->isString() ? v->toString().toStdString() : std::string();
             if (!v->isString() || std::find(known.begin(), known.end(), name) == known.end())
                 error("policy.name", "unknown policy " + describe(*v) + " (known: " + joinNames(known) + ")");
@@ -629,9 +628,10 @@ private:
 
 } // namespace
 
-ReadScenario readScenario(const QJsonObject &root, const std::string &defaultName)
+ReadScenario readScenario(const QJsonObject &root, const std::string &defaultName,
+                          const std::vector<std::string> &policies)
 {
-    ScenarioReader reader;
+    ScenarioReader reader(policies);
     ReadScenario result;
     result.scenario = reader.read(root, defaultName);
     result.issues = std::move(reader.issues);

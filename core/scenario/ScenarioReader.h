@@ -24,7 +24,9 @@ struct ReadScenario {
     std::size_t unlisted = 0;  // issues beyond those, only counted
 };
 
-// defaultName: the name when the document gives none (the file's stem).
-ReadScenario readScenario(const QJsonObject &root, const std::string &defaultName);
+// defaultName: the name when the document gives none (the file's stem); policies: the names
+// policy.name may take.
+ReadScenario readScenario(const QJsonObject &root, const std::string &defaultName,
+                          const std::vector<std::string> &policies);
 
 } // namespace msts::scenariofile

@@ -10,7 +10,7 @@ set(MSTS_PAPER_SCENARIO ${PROJECT_SOURCE_DIR}/scenarios/paper-2010.msts.json)
 # ARGN: further folders to replay (the live scenarios/, so a new example scenario is covered too).
 function(msts_fuzz_target name source)
   add_executable(tst_fuzz_replay_${name} ReplayMain.cpp ${source} RoundTrip.h)
-  target_link_libraries(tst_fuzz_replay_${name} PRIVATE msts_scenario msts_warnings)
+  target_link_libraries(tst_fuzz_replay_${name} PRIVATE msts_scenario msts_policy msts_warnings)
   target_compile_definitions(tst_fuzz_replay_${name} PRIVATE MSTS_PAPER_SCENARIO="${MSTS_PAPER_SCENARIO}")
   add_test(NAME fuzz_replay_${name}
            COMMAND tst_fuzz_replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${ARGN})
@@ -18,7 +18,7 @@ function(msts_fuzz_target name source)
 
   if(MSTS_FUZZ)
     add_executable(fuzz_${name} ${source} RoundTrip.h)
-    target_link_libraries(fuzz_${name} PRIVATE msts_scenario msts_warnings)
+    target_link_libraries(fuzz_${name} PRIVATE msts_scenario msts_policy msts_warnings)
     target_compile_definitions(fuzz_${name} PRIVATE MSTS_PAPER_SCENARIO="${MSTS_PAPER_SCENARIO}")
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   endif()

@@ -3,6 +3,7 @@
 // --set; a scenario that parsed is valid by validateScenario, and saving it and parsing the saved
 // text gives the same scenario back (compared as the saved text, byte for byte: Scenario has no
 // operator==). A breach aborts, so that libFuzzer (and the replay test) report it with the input.
+#include "policy/PolicyRegistry.h"
 #include "scenario/ScenarioIo.h"
 
 #include <cstdio>
@@ -27,11 +28,11 @@ inline void checkRoundTrip(const ScenarioLoadResult &loaded, const std::string &
             fail("an error message names neither the file nor the --set", QByteArray::fromStdString(e.message));
     if (!loaded.ok())
         return;
-    if (const std::vector<ScenarioError> errors = validateScenario(*loaded.scenario); !errors.empty())
+    if (const std::vector<ScenarioError> errors = validateScenario(*loaded.scenario, policyNames()); !errors.empty())
         fail("validateScenario rejects a parsed scenario", QByteArray::fromStdString(errors.front().message));
 
     const QByteArray saved = serializeScenario(*loaded.scenario);
-    const ScenarioLoadResult reloaded = parseScenario(saved, "saved.msts.json");
+    const ScenarioLoadResult reloaded = parseScenario(saved, "saved.msts.json", policyNames());
     if (!reloaded.ok())
         fail("the saved scenario does not parse",
              QByteArray::fromStdString(reloaded.errors.empty() ? std::string() : reloaded.errors.front().message) +

@@ -2,6 +2,7 @@
 // paper's scenario (scenarios/paper-2010.msts.json, read once). The parser must reject bad
 // overrides with errors, never crash, and an accepted result must survive load-save-load.
 #include "RoundTrip.h"
+#include "policy/PolicyRegistry.h"
 
 #include <QFile>
 
@@ -48,6 +49,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
 {
     const std::string input(reinterpret_cast<const char *>(data), size);
     const std::string source = "paper-2010.msts.json";
-    msts::fuzz::checkRoundTrip(msts::parseScenario(paperScenario(), source, splitOverrides(input)), source);
+    msts::fuzz::checkRoundTrip(msts::parseScenario(paperScenario(), source, msts::policyNames(), splitOverrides(input)),
+                               source);
     return 0;
 }

@@ -11,7 +11,7 @@ set(allowed_radar model radar)
 set(allowed_filter model radar filter)
 set(allowed_policy model radar filter policy)
 set(allowed_sim model radar filter policy sim)
-set(allowed_scenario model radar filter policy scenario)
+set(allowed_scenario model scenario)
 set(allowed_output model radar filter policy sim scenario output)
 
 set(failures "")

@@ -1,6 +1,7 @@
 // Scenario equality (model/Scenario.h): every field takes part, exactly, and a scenario survives
 // a save/load round trip equal to itself.
 #include "TestSupport.h"
+#include "policy/PolicyRegistry.h"
 
 #include "scenario/ScenarioIo.h"
 
@@ -109,9 +110,10 @@ private slots:
     void shippedScenariosRoundTrip()
     {
         QFETCH(QString, path);
-        const ScenarioLoadResult loaded = loadScenarioFile(path.toStdString());
+        const ScenarioLoadResult loaded = loadScenarioFile(path.toStdString(), policyNames());
         QVERIFY(loaded.ok());
-        const ScenarioLoadResult again = parseScenario(serializeScenario(*loaded.scenario), "round-trip.msts.json");
+        const ScenarioLoadResult again =
+            parseScenario(serializeScenario(*loaded.scenario), "round-trip.msts.json", policyNames());
         QVERIFY(again.ok());
         QVERIFY(*again.scenario == *loaded.scenario);
     }

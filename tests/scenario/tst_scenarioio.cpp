@@ -257,7 +257,7 @@ void TestScenarioIo::scenarioFilesLoad_data()
 void TestScenarioIo::scenarioFilesLoad()
 {
     QFETCH(QString, path);
-    const ScenarioLoadResult r = loadScenarioFile(path.toStdString());
+    const ScenarioLoadResult r = loadScenarioFile(path.toStdString(), policyNames());
     QVERIFY2(r.ok(), qPrintable(allMessages(r)));
     QVERIFY(r.errors.empty());
     const Scenario &s = *r.scenario;
@@ -269,7 +269,8 @@ void TestScenarioIo::scenarioFilesLoad()
 
 void TestScenarioIo::paperScenarioMatchesModel()
 {
-    const ScenarioLoadResult r = loadScenarioFile((sourceDir() + "/scenarios/paper-2010.msts.json").toStdString());
+    const ScenarioLoadResult r =
+        loadScenarioFile((sourceDir() + "/scenarios/paper-2010.msts.json").toStdString(), policyNames());
     QVERIFY2(r.ok(), qPrintable(allMessages(r)));
     const Scenario &s = *r.scenario;
     QCOMPARE(s.seed, std::uint64_t(1));
@@ -330,8 +331,9 @@ void TestScenarioIo::paperScenarioMatchesModel()
 
 void TestScenarioIo::standoffScenarioDiffersOnlyInStandoff()
 {
-    const auto paper = loadScenarioFile((sourceDir() + "/scenarios/paper-2010.msts.json").toStdString());
-    const auto standoff = loadScenarioFile((sourceDir() + "/scenarios/paper-2010-standoff.msts.json").toStdString());
+    const auto paper = loadScenarioFile((sourceDir() + "/scenarios/paper-2010.msts.json").toStdString(), policyNames());
+    const auto standoff =
+        loadScenarioFile((sourceDir() + "/scenarios/paper-2010-standoff.msts.json").toStdString(), policyNames());
     QVERIFY2(paper.ok() && standoff.ok(), qPrintable(allMessages(paper) + allMessages(standoff)));
     QCOMPARE(standoff.scenario->policy.standoffM, 2000.0);
     Scenario s = *standoff.scenario;
@@ -343,10 +345,10 @@ void TestScenarioIo::standoffScenarioDiffersOnlyInStandoff()
 
 void TestScenarioIo::exampleIsValid()
 {
-    const ScenarioLoadResult r = parseScenario(kExample, kSource);
+    const ScenarioLoadResult r = parseScenario(kExample, kSource, policyNames());
     QVERIFY2(r.ok(), qPrintable(allMessages(r)));
     // The example's values, resolved, are exactly the file's.
-    const auto file = loadScenarioFile((sourceDir() + "/scenarios/paper-2010.msts.json").toStdString());
+    const auto file = loadScenarioFile((sourceDir() + "/scenarios/paper-2010.msts.json").toStdString(), policyNames());
     QVERIFY(file.ok());
     Scenario s = *r.scenario;
     s.description = file.scenario->description;
@@ -355,7 +357,7 @@ void TestScenarioIo::exampleIsValid()
 
 void TestScenarioIo::defaultsAreFilledIn()
 {
-    const ScenarioLoadResult r = parseScenario(kMinimal, "dir/minimal.msts.json");
+    const ScenarioLoadResult r = parseScenario(kMinimal, "dir/minimal.msts.json", policyNames());
     QVERIFY2(r.ok(), qPrintable(allMessages(r)));
     const Scenario &s = *r.scenario;
     QCOMPARE(s.name, std::string("minimal")); // the file name without .msts.json
@@ -406,10 +408,10 @@ void TestScenarioIo::roundTrip_data()
 void TestScenarioIo::roundTrip()
 {
     QFETCH(QByteArray, document);
-    const ScenarioLoadResult first = parseScenario(document, kSource);
+    const ScenarioLoadResult first = parseScenario(document, kSource, policyNames());
     QVERIFY2(first.ok(), qPrintable(allMessages(first)));
     const QByteArray saved = serializeScenario(*first.scenario);
-    const ScenarioLoadResult second = parseScenario(saved, kSource);
+    const ScenarioLoadResult second = parseScenario(saved, kSource, policyNames());
     QVERIFY2(second.ok(), qPrintable(allMessages(second) + "\n" + QString::fromUtf8(saved)));
     QCOMPARE(scenarioToJson(*second.scenario), scenarioToJson(*first.scenario));
     QCOMPARE(serializeScenario(*second.scenario), saved);
@@ -448,7 +450,7 @@ void TestScenarioIo::roundTripOfScenarioBuiltInCode()
     s.policy.ecmWeights = Vec4(0, 0, 0, 1e-12);
 
     const QByteArray saved = serializeScenario(s);
-    const ScenarioLoadResult r = parseScenario(saved, kSource);
+    const ScenarioLoadResult r = parseScenario(saved, kSource, policyNames());
     QVERIFY2(r.ok(), qPrintable(allMessages(r) + "\n" + QString::fromUtf8(saved)));
     const Scenario &t = *r.scenario;
     QCOMPARE(scenarioToJson(t), scenarioToJson(s));
@@ -476,7 +478,7 @@ void TestScenarioIo::roundTripOfScenarioBuiltInCode()
 
 void TestScenarioIo::serializedLayout()
 {
-    const ScenarioLoadResult r = parseScenario(kExample, kSource);
+    const ScenarioLoadResult r = parseScenario(kExample, kSource, policyNames());
     QVERIFY(r.ok());
     const QString text = QString::fromUtf8(serializeScenario(*r.scenario));
     QVERIFY2(text.startsWith("{\n  \"format\": \"msts-scenario\",\n  \"version\": 1,\n  \"name\": \"paper-2010\",\n"),
@@ -500,25 +502,25 @@ void TestScenarioIo::saveAndLoadFile()
 {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
-    const ScenarioLoadResult r = parseScenario(kExample, kSource);
+    const ScenarioLoadResult r = parseScenario(kExample, kSource, policyNames());
     QVERIFY(r.ok());
     const std::string path = dir.filePath("saved.msts.json").toStdString();
     std::string error;
     QVERIFY2(saveScenarioFile(*r.scenario, path, &error), error.c_str());
     QVERIFY(error.empty());
-    const ScenarioLoadResult back = loadScenarioFile(path);
+    const ScenarioLoadResult back = loadScenarioFile(path, policyNames());
     QVERIFY2(back.ok(), qPrintable(allMessages(back)));
     QCOMPARE(scenarioToJson(*back.scenario), scenarioToJson(*r.scenario));
     // Saving again over the file replaces it.
     Scenario changed = *back.scenario;
     changed.policy.standoffM = 1234.5;
     QVERIFY(saveScenarioFile(changed, path, &error));
-    QCOMPARE(loadScenarioFile(path).scenario->policy.standoffM, 1234.5);
+    QCOMPARE(loadScenarioFile(path, policyNames()).scenario->policy.standoffM, 1234.5);
 }
 
 void TestScenarioIo::saveToUnwritablePath()
 {
-    const ScenarioLoadResult r = parseScenario(kExample, kSource);
+    const ScenarioLoadResult r = parseScenario(kExample, kSource, policyNames());
     QVERIFY(r.ok());
     const std::string path = "/nonexistent-dir-msts/x.msts.json";
     std::string error;
@@ -530,14 +532,14 @@ void TestScenarioIo::saveToUnwritablePath()
 void TestScenarioIo::loadUnreadableFile()
 {
     const std::string missing = "/nonexistent-dir-msts/missing.msts.json";
-    ScenarioLoadResult r = loadScenarioFile(missing);
+    ScenarioLoadResult r = loadScenarioFile(missing, policyNames());
     QVERIFY(!r.ok());
     QVERIFY(!r.scenario);
     QCOMPARE(r.errors.size(), std::size_t(1));
     QVERIFY2(r.errors[0].message.starts_with(missing + ": cannot read"), r.errors[0].message.c_str());
 
     QTemporaryDir dir;
-    r = loadScenarioFile(dir.path().toStdString());
+    r = loadScenarioFile(dir.path().toStdString(), policyNames());
     QVERIFY(!r.ok());
     QVERIFY2(r.errors[0].message.starts_with(dir.path().toStdString() + ": cannot read"), r.errors[0].message.c_str());
 }
@@ -584,7 +586,7 @@ void TestScenarioIo::validEdits_data()
 void TestScenarioIo::validEdits()
 {
     QFETCH(QStringList, edits);
-    const ScenarioLoadResult r = parseScenario(editedDocument(kExample, edits), kSource);
+    const ScenarioLoadResult r = parseScenario(editedDocument(kExample, edits), kSource, policyNames());
     QVERIFY2(r.ok(), qPrintable(allMessages(r)));
     QVERIFY(r.errors.empty());
 }
@@ -800,7 +802,7 @@ void TestScenarioIo::validationRules()
     QFETCH(QStringList, edits);
     QFETCH(QString, path);
     QFETCH(QString, reason);
-    const ScenarioLoadResult r = parseScenario(editedDocument(kExample, edits), kSource);
+    const ScenarioLoadResult r = parseScenario(editedDocument(kExample, edits), kSource, policyNames());
     QVERIFY(!r.ok());
     QVERIFY(!r.scenario);
     QVERIFY(!r.errors.empty());
@@ -828,7 +830,7 @@ void TestScenarioIo::missingRequiredKey_data()
 void TestScenarioIo::missingRequiredKey()
 {
     QFETCH(QString, path);
-    const ScenarioLoadResult r = parseScenario(editedDocument(kExample, {"-" + path}), kSource);
+    const ScenarioLoadResult r = parseScenario(editedDocument(kExample, {"-" + path}), kSource, policyNames());
     QVERIFY(!r.ok());
     QCOMPARE(r.errors.size(), std::size_t(1));
     const QString m = QString::fromStdString(r.errors[0].message);
@@ -876,7 +878,7 @@ void TestScenarioIo::syntaxErrors()
     QFETCH(QByteArray, document);
     QFETCH(QString, position);
     QFETCH(QString, reason);
-    const ScenarioLoadResult r = parseScenario(document, kSource);
+    const ScenarioLoadResult r = parseScenario(document, kSource, policyNames());
     QVERIFY(!r.ok());
     QCOMPARE(r.errors.size(), std::size_t(1));
     const QString m = QString::fromStdString(r.errors[0].message);
@@ -917,7 +919,7 @@ void TestScenarioIo::numberOverflow()
     // Also a second, unrelated error: both are reported.
     doc.replace("\"standoff_m\": 0", "\"standoff_m\": -1");
 
-    const ScenarioLoadResult r = parseScenario(doc, kSource);
+    const ScenarioLoadResult r = parseScenario(doc, kSource, policyNames());
     QVERIFY(!r.ok());
     QCOMPARE(r.errors.size(), std::size_t(2));
     const QString m = QString::fromStdString(r.errors[0].message);
@@ -932,7 +934,7 @@ void TestScenarioIo::duplicateKey()
 {
     QByteArray doc = kExample;
     doc.replace("\"seed\": 1,", "\"seed\": 1,\n  \"seed\": 2,");
-    const ScenarioLoadResult r = parseScenario(doc, kSource);
+    const ScenarioLoadResult r = parseScenario(doc, kSource, policyNames());
     QVERIFY(!r.ok());
     QCOMPARE(r.errors.size(), std::size_t(1));
     const int first = lineOf(doc, "\"seed\"");
@@ -942,30 +944,30 @@ void TestScenarioIo::duplicateKey()
     // In a nested object too.
     doc = kExample;
     doc.replace("\"name\": \"mia\",", "\"name\": \"mia\", \"name\": \"mii\",");
-    QVERIFY(hasError(parseScenario(doc, kSource), "policy.name: duplicate key"));
+    QVERIFY(hasError(parseScenario(doc, kSource, policyNames()), "policy.name: duplicate key"));
 }
 
 void TestScenarioIo::booleanIsNotANumber()
 {
     QByteArray doc = kExample;
     doc.replace("\"gain_db\": 30", "\"gain_db\": true");
-    ScenarioLoadResult r = parseScenario(doc, kSource);
+    ScenarioLoadResult r = parseScenario(doc, kSource, policyNames());
     QVERIFY(!r.ok());
     QCOMPARE(r.errors.size(), std::size_t(1));
     QVERIFY2(hasError(r, "receivers[0].gain_db: must be a number (got true)"), qPrintable(allMessages(r)));
 
     doc = kExample;
     doc.replace("\"speed_mps\": 100", "\"speed_mps\": \"100\"");
-    r = parseScenario(doc, kSource);
+    r = parseScenario(doc, kSource, policyNames());
     QVERIFY2(hasError(r, R"(targets[0].speed_mps: must be a number (got "100"))"), qPrintable(allMessages(r)));
 }
 
 void TestScenarioIo::errorsAreCollected()
 {
-    const ScenarioLoadResult r = parseScenario(
-        editedDocument(kExample, {"receivers[1].speed_mps=-3", "policy.name=\"foo\"", "targets[0].weight=0",
-                                  "transmitters[0].colour=1"}),
-        kSource);
+    const ScenarioLoadResult r =
+        parseScenario(editedDocument(kExample, {"receivers[1].speed_mps=-3", "policy.name=\"foo\"",
+                                                "targets[0].weight=0", "transmitters[0].colour=1"}),
+                      kSource, policyNames());
     QVERIFY(!r.ok());
     QCOMPARE(r.errors.size(), std::size_t(4));
     QVERIFY(hasError(r, "receivers[1].speed_mps: must be in (0, 1000] (got -3)"));
@@ -982,7 +984,7 @@ void TestScenarioIo::semanticErrorHasLine()
     QByteArray doc = kExample;
     doc.replace("\"speed_mps\": 113.13708498984761", "\"speed_mps\": -3");
     const int line = lineOf(doc, "\"speed_mps\": -3");
-    const ScenarioLoadResult r = parseScenario(doc, "paper.msts.json");
+    const ScenarioLoadResult r = parseScenario(doc, "paper.msts.json", policyNames());
     QCOMPARE(r.errors.size(), std::size_t(1));
     QCOMPARE(QString::fromStdString(r.errors[0].message),
              QStringLiteral("paper.msts.json:%1: receivers[0].speed_mps: must be in (0, 1000] (got -3)").arg(line));
@@ -992,7 +994,7 @@ void TestScenarioIo::semanticErrorHasLine()
     // A missing key is reported at its object.
     doc = kExample;
     doc.replace("{ \"name\": \"UAV 2\", ", "{ ");
-    const ScenarioLoadResult missing = parseScenario(doc, "paper.msts.json");
+    const ScenarioLoadResult missing = parseScenario(doc, "paper.msts.json", policyNames());
     QCOMPARE(missing.errors.size(), std::size_t(1));
     QCOMPARE(missing.errors[0].line, lineOf(doc, "\"position_m\": [10000, 10000]"));
 }
@@ -1030,17 +1032,18 @@ void TestScenarioIo::overrides()
     std::vector<std::string> overrides;
     for (const QString &s : sets)
         overrides.push_back(s.toStdString());
-    const ScenarioLoadResult r = parseScenario(kExample, kSource, overrides);
+    const ScenarioLoadResult r = parseScenario(kExample, kSource, policyNames(), overrides);
     QVERIFY2(r.ok(), qPrintable(allMessages(r)));
     QCOMPARE(valueAt(scenarioToJson(*r.scenario), path), jsonValue(value));
     // Without the override the value is the file's.
-    const ScenarioLoadResult plain = parseScenario(kExample, kSource);
+    const ScenarioLoadResult plain = parseScenario(kExample, kSource, policyNames());
     QVERIFY(valueAt(scenarioToJson(*plain.scenario), path) != jsonValue(value));
 }
 
 void TestScenarioIo::overrideCreatesSection()
 {
-    const ScenarioLoadResult r = parseScenario(kMinimal, kSource, {"policy.standoff_m=2000", "policy.name=ecm"});
+    const ScenarioLoadResult r =
+        parseScenario(kMinimal, kSource, policyNames(), {"policy.standoff_m=2000", "policy.name=ecm"});
     QVERIFY2(r.ok(), qPrintable(allMessages(r)));
     QCOMPARE(r.scenario->policy.standoffM, 2000.0);
     QCOMPARE(r.scenario->policy.name, std::string("ecm"));
@@ -1086,7 +1089,7 @@ void TestScenarioIo::badOverrides()
 {
     QFETCH(QString, set);
     QFETCH(QString, message);
-    const ScenarioLoadResult r = parseScenario(kExample, kSource, {set.toStdString()});
+    const ScenarioLoadResult r = parseScenario(kExample, kSource, policyNames(), {set.toStdString()});
     QVERIFY(!r.ok());
     QCOMPARE(r.errors.size(), std::size_t(1));
     QVERIFY2(QString::fromStdString(r.errors[0].message).startsWith(message), r.errors[0].message.c_str());
@@ -1095,7 +1098,7 @@ void TestScenarioIo::badOverrides()
 void TestScenarioIo::fileAndOverrideErrorsTogether()
 {
     const QByteArray doc = editedDocument(kExample, {"targets[0].weight=0"});
-    const ScenarioLoadResult r = parseScenario(doc, kSource, {"policy.standoff_m=-1", "bad", "seed=7"});
+    const ScenarioLoadResult r = parseScenario(doc, kSource, policyNames(), {"policy.standoff_m=-1", "bad", "seed=7"});
     QCOMPARE(r.errors.size(), std::size_t(3));
     QVERIFY2(QString::fromStdString(r.errors[0].message)
                  .contains(QRegularExpression("^test\\.msts\\.json:\\d+: targets\\[0\\]\\.weight: must be > 0")),
@@ -1104,25 +1107,25 @@ void TestScenarioIo::fileAndOverrideErrorsTogether()
     QVERIFY(hasError(r, "--set policy.standoff_m=-1: policy.standoff_m: must be >= 0 (got -1)"));
 
     // An override fixes an error of the file.
-    const ScenarioLoadResult fixed = parseScenario(doc, kSource, {"targets[0].weight=2"});
+    const ScenarioLoadResult fixed = parseScenario(doc, kSource, policyNames(), {"targets[0].weight=2"});
     QVERIFY2(fixed.ok(), qPrintable(allMessages(fixed)));
     QCOMPARE(fixed.scenario->targets[0].weight, 2.0);
 
     // A syntax error in the file stops everything before the overrides.
-    const ScenarioLoadResult broken = parseScenario("{ \"version\": 1,, }", kSource, {"seed=1"});
+    const ScenarioLoadResult broken = parseScenario("{ \"version\": 1,, }", kSource, policyNames(), {"seed=1"});
     QCOMPARE(broken.errors.size(), std::size_t(1));
     QVERIFY(broken.errors[0].message.starts_with("test.msts.json:1:"));
 }
 
 void TestScenarioIo::validateScenarioInCode()
 {
-    const ScenarioLoadResult r = parseScenario(kExample, kSource);
+    const ScenarioLoadResult r = parseScenario(kExample, kSource, policyNames());
     QVERIFY(r.ok());
-    QVERIFY(validateScenario(*r.scenario).empty());
+    QVERIFY(validateScenario(*r.scenario, policyNames()).empty());
     Scenario s = *r.scenario;
     s.receivers[1].speedMps = -3;
     s.receivers[1].name = "UAV 1";
-    const auto errors = validateScenario(s);
+    const auto errors = validateScenario(s, policyNames());
     QCOMPARE(errors.size(), std::size_t(2));
     QVERIFY2(errors[0].message.find("receivers[1].name: duplicate name") != std::string::npos ||
                  errors[1].message.find("receivers[1].name: duplicate name") != std::string::npos,
@@ -1136,7 +1139,8 @@ void TestScenarioIo::knownPolicies()
     const auto &names = policyNames();
     for (const char *name : {"ecm", "mii", "mia", "random", "fixed"}) {
         QVERIFY(std::find(names.begin(), names.end(), name) != names.end());
-        const ScenarioLoadResult r = parseScenario(kExample, kSource, {std::string("policy.name=") + name});
+        const ScenarioLoadResult r =
+            parseScenario(kExample, kSource, policyNames(), {std::string("policy.name=") + name});
         QVERIFY2(r.ok(), qPrintable(allMessages(r)));
         QCOMPARE(r.scenario->policy.name, std::string(name));
     }
@@ -1207,7 +1211,7 @@ void TestScenarioIo::streamLargerThanTheLimit()
         QCOMPARE(::mkfifo(path.c_str(), 0600), 0);
         writer = std::make_unique<FifoWriter>(QString::fromStdString(path), QByteArray("{ \"format\": \""), true);
     }
-    const ScenarioLoadResult r = loadScenarioFile(path);
+    const ScenarioLoadResult r = loadScenarioFile(path, policyNames());
     QVERIFY(!r.ok());
     QCOMPARE(r.errors.size(), std::size_t(1));
     QCOMPARE(r.errors[0].message, path + kTooLarge);
@@ -1228,7 +1232,7 @@ void TestScenarioIo::loadsFromAFifo()
     const std::string path = dir.filePath("pipe.msts.json").toStdString();
     QCOMPARE(::mkfifo(path.c_str(), 0600), 0);
     FifoWriter writer(QString::fromStdString(path), kMinimal, false);
-    const ScenarioLoadResult r = loadScenarioFile(path);
+    const ScenarioLoadResult r = loadScenarioFile(path, policyNames());
     QVERIFY2(r.ok(), qPrintable(allMessages(r)));
     QCOMPARE(r.scenario->receivers.front().name, std::string("Rx"));
     writer.join();
@@ -1266,7 +1270,7 @@ void TestScenarioIo::longKeyIsShortenedInMessages()
 {
     QFETCH(QByteArray, document);
     QFETCH(QString, expected);
-    const ScenarioLoadResult r = parseScenario(document, kSource);
+    const ScenarioLoadResult r = parseScenario(document, kSource, policyNames());
     QVERIFY(!r.ok());
     for (const ScenarioError &e : r.errors)
         QVERIFY2(e.message.size() < 300, e.message.substr(0, 300).c_str());
@@ -1318,7 +1322,7 @@ void TestScenarioIo::largeContainers()
 {
     QFETCH(QByteArray, document);
     QFETCH(QString, expected);
-    const ScenarioLoadResult r = parseScenario(document, kSource);
+    const ScenarioLoadResult r = parseScenario(document, kSource, policyNames());
     QVERIFY(!r.ok());
     QVERIFY2(r.errors.size() <= 20, qPrintable(QString::number(r.errors.size())));
     QVERIFY2(std::any_of(r.errors.begin(), r.errors.end(),
@@ -1334,7 +1338,7 @@ void TestScenarioIo::manyErrorsAreCounted()
     for (int i = 0; i < 1000; ++i)
         keys += "\"colour" + QByteArray::number(i) + "\": 1, ";
     document.replace("\"version\": 1,", "\"version\": 1, " + keys);
-    const ScenarioLoadResult r = parseScenario(document, kSource);
+    const ScenarioLoadResult r = parseScenario(document, kSource, policyNames());
     QCOMPARE(r.errors.size(), std::size_t(101));
     QVERIFY2(r.errors[0].message.starts_with(std::string(kSource) + ":3: colour"), r.errors[0].message.c_str());
     QCOMPARE(r.errors.back().message, std::string(kSource) + ": 900 more errors not listed");
@@ -1360,7 +1364,7 @@ void TestScenarioIo::valuesOfUnknownKeysAreNotKept()
         top += "\"bulk" + QByteArray::number(i) + "\": " + zeros + ",\n";
     document.replace("\"version\": 1,", "\"version\": 1,\n" + top + "\"seed\": -1,");
     document.replace("\"name\": \"Rx\",", "\"name\": \"Rx\", \"samples\": " + zeros + ",");
-    const ScenarioLoadResult r = parseScenario(document, kSource);
+    const ScenarioLoadResult r = parseScenario(document, kSource, policyNames());
     QCOMPARE(r.errors.size(), std::size_t(9));
     for (int i = 0; i < 7; ++i)
         QVERIFY2(r.errors[i].message.starts_with(std::string(kSource) + ":" + std::to_string(4 + i) + ": bulk" +
@@ -1381,7 +1385,7 @@ void TestScenarioIo::tooManyValues()
         receivers += (i ? ", { \"position_m\": " : "{ \"position_m\": ") + zeros + " }";
     QByteArray document = kMinimal;
     document.replace("\"receivers\": [ { \"name\": \"Rx\", \"position_m\": [1000, 0] } ]", receivers + "]");
-    const ScenarioLoadResult r = parseScenario(document, kSource);
+    const ScenarioLoadResult r = parseScenario(document, kSource, policyNames());
     QCOMPARE(r.errors.size(), std::size_t(1));
     // Values before it: the document, format, version, transmitters, its object, name, position_m
     // and its 2 elements (9), receivers, then per receiver its object, position_m and 10^6 zeros.

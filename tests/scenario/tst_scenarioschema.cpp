@@ -2,6 +2,7 @@
 // refused just outside its range and accepted just inside it by the reader, with the message
 // FORMATS.md shows; the writer writes every object's keys in the table's order and no other;
 // enumeration names round-trip.
+#include "policy/PolicyRegistry.h"
 #include "scenario/ScenarioIo.h"
 #include "scenario/ScenarioSchema.h"
 
@@ -123,16 +124,16 @@ void TestScenarioSchema::boundsAreTheReadersChecks()
     const QByteArray paper = paperScenario();
     QVERIFY(!paper.isEmpty());
     const std::string set = path + "=" + numberText(outside);
-    const ScenarioLoadResult refused = parseScenario(paper, "paper", {set});
+    const ScenarioLoadResult refused = parseScenario(paper, "paper", policyNames(), {set});
     QVERIFY2(mentions(refused, "--set " + set + ": " + expected), (expected + "\ngot:\n" + allMessages(refused)).c_str());
     const std::string inSet = path + "=" + numberText(inside);
-    const ScenarioLoadResult accepted = parseScenario(paper, "paper", {inSet});
+    const ScenarioLoadResult accepted = parseScenario(paper, "paper", policyNames(), {inSet});
     QVERIFY2(!mentions(accepted, "--set " + inSet + ": " + path + ":"), allMessages(accepted).c_str());
 }
 
 void TestScenarioSchema::writerFollowsTheKeyOrder()
 {
-    const ScenarioLoadResult r = parseScenario(paperScenario(), "paper");
+    const ScenarioLoadResult r = parseScenario(paperScenario(), "paper", policyNames());
     QVERIFY(r.ok());
     const std::string text = serializeScenario(*r.scenario).toStdString();
     // Each object's keys appear in the table's order, after the key the object sits under.
@@ -153,7 +154,7 @@ void TestScenarioSchema::writerFollowsTheKeyOrder()
 
 void TestScenarioSchema::everyWrittenKeyIsInTheSchema()
 {
-    const ScenarioLoadResult r = parseScenario(paperScenario(), "paper");
+    const ScenarioLoadResult r = parseScenario(paperScenario(), "paper", policyNames());
     QVERIFY(r.ok());
     const QJsonObject root = QJsonDocument::fromJson(serializeScenario(*r.scenario)).object();
     const auto check = [](const QJsonObject &o, SchemaObject object) {

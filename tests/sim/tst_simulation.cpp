@@ -1,10 +1,11 @@
 // The simulation loop against its promises: filter consistency (NEES), a positive definite
 // covariance everywhere, paired randomness across policies, and the policies' constraints.
+#include "TestSupport.h"
 #include "filter/Ekf.h"
 #include "policy/PolicyObjectives.h"
+#include "policy/PolicyRegistry.h"
 #include "scenario/ScenarioIo.h"
 #include "sim/Simulation.h"
-#include "TestSupport.h"
 
 #include <Eigen/Cholesky>
 #include <QDir>
@@ -131,7 +132,7 @@ void TestSimulation::covarianceStaysPositiveDefiniteInEveryScenario_data()
 void TestSimulation::covarianceStaysPositiveDefiniteInEveryScenario()
 {
     QFETCH(QString, path);
-    const ScenarioLoadResult loaded = loadScenarioFile(path.toStdString());
+    const ScenarioLoadResult loaded = loadScenarioFile(path.toStdString(), policyNames());
     QVERIFY2(loaded.ok(), loaded.errors.empty() ? "" : loaded.errors.front().message.c_str());
     Simulation sim(*loaded.scenario);
     while (!sim.finished()) {

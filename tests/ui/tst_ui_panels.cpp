@@ -677,7 +677,7 @@ void TestUiPanels::documentResetRefreshesAllPanels()
 
     // A new document (Open): new names, policy and values everywhere; the selection is cleared.
     const ScenarioLoadResult loaded =
-        loadScenarioFile(MSTS_SOURCE_DIR "/scenarios/four-uavs-two-transmitters.msts.json");
+        loadScenarioFile(MSTS_SOURCE_DIR "/scenarios/four-uavs-two-transmitters.msts.json", policyNames());
     QVERIFY(loaded.ok());
     m_document->reset(*loaded.scenario);
     auto *treeWidget = field<QTreeWidget>(&tree, "scenarioTree");

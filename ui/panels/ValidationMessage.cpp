@@ -1,4 +1,5 @@
 #include "ValidationMessage.h"
+#include "policy/PolicyRegistry.h"
 
 #include "scenario/ScenarioIo.h"
 
@@ -88,12 +89,12 @@ bool isMarkedRefused(const QWidget *field)
 
 QStringList newValidationErrors(const Scenario &current, const Scenario &edited)
 {
-    const std::vector<ScenarioError> after = validateScenario(edited);
+    const std::vector<ScenarioError> after = validateScenario(edited, policyNames());
     if (after.empty())
         return {};
     // Errors the document already had (say, from a file edited elsewhere) must not block edits
     // of other fields: refuse only what this edit adds.
-    const std::vector<ScenarioError> before = validateScenario(current);
+    const std::vector<ScenarioError> before = validateScenario(current, policyNames());
     QStringList added;
     for (const ScenarioError &e : after) {
         const bool known =

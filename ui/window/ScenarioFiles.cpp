@@ -2,6 +2,7 @@
 
 #include "RememberedFolders.h"
 #include "ScenarioDocument.h"
+#include "policy/PolicyRegistry.h"
 #include "scenario/ScenarioIo.h"
 
 #include <QAction>
@@ -51,7 +52,7 @@ Scenario ScenarioFiles::defaultScenario()
 {
     QFile file(QStringLiteral(":/scenarios/paper-2010.msts.json"));
     file.open(QIODevice::ReadOnly);
-    ScenarioLoadResult loaded = parseScenario(file.readAll(), "paper-2010.msts.json");
+    ScenarioLoadResult loaded = parseScenario(file.readAll(), "paper-2010.msts.json", policyNames());
     Scenario s = loaded.ok() ? *loaded.scenario : Scenario{};
     s.name = "untitled";
     return s;
@@ -77,7 +78,7 @@ void ScenarioFiles::openDialog()
 
 bool ScenarioFiles::openFile(const QString &path)
 {
-    const ScenarioLoadResult loaded = loadScenarioFile(path.toStdString());
+    const ScenarioLoadResult loaded = loadScenarioFile(path.toStdString(), policyNames());
     if (!loaded.ok()) {
         QStringList lines;
         for (const ScenarioError &e : loaded.errors)
