@@ -1,7 +1,7 @@
 #include "scenario/ScenarioReader.h"
 
-#include "scenario/JsonScanner.h"
-#include "scenario/JsonText.h"
+#include "scenario/JsonFieldReader.h"
+#include "scenario/ScenarioRules.h"
 #include "scenario/ScenarioSchema.h"
 
 #include <QJsonArray>
@@ -23,163 +23,82 @@ const FieldSchema &field(SchemaObject object, std::string_view key) { return sch
 // The most elements a list of the document may hold.
 int listLimit(std::string_view key) { return static_cast<int>(field(O::Document, key).range.hi); }
 
-class ScenarioReader {
-public:
-  explicit ScenarioReader(const std::vector<std::string> &policies) : m_policies(policies) {}
+class ScenarioReader : public JsonFieldReader {
+  public:
+    explicit ScenarioReader(const std::vector<std::string> &policies) : m_policies(policies) {}
 
-  std::vector<Issue> issues; // the first kMaxListedErrors
-  std::size_t unlisted = 0;  // issues beyond those, only counted
-
-  // Reads the whole document; the result is meaningful only when no issues were found.
-  Scenario read(const QJsonObject &root, const std::string &defaultName)
-  {
-      Scenario s;
-      if (!readHeader(root))
-          return s; // another format or version: the rest would only add noise
-      checkKeys(root, std::string(), keysOf(SchemaObject::Document));
-
-      s.name = defaultName;
-      readString(root, std::string(), "name", s.name);
-      readString(root, std::string(), "description", s.description);
-      if (const auto v = member(root, "seed")) {
-          double seed = 0.0;
-          if (number(*v, "seed", seed)) {
-              if (seed != std::trunc(seed) || seed < 0.0 || seed >= 9007199254740992.0)
-                  error("seed", "must be an integer in [0, 2^53) (got " + describe(*v) + ")");
-              else
-                  s.seed = static_cast<std::uint64_t>(seed);
-          }
-      }
-
-      if (const auto o = section(root, "time")) {
-          checkKeys(*o, "time", keysOf(SchemaObject::Time));
-          readNumber(*o, "time", field(O::Time, "step_s"), s.time.stepS);
-          readNumber(*o, "time", field(O::Time, "duration_s"), s.time.durationS);
-      }
-      checkStepCount(s.time);
-
-      if (const auto o = section(root, "environment")) {
-          checkKeys(*o, "environment", keysOf(SchemaObject::Environment));
-          readNumber(*o, "environment", field(O::Environment, "noise_temperature_k"), s.noiseTemperatureK);
-      }
-
-      if (const auto o = section(root, "measurement")) {
-          checkKeys(*o, "measurement", keysOf(SchemaObject::Measurement));
-          std::string kind;
-          if (readChoice(*o, "measurement", "kind", kMeasurementKindNames, kind))
-              s.measurement.kind = *measurementKindNamed(kind);
-          readBool(*o, "measurement", "noise", s.measurement.noise);
-          readNumber(*o, "measurement", field(O::Measurement, "floor_delay_s"), s.measurement.floorDelayS);
-          readNumber(*o, "measurement", field(O::Measurement, "floor_doppler_hz"), s.measurement.floorDopplerHz);
-      }
-
-      readList(root, "transmitters", "transmitter", listLimit("transmitters"),
-               [&](const QJsonObject &o, const std::string &p) { s.transmitters.push_back(readTransmitter(o, p)); });
-      readList(root, "receivers", "receiver", listLimit("receivers"),
-               [&](const QJsonObject &o, const std::string &p) { s.receivers.push_back(readReceiver(o, p)); });
-      readList(root, "targets", "target", listLimit("targets"),
-               [&](const QJsonObject &o, const std::string &p) { s.targets.push_back(readTarget(o, p)); });
-      checkUniqueNames();
-
-      if (const auto o = section(root, "filter")) {
-          checkKeys(*o, "filter", keysOf(SchemaObject::Filter));
-          readVec4(*o, "filter", field(O::Filter, "process_noise"), s.filter.processNoise);
-          readVec4(*o, "filter", field(O::Filter, "initial_covariance"), s.filter.initialCovariance);
-          if (const auto v = member(*o, "initial_estimate"))
-              readInitialEstimate(*v, "filter.initial_estimate", s.filter.initialEstimate);
-      }
-
-      if (const auto o = section(root, "policy"))
-          readPolicy(*o, root, s);
-
-      if (const auto o = section(root, "metrics")) {
-          checkKeys(*o, "metrics", keysOf(SchemaObject::Metrics));
-          readNumber(*o, "metrics", field(O::Metrics, "divergence_m"), s.divergenceM);
-      }
-      return s;
-    }
-
-private:
-  const std::vector<std::string> &m_policies;               // the names policy.name may take
-  std::vector<std::pair<std::string, std::string>> m_names; // (name, key path of the name)
-
-  void error(std::string path, std::string message, std::vector<std::string> related = {})
-  {
-      if (full()) {
-          ++unlisted;
-          return;
-      }
-      issues.push_back({std::move(path), std::move(message), std::move(related)});
-    }
-    // True when further issues are only counted (a document of a million unknown keys would
-    // otherwise keep a million messages, and compute a million suggestions).
-    bool full() const { return issues.size() >= kMaxListedErrors; }
-
-    static std::optional<QJsonValue> member(const QJsonObject &o, std::string_view key)
+    // Reads the whole document; the result is meaningful only when no issues were found.
+    Scenario read(const QJsonObject &root, const std::string &defaultName)
     {
-        const auto it = o.constFind(QLatin1StringView(key.data(), static_cast<qsizetype>(key.size())));
-        if (it == o.constEnd())
-            return std::nullopt;
-        return it.value();
-    }
+        Scenario s;
+        if (!readHeader(root))
+            return s; // another format or version: the rest would only add noise
+        checkKeys(root, std::string(), keysOf(SchemaObject::Document));
 
-    void checkKeys(const QJsonObject &o, const std::string &path, KeyList allowed)
-    {
-        for (auto it = o.constBegin(); it != o.constEnd(); ++it) {
-            const std::string key = it.key().toStdString();
-            if (std::find(allowed.begin(), allowed.end(), key) != allowed.end())
-                continue;
-            if (full()) {
-                ++unlisted;
-                continue;
+        s.name = defaultName;
+        readString(root, std::string(), "name", s.name);
+        readString(root, std::string(), "description", s.description);
+        if (const auto v = member(root, "seed")) {
+            double seed = 0.0;
+            if (number(*v, "seed", seed)) {
+                if (seed != std::trunc(seed) || seed < 0.0 || seed >= 9007199254740992.0)
+                    error("seed", "must be an integer in [0, 2^53) (got " + describe(*v) + ")");
+                else
+                    s.seed = static_cast<std::uint64_t>(seed);
             }
-            std::string message = "unknown key";
-            std::string_view best;
-            std::size_t bestDistance = 3;
-            for (const std::string_view candidate : allowed) {
-                const std::optional<std::size_t> distance = editDistance(key, candidate);
-                if (!distance)
-                    continue; // a key this long is no typo of a known one
-                std::size_t d = *distance;
-                // A near miss, or the key without its unit suffix ("speed" for "speed_mps").
-                const bool unitMissing = key.size() >= 3 && candidate.size() > key.size() &&
-                                         candidate.compare(0, key.size(), key) == 0 && candidate[key.size()] == '_';
-                if (unitMissing)
-                    d = std::min<std::size_t>(d, 2);
-                if (d < bestDistance && (unitMissing || d <= std::max<std::size_t>(1, candidate.size() / 3))) {
-                    bestDistance = d;
-                    best = candidate;
-                }
-            }
-            if (!best.empty())
-                message += " (did you mean " + jsonQuoted(best) + "?)";
-            else
-                message += " (known here: " + joinKeys(allowed) + ")";
-            error(childPath(path, displayKey(key)), message);
         }
-    }
 
-    static std::string joinKeys(KeyList keys)
-    {
-        std::string s;
-        for (std::size_t i = 0; i < keys.size(); ++i)
-            s += (i ? ", " : "") + std::string(keys[i]);
+        if (const auto o = section(root, "time")) {
+            checkKeys(*o, "time", keysOf(SchemaObject::Time));
+            readNumber(*o, "time", field(O::Time, "step_s"), s.time.stepS);
+            readNumber(*o, "time", field(O::Time, "duration_s"), s.time.durationS);
+        }
+        report(stepCountIssue(s.time));
+
+        if (const auto o = section(root, "environment")) {
+            checkKeys(*o, "environment", keysOf(SchemaObject::Environment));
+            readNumber(*o, "environment", field(O::Environment, "noise_temperature_k"), s.noiseTemperatureK);
+        }
+
+        if (const auto o = section(root, "measurement")) {
+            checkKeys(*o, "measurement", keysOf(SchemaObject::Measurement));
+            std::string kind;
+            if (readChoice(*o, "measurement", "kind", kMeasurementKindNames, kind))
+                s.measurement.kind = *measurementKindNamed(kind);
+            readBool(*o, "measurement", "noise", s.measurement.noise);
+            readNumber(*o, "measurement", field(O::Measurement, "floor_delay_s"), s.measurement.floorDelayS);
+            readNumber(*o, "measurement", field(O::Measurement, "floor_doppler_hz"), s.measurement.floorDopplerHz);
+        }
+
+        readList(root, "transmitters", "transmitter", listLimit("transmitters"),
+                 [&](const QJsonObject &o, const std::string &p) { s.transmitters.push_back(readTransmitter(o, p)); });
+        readList(root, "receivers", "receiver", listLimit("receivers"),
+                 [&](const QJsonObject &o, const std::string &p) { s.receivers.push_back(readReceiver(o, p)); });
+        readList(root, "targets", "target", listLimit("targets"),
+                 [&](const QJsonObject &o, const std::string &p) { s.targets.push_back(readTarget(o, p)); });
+        checkUniqueNames();
+
+        if (const auto o = section(root, "filter")) {
+            checkKeys(*o, "filter", keysOf(SchemaObject::Filter));
+            readVec4(*o, "filter", field(O::Filter, "process_noise"), s.filter.processNoise);
+            readVec4(*o, "filter", field(O::Filter, "initial_covariance"), s.filter.initialCovariance);
+            if (const auto v = member(*o, "initial_estimate"))
+                readInitialEstimate(*v, "filter.initial_estimate", s.filter.initialEstimate);
+        }
+
+        if (const auto o = section(root, "policy"))
+            readPolicy(*o, root, s);
+
+        if (const auto o = section(root, "metrics")) {
+            checkKeys(*o, "metrics", keysOf(SchemaObject::Metrics));
+            readNumber(*o, "metrics", field(O::Metrics, "divergence_m"), s.divergenceM);
+        }
         return s;
     }
 
-    static std::string typeName(const QJsonValue &v)
-    {
-        switch (v.type()) {
-        case QJsonValue::Null: return "null";
-        case QJsonValue::Bool: return "a boolean";
-        case QJsonValue::Double: return "a number";
-        case QJsonValue::String: return "a string";
-        case QJsonValue::Array: return "an array";
-        case QJsonValue::Object: return "an object";
-        case QJsonValue::Undefined: break;
-        }
-        return "nothing";
-    }
+  private:
+    const std::vector<std::string> &m_policies;               // the names policy.name may take
+    std::vector<std::pair<std::string, std::string>> m_names; // (name, key path of the name)
 
     // format and version; false when the document is of another format or version.
     bool readHeader(const QJsonObject &root)
@@ -208,176 +127,6 @@ private:
         return sameFormat;
     }
 
-    std::optional<QJsonObject> section(const QJsonObject &root, std::string_view key)
-    {
-        const auto v = member(root, key);
-        if (!v)
-            return std::nullopt;
-        if (!v->isObject()) {
-            error(std::string(key), "must be an object (got " + describe(*v) + ")");
-            return std::nullopt;
-        }
-        return v->toObject();
-    }
-
-    // A finite JSON number; an error naming path otherwise.
-    bool number(const QJsonValue &v, const std::string &path, double &out)
-    {
-        if (!v.isDouble()) {
-            error(path, "must be a number (got " + describe(v) + ")");
-            return false;
-        }
-        const double d = v.toDouble();
-        if (!std::isfinite(d)) {
-            error(path, "must be a finite number (got " + describe(v) + ")");
-            return false;
-        }
-        out = d;
-        return true;
-    }
-
-    bool checkedNumber(const QJsonValue &v, const std::string &path, const Range &range, double &out)
-    {
-        double d = 0.0;
-        if (!number(v, path, d))
-            return false;
-        if (!range.contains(d)) {
-            error(path, "must be " + range.text() + " (got " + describe(v) + ")");
-            return false;
-        }
-        out = d;
-        return true;
-    }
-
-    // Absent keys keep the default; present ones must be valid (never silently replaced).
-    bool readNumber(const QJsonObject &o, const std::string &path, std::string_view key, const Range &range,
-                    double &out)
-    {
-        const auto v = member(o, key);
-        return v && checkedNumber(*v, childPath(path, key), range, out);
-    }
-
-    bool readNumber(const QJsonObject &o, const std::string &path, const FieldSchema &f, double &out)
-    {
-        return readNumber(o, path, f.key, f.range, out);
-    }
-
-    bool readInteger(const QJsonObject &o, const std::string &path, const FieldSchema &f, int &out)
-    {
-        return readInteger(o, path, f.key, f.range, out);
-    }
-
-    bool readInteger(const QJsonObject &o, const std::string &path, std::string_view key, const Range &range,
-                     int &out)
-    {
-        const auto v = member(o, key);
-        if (!v)
-            return false;
-        const std::string p = childPath(path, key);
-        double d = 0.0;
-        if (!number(*v, p, d))
-            return false;
-        if (d != std::trunc(d) || !range.contains(d)) {
-            error(p, "must be an integer " + range.text() + " (got " + describe(*v) + ")");
-            return false;
-        }
-        out = static_cast<int>(d);
-        return true;
-    }
-
-    bool readBool(const QJsonObject &o, const std::string &path, std::string_view key, bool &out)
-    {
-        const auto v = member(o, key);
-        if (!v)
-            return false;
-        if (!v->isBool()) {
-            error(childPath(path, key), "must be true or false (got " + describe(*v) + ")");
-            return false;
-        }
-        out = v->toBool();
-        return true;
-    }
-
-    bool readString(const QJsonObject &o, const std::string &path, std::string_view key, std::string &out)
-    {
-        const auto v = member(o, key);
-        if (!v)
-            return false;
-        if (!v->isString()) {
-            error(childPath(path, key), "must be a string (got " + describe(*v) + ")");
-            return false;
-        }
-        out = v->toString().toStdString();
-        return true;
-    }
-
-    bool readChoice(const QJsonObject &o, const std::string &path, std::string_view key,
-                    KeyList choices, std::string &out)
-    {
-        const auto v = member(o, key);
-        if (!v)
-            return false;
-        const std::string value = v->isString() ? v->toString().toStdString() : std::string();
-        if (!v->isString() || std::find(choices.begin(), choices.end(), value) == choices.end()) {
-            std::string list;
-            for (std::size_t i = 0; i < choices.size(); ++i)
-                list += (i ? ", " : "") + jsonQuoted(choices[i]);
-            error(childPath(path, key), "must be one of " + list + " (got " + describe(*v) + ")");
-            return false;
-        }
-        out = value;
-        return true;
-    }
-
-    // An array of exactly N numbers, each in range; out changes only when all are valid.
-    template <int N>
-    bool numberArray(const QJsonValue &v, const std::string &path, const Range &range,
-                     Eigen::Matrix<double, N, 1> &out, const char *what)
-    {
-        if (!v.isArray() || v.toArray().size() != N) {
-            error(path, std::string("must be an array of ") + std::to_string(N) + " numbers" + what + " (got " +
-                            describe(v) + ")");
-            return false;
-        }
-        const QJsonArray a = v.toArray();
-        Eigen::Matrix<double, N, 1> value;
-        bool ok = true;
-        for (int i = 0; i < N; ++i)
-            ok = checkedNumber(a.at(i), indexPath(path, i), range, value(i)) && ok;
-        if (ok)
-            out = value;
-        return ok;
-    }
-
-    bool readVec2(const QJsonObject &o, const std::string &path, const FieldSchema &f, Vec2 &out, bool required)
-    {
-        return readVec2(o, path, f.key, f.range, out, required);
-    }
-
-    bool readVec4(const QJsonObject &o, const std::string &path, const FieldSchema &f, Vec4 &out)
-    {
-        return readVec4(o, path, f.key, f.range, out);
-    }
-
-    bool readVec2(const QJsonObject &o, const std::string &path, std::string_view key, const Range &range,
-                  Vec2 &out, bool required)
-    {
-        const auto v = member(o, key);
-        if (!v) {
-            if (required)
-                error(childPath(path, key), "required key is missing (an array [x, y] in m)");
-            return false;
-        }
-        return numberArray<2>(*v, childPath(path, key), range, out, "");
-    }
-
-    bool readVec4(const QJsonObject &o, const std::string &path, std::string_view key, const Range &range,
-                  Vec4 &out)
-    {
-        const auto v = member(o, key);
-        return v && numberArray<4>(*v, childPath(path, key), range, out, "");
-    }
-
     void readInitialEstimate(const QJsonValue &v, const std::string &path, InitialEstimate &out)
     {
         if (v.isString() && v.toString() == QLatin1StringView(kInitialEstimateWords[0])) {
@@ -400,8 +149,7 @@ private:
         bool ok = true;
         for (int i = 0; i < 2; ++i) {
             if (!position.contains(value(i))) {
-                error(indexPath(path, i), "must be " + position.text() +
-                                              " (got " + shortestNumber(value(i)) + ")");
+                error(indexPath(path, i), "must be " + position.text() + " (got " + shortestNumber(value(i)) + ")");
                 ok = false;
             }
         }
@@ -431,15 +179,15 @@ private:
 
     void checkUniqueNames()
     {
-        for (std::size_t i = 0; i < m_names.size(); ++i)
-            for (std::size_t j = 0; j < i; ++j)
-                if (m_names[i].first == m_names[j].first) {
-                    error(m_names[i].second, "duplicate name " + jsonQuoted(m_names[i].first) + " (also " +
-                                                 m_names[j].second +
-                                                 "); names must be unique across transmitters, receivers and targets",
-                          {m_names[j].second});
-                    break;
-                }
+        for (Issue &issue : duplicateNameIssues(m_names))
+            report(std::move(issue));
+    }
+
+    // Records a rule's issue, if any.
+    void report(std::optional<Issue> issue)
+    {
+        if (issue)
+            error(std::move(issue->path), std::move(issue->message), std::move(issue->related));
     }
 
     template <typename ReadElement>
@@ -487,11 +235,8 @@ private:
         const bool ippOk = readNumber(o, p, field(O::Transmitter, "ipp_s"), t.ippS) || !member(o, "ipp_s");
         const bool alphaOk = readNumber(o, p, field(O::Transmitter, "pulse_alpha_per_s"), t.pulseAlphaPerS) ||
                              !member(o, "pulse_alpha_per_s");
-        if (ippOk && alphaOk && t.pulseAlphaPerS * t.ippS < 10.0)
-            error(childPath(p, "pulse_alpha_per_s"),
-                  "pulse_alpha_per_s * ipp_s must be >= 10 (got " + shortestNumber(t.pulseAlphaPerS) + " * " +
-                      shortestNumber(t.ippS) + " = " + shortestNumber(t.pulseAlphaPerS * t.ippS) + ")",
-                  {childPath(p, "ipp_s")});
+        if (ippOk && alphaOk)
+            report(pulseTrainIssue(t, p));
         readNumber(o, p, field(O::Transmitter, "losses_db"), t.lossesDb);
         return t;
     }
@@ -503,11 +248,9 @@ private:
         readName(o, p, r.name);
         readVec2(o, p, field(O::Receiver, "position_m"), r.positionM, true);
         readNumber(o, p, field(O::Receiver, "heading_deg"), r.headingDeg);
-        // A mobile receiver must move; one that stays put may have any speed >= 0 (it is unused).
         // When `mobile` itself is invalid (reported), only the weaker rule is checked.
         const bool mobileKnown = readBool(o, p, "mobile", r.mobile) || !member(o, "mobile");
-        readNumber(o, p, "speed_mps", mobileKnown && r.mobile ? field(O::Receiver, "speed_mps").range : atLeast(0.0),
-                   r.speedMps);
+        readNumber(o, p, "speed_mps", receiverSpeedRange(mobileKnown && r.mobile), r.speedMps);
         readNumber(o, p, field(O::Receiver, "max_turn_deg_per_step"), r.maxTurnDegPerStep);
         readNumber(o, p, field(O::Receiver, "gain_db"), r.gainDb);
         readNumber(o, p, field(O::Receiver, "noise_figure_db"), r.noiseFigureDb);
@@ -559,22 +302,21 @@ private:
         std::string solver;
         if (readChoice(o, p, "solver", kSolverNames, solver))
             s.policy.solver = *solverNamed(solver);
-        const bool gridOk = readInteger(o, p, field(O::Policy, "grid_points"), s.policy.gridPoints) ||
-                            !member(o, "grid_points");
+        const bool gridOk =
+            readInteger(o, p, field(O::Policy, "grid_points"), s.policy.gridPoints) || !member(o, "grid_points");
         if (const auto v = member(o, "mia_samples")) {
             // M: the transmitters as listed (a wrong list is reported on its own).
             const auto tx = member(root, "transmitters");
             const qsizetype m = tx && tx->isArray() ? std::max<qsizetype>(1, tx->toArray().size()) : 1;
-            const double lo = 4.0 * static_cast<double>(m) + 1.0;
-            const double hi = field(O::Policy, "mia_samples").range.hi;
+            const Range range = miaSamplesRange(static_cast<std::size_t>(m));
             if (v->isString() && v->toString() == QLatin1StringView("auto")) {
                 s.policy.miaSamples = 0;
             } else if (!v->isDouble() || !std::isfinite(v->toDouble()) || v->toDouble() != std::trunc(v->toDouble()) ||
-                       !closed(lo, hi).contains(v->toDouble())) {
-                error("policy.mia_samples", "must be \"auto\" or an integer " + closed(lo, hi).text() + " (got " +
-                                                describe(*v) + "); at least 4M + 1 = " + shortestNumber(lo) +
-                                                " for M = " + std::to_string(m) +
-                                                (m == 1 ? " transmitter" : " transmitters"),
+                       !range.contains(v->toDouble())) {
+                error("policy.mia_samples",
+                      "must be \"auto\" or an integer " + range.text() + " (got " + describe(*v) +
+                          "); at least 4M + 1 = " + shortestNumber(range.lo) + " for M = " + std::to_string(m) +
+                          (m == 1 ? " transmitter" : " transmitters"),
                       {"transmitters"});
             } else {
                 s.policy.miaSamples = static_cast<int>(v->toDouble());
@@ -590,39 +332,8 @@ private:
                 s.policy.horizonSteps = horizon;
         }
 
-        // The grid solver evaluates grid_points^(mobile receivers) heading combinations.
-        const int mobile = s.mobileReceiverCount();
-        if (gridOk && s.resolvedSolver() == SolverKind::Grid) {
-            const double evaluations = std::pow(static_cast<double>(s.policy.gridPoints), mobile);
-            if (evaluations > kMaxGridEvaluations)
-                error("policy.grid_points",
-                      "the grid solver with " + std::to_string(s.policy.gridPoints) + " points for each of " +
-                          std::to_string(mobile) + " mobile receivers evaluates " +
-                          std::to_string(s.policy.gridPoints) + "^" + std::to_string(mobile) + " = " +
-                          shortestNumber(evaluations) + " headings, more than " +
-                          shortestNumber(kMaxGridEvaluations) +
-                          "; use \"solver\": \"quasi-newton\" (or \"auto\"), or fewer grid points",
-                      {"policy.solver"});
-        }
-    }
-
-    void checkStepCount(const TimeConfig &time)
-    {
-        const double ratio = time.durationS / time.stepS;
-        const double steps = std::round(ratio);
-        const std::vector<std::string> related{"time.step_s"};
-        if (std::abs(ratio - steps) > 1e-9 * std::max(1.0, ratio))
-            error("time.duration_s", "must be a whole number of steps: duration_s / step_s = " +
-                                         shortestNumber(time.durationS) + " / " + shortestNumber(time.stepS) + " = " +
-                                         shortestNumber(ratio),
-                  related);
-        else if (steps < 1.0)
-            error("time.duration_s", "must be at least one step (step_s = " + shortestNumber(time.stepS) + ")",
-                  related);
-        else if (steps > kMaxSteps)
-            error("time.duration_s", "must be at most " + shortestNumber(kMaxSteps) +
-                                         " steps (got duration_s / step_s = " + shortestNumber(steps) + ")",
-                  related);
+        if (gridOk)
+            report(gridCostIssue(s));
     }
 };
 

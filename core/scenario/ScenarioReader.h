@@ -2,6 +2,7 @@
 // Reads a scenario document's JSON into a Scenario, checking every key, type and range of
 // FORMATS.md and the rules between fields; each issue names its key path.
 #include "model/Scenario.h"
+#include "scenario/JsonFieldReader.h"
 
 #include <QJsonObject>
 
@@ -10,13 +11,6 @@
 #include <vector>
 
 namespace msts::scenariofile {
-
-// One problem found, with the key path it is about.
-struct Issue {
-    std::string path;
-    std::string message;
-    std::vector<std::string> related; // other key paths the issue depends on (for --set attribution)
-};
 
 struct ReadScenario {
     Scenario scenario;         // meaningful only when there are no issues

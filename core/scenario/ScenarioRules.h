@@ -1,0 +1,40 @@
+#pragma once
+// The rules between fields of a scenario (FORMATS.md, "Validation"), on values already read and
+// range-checked one by one: a whole number of steps, a long enough pulse train, unique names,
+// MIA's sample count against the transmitters, the grid solver's cost, a moving mobile receiver.
+// Each returns the issue it finds, naming the key path and the other keys it depends on.
+#include "model/Scenario.h"
+#include "scenario/JsonFieldReader.h"
+#include "scenario/ScenarioSchema.h"
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace msts::scenariofile {
+
+// time.duration_s is a whole number of time.step_s steps, at least one, at most kMaxSteps.
+std::optional<Issue> stepCountIssue(const TimeConfig &time);
+
+// pulse_alpha_per_s * ipp_s >= 10 (the CRB's pulse-train approximation, docs/model.md 5.2);
+// path: the transmitter's, e.g. "transmitters[0]".
+std::optional<Issue> pulseTrainIssue(const Transmitter &transmitter, const std::string &path);
+
+// Names are unique across transmitters, receivers and targets; names: (name, key path of the
+// name) in document order. One issue per repeated name, naming its first use.
+std::vector<Issue> duplicateNameIssues(const std::vector<std::pair<std::string, std::string>> &names);
+
+// policy.mia_samples' integer range with M transmitters: [4M + 1, the schema's maximum].
+Range miaSamplesRange(std::size_t transmitters);
+
+// The grid solver evaluates grid_points^(mobile receivers) heading combinations: at most
+// kMaxGridEvaluations.
+std::optional<Issue> gridCostIssue(const Scenario &scenario);
+
+// A mobile receiver must move (the schema's range of speed_mps); one that stays put may have any
+// speed >= 0, which is unused.
+Range receiverSpeedRange(bool mobile);
+
+} // namespace msts::scenariofile
