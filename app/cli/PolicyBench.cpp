@@ -3,6 +3,7 @@
 #include "filter/Ekf.h"
 #include "policy/PolicyObjectives.h"
 #include "policy/PolicyRegistry.h"
+#include "scenario/ScenarioSchema.h"
 #include "sim/Simulation.h"
 
 #include <algorithm>
@@ -71,11 +72,10 @@ struct PolicyUnderTest {
     bool hasSolver = false;
 };
 
-const char *solverName(const PolicyUnderTest &p)
+// As the scenario file names the solver, "-" for a policy without one.
+std::string solverName(const PolicyUnderTest &p)
 {
-    if (!p.hasSolver)
-        return "-";
-    return p.solver == SolverKind::Grid ? "grid" : "quasi-newton";
+    return p.hasSolver ? std::string(scenariofile::nameOf(p.solver)) : std::string("-");
 }
 
 // Times one policy on the contexts in order until the budget is spent; keeps each step's decision.
@@ -246,8 +246,10 @@ BenchReport benchScenario(const Scenario &input, const std::string &label, const
 
     report.ekfUpdate = timeEkfUpdate(scenario, contexts, settings, report.ekfChannels);
     report.wholeRunStepsPerS = wholeRunStepsPerS(scenario);
-    report.miiGridOverMia = ratio(report, "mii", "grid", "mia", "-");
-    report.ecmGridOverQuasiNewton = ratio(report, "ecm", "grid", "ecm", "quasi-newton");
+    const std::string grid(scenariofile::nameOf(SolverKind::Grid));
+    const std::string quasiNewton(scenariofile::nameOf(SolverKind::QuasiNewton));
+    report.miiGridOverMia = ratio(report, "mii", grid, "mia", "-");
+    report.ecmGridOverQuasiNewton = ratio(report, "ecm", grid, "ecm", quasiNewton);
     return report;
 }
 

@@ -13,19 +13,6 @@ namespace msts::ui::panels {
 
 namespace {
 
-QString estimateKey(InitialEstimateKind kind)
-{
-    switch (kind) {
-    case InitialEstimateKind::Truth:
-        return QStringLiteral("truth");
-    case InitialEstimateKind::Perturbed:
-        return QStringLiteral("perturbed");
-    case InitialEstimateKind::Explicit:
-        break;
-    }
-    return QStringLiteral("explicit");
-}
-
 } // namespace
 
 FilterPanel::FilterPanel(ScenarioBinder *b, QList<QLabel *> *alignedLabels, QWidget *parent)
@@ -61,21 +48,21 @@ void FilterPanel::addInitialEstimate(FormSection &filter, ScenarioBinder *b)
                                           tr("Where each target's filter starts unless the target says otherwise: at "
                                              "the truth, drawn from N(truth, P₀), or at given values."),
                                           tr("\"truth\", \"perturbed\" or [x, y, vx, vy]"), tr("truth")));
-    start->addItem(tr("Truth"), QStringLiteral("truth"));
-    start->addItem(tr("Perturbed: N(truth, P₀)"), QStringLiteral("perturbed"));
-    start->addItem(tr("Explicit values"), QStringLiteral("explicit"));
+    start->addItem(tr("Truth"), estimateChoiceKey(InitialEstimateKind::Truth));
+    start->addItem(tr("Perturbed: N(truth, P₀)"), estimateChoiceKey(InitialEstimateKind::Perturbed));
+    start->addItem(tr("Explicit values"), estimateChoiceKey(InitialEstimateKind::Explicit));
     b->bindChoice(
         start, tr("initial estimate"),
-        [](Scenario &s) -> QVariant { return estimateKey(s.filter.initialEstimate.kind); },
+        [](Scenario &s) -> QVariant { return estimateChoiceKey(s.filter.initialEstimate.kind); },
         [](Scenario &s, const QVariant &v) {
             const QString k = v.toString();
             InitialEstimate &e = s.filter.initialEstimate;
-            if (k == QLatin1String("explicit")) {
+            if (estimateKindOfChoice(k) == InitialEstimateKind::Explicit) {
                 if (e.kind != InitialEstimateKind::Explicit && !s.targets.empty())
                     e.value = s.targets.front().initialState();
                 e.kind = InitialEstimateKind::Explicit;
             } else {
-                e.kind = k == QLatin1String("perturbed") ? InitialEstimateKind::Perturbed : InitialEstimateKind::Truth;
+                e.kind = estimateKindOfChoice(k);
                 e.value = Vec4::Zero();
             }
         });

@@ -1,8 +1,9 @@
 #include "HeadingPolicyPanel.h"
 
 #include "PanelSupport.h"
-#include "SchemaFields.h"
+#include "PolicyCatalog.h"
 #include "PolicyPanel.h"
+#include "SchemaFields.h"
 #include "StateAxes.h"
 #include "policy/PolicyRegistry.h"
 
@@ -16,29 +17,6 @@
 namespace msts::ui::panels {
 
 namespace {
-
-QString policyDescription(const QString &name)
-{
-    if (name == QLatin1String("ecm"))
-        return PolicyPanel::tr("Minimises the weighted trace of the next predicted covariance (paper eq. 17-19), "
-                               "searching the headings on a grid or by quasi-Newton.");
-    if (name == QLatin1String("mii"))
-        return PolicyPanel::tr("Maximises the information increase ln det Φ (paper eq. 21) by a brute-force grid "
-                               "or quasi-Newton search.");
-    if (name == QLatin1String("mia"))
-        return PolicyPanel::tr("MII approximated in closed form from L sampled headings per UAV (paper Sec. III-C): "
-                               "nearly the same tracks, much faster.");
-    if (name == QLatin1String("random"))
-        return PolicyPanel::tr("Each UAV turns by a uniform random angle within its turn limit (a baseline).");
-    if (name == QLatin1String("fixed"))
-        return PolicyPanel::tr("The receivers do not move (a baseline).");
-    return PolicyPanel::tr("A registered policy.");
-}
-
-bool isKnownPolicy(const std::string &name)
-{
-    return name == "ecm" || name == "mii" || name == "mia" || name == "random" || name == "fixed";
-}
 
 // The solver's name in the file (the combo box's data).
 QString solverKey(SolverKind kind)
@@ -77,7 +55,7 @@ void HeadingPolicyPanel::addPolicyChoice(FormSection &policy, ScenarioBinder *b)
                                   tr("a registered policy"), tr("ECM, MII, MIA (L = 10), random, fixed")));
     policy.form()->addRow(name);
     for (const std::string &n : policyNames())
-        name->addItem(PolicyPanel::policyLabel(QString::fromStdString(n)), QString::fromStdString(n));
+        name->addItem(policyLabel(QString::fromStdString(n)), QString::fromStdString(n));
     b->bindChoice(
         name, tr("policy"), [](Scenario &s) -> QVariant { return QString::fromStdString(s.policy.name); },
         [](Scenario &s, const QVariant &v) { s.policy.name = v.toString().toStdString(); });
@@ -193,19 +171,18 @@ void HeadingPolicyPanel::showWhatApplies(const Scenario &s)
     // What applies to which policy (MODEL.md sec. 7): the search settings to ECM and MII, the
     // samples to MIA, the weights to ECM, the standoff to every optimising policy. A policy
     // registered later is given everything.
-    const std::string &p = s.policy.name;
-    const bool known = isKnownPolicy(p);
-    const bool searches = p == "ecm" || p == "mii" || !known;
+    const PolicyEntry *entry = policyEntry(s.policy.name);
+    const bool searches = !entry || entry->searches;
     m_solver->setEnabled(searches);
     m_grid->setEnabled(searches && s.policy.solver != SolverKind::QuasiNewton);
-    const bool sampled = p == "mia" || !known;
+    const bool sampled = !entry || entry->sampled;
     m_samplesAuto->setEnabled(sampled);
     m_samples->setEnabled(sampled && s.policy.miaSamples > 0);
     if (s.policy.miaSamples == 0)
         m_samples->setValue(s.policy.resolvedMiaSamples(int(s.transmitters.size())));
-    m_weights->setEnabled(p == "ecm" || !known);
-    m_standoff->setEnabled(p == "ecm" || p == "mii" || p == "mia" || !known);
-    m_description->setText(policyDescription(QString::fromStdString(p)));
+    m_weights->setEnabled(!entry || entry->weighted);
+    m_standoff->setEnabled(!entry || entry->standoff);
+    m_description->setText(policyDescription(QString::fromStdString(s.policy.name)));
 
     const int mobile = s.mobileReceiverCount();
     // Say what auto resolves to for this team (the grid up to 2 mobile UAVs).

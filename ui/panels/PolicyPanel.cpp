@@ -13,21 +13,6 @@
 
 namespace msts::ui {
 
-QString PolicyPanel::policyLabel(const QString &name)
-{
-    if (name == QLatin1String("ecm"))
-        return tr("ECM — error covariance minimisation");
-    if (name == QLatin1String("mii"))
-        return tr("MII — information increase (brute force)");
-    if (name == QLatin1String("mia"))
-        return tr("MIA — closed-form approximation (fast)");
-    if (name == QLatin1String("random"))
-        return tr("Random headings");
-    if (name == QLatin1String("fixed"))
-        return tr("Fixed sensors (no motion)");
-    return name;
-}
-
 PolicyPanel::PolicyPanel(ScenarioDocument *document, QWidget *parent)
     : QWidget(parent)
     , m_document(document)

@@ -20,10 +20,6 @@ class PolicyPanel : public QWidget {
 public:
     explicit PolicyPanel(ScenarioDocument *document, QWidget *parent = nullptr);
 
-    // The label the policy combo shows for a registered name, e.g. "mia" ->
-    // "MIA — closed-form approximation (fast)"; the name itself for one it does not know.
-    static QString policyLabel(const QString &name);
-
 private:
     void refresh();
 

@@ -79,6 +79,28 @@ QString rangeText(const FieldSchema &field, const Shown &shown)
 
 QString paperText(const FieldSchema &field) { return text(field.paper); }
 
+QString estimateChoiceKey(InitialEstimateKind kind)
+{
+    switch (kind) {
+    case InitialEstimateKind::Truth:
+        return text(scenariofile::kInitialEstimateWords[0]);
+    case InitialEstimateKind::Perturbed:
+        return text(scenariofile::kInitialEstimateWords[1]);
+    case InitialEstimateKind::Explicit:
+        break;
+    }
+    return QStringLiteral("explicit");
+}
+
+InitialEstimateKind estimateKindOfChoice(const QString &key)
+{
+    if (key == estimateChoiceKey(InitialEstimateKind::Truth))
+        return InitialEstimateKind::Truth;
+    if (key == estimateChoiceKey(InitialEstimateKind::Perturbed))
+        return InitialEstimateKind::Perturbed;
+    return InitialEstimateKind::Explicit;
+}
+
 QString schemaToolTip(const QString &title, const FieldSchema &field, const Shown &shown, const QString &note)
 {
     QString meaning = text(field.description);

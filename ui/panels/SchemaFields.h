@@ -28,6 +28,11 @@ inline const scenariofile::FieldSchema &field(SchemaObject object, std::string_v
     return scenariofile::schemaField(object, key);
 }
 
+// The "Start from" choice's item for an initial estimate: the file's word ("truth", "perturbed"
+// from the schema's kInitialEstimateWords) or "explicit"; and back.
+QString estimateChoiceKey(InitialEstimateKind kind);
+InitialEstimateKind estimateKindOfChoice(const QString &key);
+
 // The paper's value, as the schema writes it ("" when the paper sets none).
 QString paperText(const scenariofile::FieldSchema &field);
 

@@ -100,15 +100,7 @@ QString estimateChoiceOf(const Target *target)
 {
     if (!target || !target->initialEstimate)
         return QStringLiteral("inherit");
-    switch (target->initialEstimate->kind) {
-    case InitialEstimateKind::Truth:
-        return QStringLiteral("truth");
-    case InitialEstimateKind::Perturbed:
-        return QStringLiteral("perturbed");
-    case InitialEstimateKind::Explicit:
-        break;
-    }
-    return QStringLiteral("explicit");
+    return estimateChoiceKey(target->initialEstimate->kind);
 }
 
 // Gives `target` of `s` the initial estimate of the "Start from" item `choice`.
@@ -116,15 +108,14 @@ void chooseEstimate(const Scenario &s, Target &target, const QString &choice)
 {
     if (choice == QLatin1String("inherit")) {
         target.initialEstimate.reset();
-    } else if (choice == QLatin1String("explicit")) {
+    } else if (estimateKindOfChoice(choice) == InitialEstimateKind::Explicit) {
         // Start from what the filter would have used: editing is then a small change.
         InitialEstimate e{InitialEstimateKind::Explicit, target.initialState()};
         if (!target.initialEstimate && s.filter.initialEstimate.kind == InitialEstimateKind::Explicit)
             e.value = s.filter.initialEstimate.value;
         target.initialEstimate = e;
     } else {
-        target.initialEstimate = InitialEstimate{
-            choice == QLatin1String("truth") ? InitialEstimateKind::Truth : InitialEstimateKind::Perturbed, Vec4::Zero()};
+        target.initialEstimate = InitialEstimate{estimateKindOfChoice(choice), Vec4::Zero()};
     }
 }
 
@@ -139,9 +130,9 @@ QGroupBox *initialEstimateSection(ScenarioBinder *b, const std::function<Target 
                                               "given values [x, y, vx, vy]."),
                                            tr("absent (inherit), \"truth\", \"perturbed\" or 4 numbers"), tr("truth")));
     kind->addItem(tr("Inherit from filter"), QStringLiteral("inherit"));
-    kind->addItem(tr("Truth"), QStringLiteral("truth"));
-    kind->addItem(tr("Perturbed: N(truth, P₀)"), QStringLiteral("perturbed"));
-    kind->addItem(tr("Explicit values"), QStringLiteral("explicit"));
+    kind->addItem(tr("Truth"), estimateChoiceKey(InitialEstimateKind::Truth));
+    kind->addItem(tr("Perturbed: N(truth, P₀)"), estimateChoiceKey(InitialEstimateKind::Perturbed));
+    kind->addItem(tr("Explicit values"), estimateChoiceKey(InitialEstimateKind::Explicit));
     b->bindChoice(
         kind, tr("initial estimate"),
         [lookup](Scenario &s) -> QVariant { return estimateChoiceOf(lookup(s)); },
