@@ -144,10 +144,7 @@ bool parsePolicyList(const std::string &text, std::vector<std::string> &policies
             return false;
         }
         if (!isPolicyName(name)) {
-            std::string known;
-            for (const std::string &n : policyNames())
-                known += (known.empty() ? "" : ", ") + n;
-            error = "--policies: unknown policy '" + name + "' (known: " + known + ")";
+            error = "--policies: unknown policy '" + name + "' (known: " + joinedPolicyNames() + ")";
             return false;
         }
         for (const std::string &p : policies)
@@ -192,7 +189,23 @@ bool collectScenarioOverrides(const ParsedArguments &args, std::vector<std::stri
         }
         overrides.push_back("time.duration_s=" + args.value("duration-s"));
     }
+    if (args.isSet("policy")) {
+        const std::string name = args.value("policy");
+        if (!isPolicyName(name)) {
+            error = "--policy: unknown policy '" + name + "' (known: " + joinedPolicyNames() + ")";
+            return false;
+        }
+        overrides.push_back("policy.name=" + name);
+    }
     return true;
+}
+
+std::string joinedPolicyNames()
+{
+    std::string names;
+    for (const std::string &n : policyNames())
+        names += (names.empty() ? "" : ", ") + n;
+    return names;
 }
 
 void printScenarioErrors(const std::string &path, const ScenarioLoadResult &result)

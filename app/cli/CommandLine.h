@@ -65,10 +65,13 @@ bool parsePolicyList(const std::string &text, std::vector<std::string> &policies
 // "--threads K": 1 to 4096. False with an error naming the option.
 bool parseThreadCount(const std::string &text, int &threads, std::string &error);
 
-// The scenario overrides of a command: its --set KEY=VALUE options, then --seed N and
-// --duration-s S (when the command has them) as seed=N and time.duration_s=S, each checked
-// first with an error naming the option.
+// The scenario overrides of a command: its --set KEY=VALUE options, then --seed N,
+// --duration-s S and --policy NAME (when the command has them) as seed=N, time.duration_s=S and
+// policy.name=NAME, each checked first with an error naming the option.
 bool collectScenarioOverrides(const ParsedArguments &args, std::vector<std::string> &overrides, std::string &error);
+
+// "ecm, mii, mia, random, fixed": the registered policies, as messages list them.
+std::string joinedPolicyNames();
 
 // A scenario that did not load: every error (each names the file and the key) on stderr.
 void printScenarioErrors(const std::string &path, const ScenarioLoadResult &result);

@@ -2,20 +2,17 @@
 // norms of run 0) and the comparison of their RMSEs over N runs, drawn offscreen by the app's
 // own map and chart code (ui/figures/PaperFigures.h).
 #include "CommandLine.h"
+#include "CommandStart.h"
 #include "Commands.h"
 #include "InterruptGuard.h"
-#include "OutputCheck.h"
 #include "ProgressReporter.h"
 
-#include "policy/PolicyRegistry.h"
-#include "scenario/ScenarioIo.h"
 #include "figures/PaperFigures.h"
 
 #include <QApplication>
 
 #include <exception>
 #include <functional>
-#include <thread>
 
 namespace msts::cli {
 namespace {
@@ -108,16 +105,11 @@ std::string figuresHelp()
 int figuresCommand(const std::vector<std::string> &arguments)
 {
     const ParsedArguments args = parseArguments(arguments, figuresOptions());
-    const auto usage = [](const std::string &message) {
-        printErr("msts figures: " + message + "\n");
-        return static_cast<int>(kExitUsage);
-    };
+    const auto usage = [](const std::string &message) { return usageError("figures", message); };
     if (const int done = answerStandardOptions(args, "figures", figuresHelp()); done >= 0)
         return done;
-    if (args.positional.size() != 1)
-        return usage(format("expected one SCENARIO file, got %zu (see msts figures --help)", args.positional.size()));
-    if (!args.isSet("out") || args.value("out").empty())
-        return usage("--out DIR is required (see msts figures --help)");
+    if (const std::string error = scenarioAndOutError("figures", args); !error.empty())
+        return usage(error);
 
     ui::PaperFiguresOptions options;
     std::string error;
@@ -127,38 +119,22 @@ int figuresCommand(const std::vector<std::string> &arguments)
             return usage("--runs: must be an integer from 1 to 1000000 (got '" + args.value("runs") + "')");
         options.runs = runs;
     }
-    if (args.isSet("policies")) {
-        if (!parsePolicyList(args.value("policies"), options.policies, error))
-            return usage(error);
-    } else {
-        options.policies = policyNames();
-    }
-    if (args.isSet("threads")) {
-        if (!parseThreadCount(args.value("threads"), options.threads, error))
-            return usage(error);
-    } else {
-        options.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    }
+    if (!readPoliciesAndThreads(args, options.policies, options.threads, error))
+        return usage(error);
     if (args.isSet("format") && !parseFormat(args.value("format"), options.format, error))
         return usage(error);
     if (args.isSet("size") && !parseSize(args.value("size"), options.size, error))
         return usage(error);
     options.logErrors = args.isSet("log-errors");
     options.logRmse = !args.isSet("linear-rmse");
-    std::vector<std::string> overrides;
-    if (!collectScenarioOverrides(args, overrides, error))
-        return usage(error);
 
-    const std::string &path = args.positional.front();
-    const ScenarioLoadResult loaded = loadScenarioFile(path, policyNames(), overrides);
-    if (!loaded.ok()) {
-        printScenarioErrors(path, loaded);
-        return kExitUsage;
-    }
-    const Scenario &scenario = *loaded.scenario;
-    const std::string out = args.value("out");
-    if (const int refused = checkOutputFolder("figures", out, figuresOutputKinds()); refused >= 0)
-        return refused; // before the study, not after it
+    int exitCode = kExitOk;
+    const std::optional<CommandScenario> started = loadCommandScenario("figures", args, figuresOutputKinds(), exitCode);
+    if (!started)
+        return exitCode;
+    const std::string &path = started->path;
+    const Scenario &scenario = started->scenario;
+    const std::string &out = started->out;
 
     return renderWithApplication([&]() -> int {
         InterruptGuard interrupts;

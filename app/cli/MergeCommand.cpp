@@ -1,6 +1,7 @@
 // msts merge: the shard folders of one Monte Carlo study (msts montecarlo --shard I/N) combined
 // into the study's summary.csv, per_step.csv and run.json, equal to an unsharded run's.
 #include "CommandLine.h"
+#include "CommandStart.h"
 #include "Commands.h"
 #include "OutputCheck.h"
 
@@ -47,13 +48,10 @@ int mergeCommand(const std::vector<std::string> &arguments)
     if (const int done = answerStandardOptions(args, "merge", mergeHelp()); done >= 0)
         return done;
     if (args.positional.empty()) {
-        printErr("msts merge: expected one or more SHARD_DIR folders (see msts merge --help)\n");
-        return kExitUsage;
+        return usageError("merge", "expected one or more SHARD_DIR folders (see msts merge --help)");
     }
-    if (!args.isSet("out") || args.value("out").empty()) {
-        printErr("msts merge: --out DIR is required (see msts merge --help)\n");
-        return kExitUsage;
-    }
+    if (const std::string error = outError("merge", args); !error.empty())
+        return usageError("merge", error);
     const std::string out = args.value("out");
     std::string error;
     if (const int refused = checkOutputFolder("merge", out, monteCarloOutputKinds()); refused >= 0)

@@ -2,18 +2,15 @@
 // FORMATS.md's fixed order and written as summary.csv, per_step.csv and run.json (or, with
 // --shard I/N, the shard's block sums for msts merge).
 #include "CommandLine.h"
+#include "CommandStart.h"
 #include "Commands.h"
 #include "InterruptGuard.h"
-#include "OutputCheck.h"
 #include "ProgressReporter.h"
 
 #include "sim/MonteCarlo.h"
 #include "output/MonteCarloWriter.h"
-#include "policy/PolicyRegistry.h"
-#include "scenario/ScenarioIo.h"
 
 #include <exception>
-#include <thread>
 
 namespace msts::cli {
 namespace {
@@ -99,16 +96,11 @@ std::string monteCarloHelp()
 int monteCarloCommand(const std::vector<std::string> &arguments)
 {
     const ParsedArguments args = parseArguments(arguments, monteCarloOptions());
-    const auto usage = [](const std::string &message) {
-        printErr("msts montecarlo: " + message + "\n");
-        return static_cast<int>(kExitUsage);
-    };
+    const auto usage = [](const std::string &message) { return usageError("montecarlo", message); };
     if (const int done = answerStandardOptions(args, "montecarlo", monteCarloHelp()); done >= 0)
         return done;
-    if (args.positional.size() != 1)
-        return usage(format("expected one SCENARIO file, got %zu (see msts montecarlo --help)", args.positional.size()));
-    if (!args.isSet("out") || args.value("out").empty())
-        return usage("--out DIR is required (see msts montecarlo --help)");
+    if (const std::string error = scenarioAndOutError("montecarlo", args); !error.empty())
+        return usage(error);
     if (!args.isSet("runs"))
         return usage("--runs N is required (see msts montecarlo --help)");
     long long runs = 0;
@@ -118,36 +110,21 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
     MonteCarloOptions options;
     options.runs = runs;
     std::string error;
-    if (args.isSet("policies")) {
-        if (!parsePolicyList(args.value("policies"), options.policies, error))
-            return usage(error);
-    } else {
-        options.policies = policyNames();
-    }
-    if (args.isSet("threads")) {
-        if (!parseThreadCount(args.value("threads"), options.threads, error))
-            return usage(error);
-    } else {
-        options.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    }
+    if (!readPoliciesAndThreads(args, options.policies, options.threads, error))
+        return usage(error);
     const bool sharded = args.isSet("shard");
     if (sharded && !parseShard(args.value("shard"), options.shard, error))
         return usage(error);
     options.keepBlockSums = sharded; // a shard folder holds its block sums
 
-    std::vector<std::string> overrides;
-    if (!collectScenarioOverrides(args, overrides, error))
-        return usage(error);
-    const std::string &path = args.positional.front();
-    const ScenarioLoadResult loaded = loadScenarioFile(path, policyNames(), overrides);
-    if (!loaded.ok()) {
-        printScenarioErrors(path, loaded);
-        return kExitUsage;
-    }
-    const Scenario &scenario = *loaded.scenario;
-    const std::string out = args.value("out");
-    if (const int refused = checkOutputFolder("montecarlo", out, monteCarloOutputKinds()); refused >= 0)
-        return refused; // before the computation, not after it
+    int exitCode = kExitOk;
+    const std::optional<CommandScenario> started =
+        loadCommandScenario("montecarlo", args, monteCarloOutputKinds(), exitCode);
+    if (!started)
+        return exitCode;
+    const std::string &path = started->path;
+    const Scenario &scenario = started->scenario;
+    const std::string &out = started->out;
 
     InterruptGuard interrupts;
     {

@@ -1,13 +1,11 @@
 // msts run: one simulation of a scenario, written as a run folder (FORMATS.md "Run output").
 #include "CommandLine.h"
+#include "CommandStart.h"
 #include "Commands.h"
 #include "InterruptGuard.h"
-#include "OutputCheck.h"
 
-#include "policy/PolicyRegistry.h"
 #include "sim/RunSummary.h"
 #include "output/RunToFolder.h"
-#include "scenario/ScenarioIo.h"
 #include "sim/Simulation.h"
 
 #include <exception>
@@ -26,30 +24,6 @@ const std::vector<OptionSpec> &runOptions()
         {"version", "", "Show the version and exit.", false},
     };
     return options;
-}
-
-std::string joinedPolicyNames()
-{
-    std::string names;
-    for (const std::string &n : policyNames())
-        names += (names.empty() ? "" : ", ") + n;
-    return names;
-}
-
-// --policy, --seed and --duration-s become --set overrides, after a check that names the option.
-bool collectOverrides(const ParsedArguments &args, std::vector<std::string> &overrides, std::string &error)
-{
-    if (!collectScenarioOverrides(args, overrides, error))
-        return false;
-    if (args.isSet("policy")) {
-        const std::string name = args.value("policy");
-        if (!isPolicyName(name)) {
-            error = "--policy: unknown policy '" + name + "' (known: " + joinedPolicyNames() + ")";
-            return false;
-        }
-        overrides.push_back("policy.name=" + name);
-    }
-    return true;
 }
 
 void printSummary(const RunOutcome &outcome, const Simulation &sim, const RunSummary &summary)
@@ -97,34 +71,18 @@ int runCommand(const std::vector<std::string> &arguments)
     const ParsedArguments args = parseArguments(arguments, runOptions());
     if (const int done = answerStandardOptions(args, "run", runHelp()); done >= 0)
         return done;
-    if (args.positional.size() != 1) {
-        printErr(format("msts run: expected one SCENARIO file, got %zu (see msts run --help)\n", args.positional.size()));
-        return kExitUsage;
-    }
-    if (!args.isSet("out") || args.value("out").empty()) {
-        printErr("msts run: --out DIR is required (see msts run --help)\n");
-        return kExitUsage;
-    }
-    std::vector<std::string> overrides;
-    std::string error;
-    if (!collectOverrides(args, overrides, error)) {
-        printErr("msts run: " + error + "\n");
-        return kExitUsage;
-    }
-    const std::string &path = args.positional.front();
-    const ScenarioLoadResult loaded = loadScenarioFile(path, policyNames(), overrides);
-    if (!loaded.ok()) {
-        printScenarioErrors(path, loaded);
-        return kExitUsage;
-    }
-
-    const std::string out = args.value("out");
-    if (const int refused = checkOutputFolder("run", out, runOutputKinds()); refused >= 0) // before the run
-        return refused;
+    if (const std::string error = scenarioAndOutError("run", args); !error.empty())
+        return usageError("run", error);
+    int exitCode = kExitOk;
+    const std::optional<CommandScenario> started = loadCommandScenario("run", args, runOutputKinds(), exitCode);
+    if (!started)
+        return exitCode;
+    const std::string &path = started->path;
+    const std::string &out = started->out;
 
     InterruptGuard interrupts;
     try {
-        Simulation sim(*loaded.scenario);
+        Simulation sim(started->scenario);
         RunSummary summary(sim.scenario());
         const RunOutcome outcome =
             runToFolder(sim, out, &summary, -1, [] { return InterruptGuard::interrupted(); });

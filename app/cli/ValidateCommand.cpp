@@ -1,5 +1,6 @@
 // msts validate: checks scenario files, printing every error (FORMATS.md "Validation").
 #include "CommandLine.h"
+#include "CommandStart.h"
 #include "Commands.h"
 #include "policy/PolicyRegistry.h"
 
@@ -34,8 +35,7 @@ int validateCommand(const std::vector<std::string> &arguments)
     if (const int done = answerStandardOptions(args, "validate", validateHelp()); done >= 0)
         return done;
     if (args.positional.empty()) {
-        printErr("msts validate: expected at least one SCENARIO file (see msts validate --help)\n");
-        return kExitUsage;
+        return usageError("validate", "expected at least one SCENARIO file (see msts validate --help)");
     }
     bool allValid = true;
     for (const std::string &path : args.positional) {
