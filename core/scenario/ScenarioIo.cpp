@@ -17,6 +17,7 @@
 #include <QSaveFile>
 
 #include <algorithm>
+#include <optional>
 #include <unordered_map>
 
 namespace msts {
@@ -111,80 +112,69 @@ bool readBounded(const std::string &path, qsizetype limit, QByteArray &bytes, st
     }
 }
 
-} // namespace
-
-// ---------------------------------------------------------------------------------------------
-
-ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sourceName, const PolicyNames &policies,
-                                 const std::vector<std::string> &overrides)
+// "FILE:LINE:COLUMN: MESSAGE" at a byte offset of the text.
+ScenarioError errorAt(const std::string &sourceName, const LineIndex &lines, qsizetype offset,
+                      const std::string &message, std::string path = {})
 {
-    ScenarioLoadResult result;
-    const LineIndex lines(json);
+    const auto [line, column] = lines.at(offset);
+    return {sourceName + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message, std::move(path),
+            line};
+}
 
-    // 1. The strict pre-scan: syntax, numbers out of range, duplicate keys.
-    QByteArray patched = json; // shares json's bytes until the scan patches a value
-    JsonScanner scan(json, &patched, checkedKeys);
+// The document after the strict pre-scan: its object, where the values the scan patched
+// (numbers out of range, values of unknown keys) are null, and what the scan reported, by line.
+struct ScannedDocument {
+    QJsonObject root;
+    std::vector<ScenarioError> errors;
+    std::vector<std::string> reportedPaths; // the numbers out of range: already reported
+};
+
+// Step 1: syntax, numbers out of range, duplicate keys, a root that is an object. nullopt with
+// the error that stops everything in `fatal`.
+std::optional<ScannedDocument> scanDocument(JsonScanner &scan, const QByteArray &json, const QByteArray &patched,
+                                            const LineIndex &lines, const std::string &sourceName, ScenarioError &fatal)
+{
     if (!scan.run()) {
-        const auto [line, column] = lines.at(scan.errorOffset);
-        result.errors.push_back({sourceName + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                                     scan.errorMessage,
-                                 {},
-                                 line});
-        return result;
+        fatal = errorAt(sourceName, lines, scan.errorOffset, scan.errorMessage);
+        return std::nullopt;
     }
-    std::vector<ScenarioError> scanErrors;
-    std::vector<std::string> reportedPaths;
+    ScannedDocument scanned;
     for (const BadNumber &bad : scan.badNumbers) {
-        const auto [line, column] = lines.at(bad.offset);
-        scanErrors.push_back({sourceName + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                                  (bad.path.empty() ? std::string() : bad.path + ": ") +
-                                  "number out of range of a double (got " + bad.token + ")",
-                              bad.path, line});
-        reportedPaths.push_back(bad.path); // the scan patched it: the validator sees null there
+        scanned.errors.push_back(errorAt(sourceName, lines, bad.offset,
+                                         (bad.path.empty() ? std::string() : bad.path + ": ") +
+                                             "number out of range of a double (got " + bad.token + ")",
+                                         bad.path));
+        scanned.reportedPaths.push_back(bad.path); // the scan patched it: the validator sees null there
     }
-    for (const DuplicateKey &dup : scan.duplicates) {
-        const auto [line, column] = lines.at(dup.offset);
-        scanErrors.push_back({sourceName + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                                  dup.path + ": duplicate key (first at line " +
-                                  std::to_string(lines.at(dup.firstOffset).first) + ")",
-                              dup.path, line});
-    }
-    std::stable_sort(scanErrors.begin(), scanErrors.end(),
+    for (const DuplicateKey &dup : scan.duplicates)
+        scanned.errors.push_back(errorAt(sourceName, lines, dup.offset,
+                                         dup.path + ": duplicate key (first at line " +
+                                             std::to_string(lines.at(dup.firstOffset).first) + ")",
+                                         dup.path));
+    std::stable_sort(scanned.errors.begin(), scanned.errors.end(),
                      [](const ScenarioError &a, const ScenarioError &b) { return a.line < b.line; });
 
     if (const qsizetype rootAt = scan.rootOffset; json.at(rootAt) != '{') {
-        const auto [line, column] = lines.at(rootAt);
-        result.errors.push_back({sourceName + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                                     ": a scenario must be a JSON object { ... }",
-                                 {},
-                                 line});
-        return result;
+        fatal = errorAt(sourceName, lines, rootAt, "a scenario must be a JSON object { ... }");
+        return std::nullopt;
     }
-
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(patched, &parseError);
     if (parseError.error != QJsonParseError::NoError) { // the pre-scan should have caught it
-        const auto [line, column] = lines.at(std::max(0, parseError.offset - 1));
-        result.errors.push_back({sourceName + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                                     parseError.errorString().toStdString(),
-                                 {},
-                                 line});
-        return result;
+        fatal = errorAt(sourceName, lines, std::max(0, parseError.offset - 1), parseError.errorString().toStdString());
+        return std::nullopt;
     }
-    result.errors = std::move(scanErrors);
+    scanned.root = doc.object();
+    return scanned;
+}
 
-    // 2. Overrides, in order (a later one wins).
-    QJsonValue root = doc.object();
-    std::vector<AppliedOverride> applied;
-    std::vector<ScenarioError> overrideErrors;
-    applyOverrides(root, overrides, applied, overrideErrors);
-
-    // 3. Validation.
-    ReadScenario reader = readScenario(root.toObject(), stemOf(sourceName), policies);
-    Scenario &scenario = reader.scenario;
-
-    std::vector<ScenarioError> fileErrors;
-    std::vector<ScenarioError> setErrors;
+// Step 3's messages: an issue goes to the --set that made it (the last one that set its key, or
+// a key it depends on), else to its line in the file (its key's, or the nearest enclosing
+// one's, for a key that is absent); the file's are sorted by line.
+void placeIssues(const ReadScenario &reader, JsonScanner &scan, const LineIndex &lines, const std::string &sourceName,
+                 const std::vector<AppliedOverride> &applied, const std::vector<std::string> &reportedPaths,
+                 std::vector<ScenarioError> &fileErrors, std::vector<ScenarioError> &setErrors)
+{
     const std::unordered_map<std::string, qsizetype> positions = issuePositions(scan, reader.issues);
     for (const Issue &issue : reader.issues) {
         if (std::find(reportedPaths.begin(), reportedPaths.end(), issue.path) != reportedPaths.end())
@@ -215,6 +205,38 @@ ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sour
     }
     std::stable_sort(fileErrors.begin(), fileErrors.end(),
                      [](const ScenarioError &a, const ScenarioError &b) { return a.line < b.line; });
+}
+
+} // namespace
+
+ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sourceName, const PolicyNames &policies,
+                                 const std::vector<std::string> &overrides)
+{
+    ScenarioLoadResult result;
+    const LineIndex lines(json);
+
+    // 1. The strict pre-scan: syntax, numbers out of range, duplicate keys.
+    QByteArray patched = json; // shares json's bytes until the scan patches a value
+    JsonScanner scan(json, &patched, checkedKeys);
+    ScenarioError fatal;
+    std::optional<ScannedDocument> scanned = scanDocument(scan, json, patched, lines, sourceName, fatal);
+    if (!scanned) {
+        result.errors.push_back(std::move(fatal));
+        return result;
+    }
+    result.errors = std::move(scanned->errors);
+
+    // 2. Overrides, in order (a later one wins).
+    QJsonValue root = scanned->root;
+    std::vector<AppliedOverride> applied;
+    std::vector<ScenarioError> overrideErrors;
+    applyOverrides(root, overrides, applied, overrideErrors);
+
+    // 3. Validation.
+    ReadScenario reader = readScenario(root.toObject(), stemOf(sourceName), policies);
+    std::vector<ScenarioError> fileErrors;
+    std::vector<ScenarioError> setErrors;
+    placeIssues(reader, scan, lines, sourceName, applied, scanned->reportedPaths, fileErrors, setErrors);
     for (auto *list : {&fileErrors, &overrideErrors, &setErrors})
         result.errors.insert(result.errors.end(), list->begin(), list->end());
     if (const std::size_t unlisted = scan.unlisted + reader.unlisted; unlisted > 0)
@@ -222,7 +244,7 @@ ScenarioLoadResult parseScenario(const QByteArray &json, const std::string &sour
                                            (unlisted == 1 ? "" : "s") + " not listed"));
 
     if (result.errors.empty())
-        result.scenario = std::move(scenario);
+        result.scenario = std::move(reader.scenario);
     return result;
 }
 
