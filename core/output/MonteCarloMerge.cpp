@@ -58,13 +58,39 @@ bool MonteCarloMerger::add(const std::string &dir)
 {
     if (m_failed)
         return false;
-    const QString folder = QDir::cleanPath(QFileInfo(qs(dir)).absoluteFilePath());
-    const std::string name = dir;
-    if (!QFileInfo(folder).isDir())
+    ShardHeader shard;
+    if (!readShardHeader(dir, shard) || !joinStudy(shard))
+        return false;
+    const std::string shardName = std::to_string(shard.shard.index) + "/" + std::to_string(shard.shard.count);
+    if (const auto given = m_shardPaths.find(shard.shard.index); given != m_shardPaths.end())
+        return fail(shard.name + ": shard " + shardName + " was already given (" + given->second + ")");
+
+    const std::vector<int> blocks = monteCarloShardBlocks(shard.runs, shard.shard); // runs <= kMonteCarloMaxRuns
+    std::vector<RunRow> rows;
+    if (!checkBlocks(shard, blocks, shardName) || !readRunRows(shard, blocks, rows))
+        return false;
+
+    m_shardPaths[shard.shard.index] = shard.name;
+    m_runRows[shard.shard.index] = std::move(rows);
+    MonteCarloProvenance::Source &source = m_sources[shard.shard.index];
+    source.path = shard.folder.toStdString();
+    source.shardIndex = shard.shard.index;
+    source.threads = shard.run.value(QStringLiteral("threads")).toInt();
+    source.wallTimeS = shard.run.value(QStringLiteral("wall_time_s")).toDouble();
+    return true;
+}
+
+bool MonteCarloMerger::readShardHeader(const std::string &dir, ShardHeader &header)
+{
+    header.folder = QDir::cleanPath(QFileInfo(qs(dir)).absoluteFilePath());
+    header.name = dir;
+    const std::string &name = header.name;
+    if (!QFileInfo(header.folder).isDir())
         return fail(name + ": not a folder");
-    const QString runPath = folder + QLatin1Char('/') + QLatin1String(MonteCarloFiles::kRunFile);
-    const std::string runFile = runPath.toStdString();
-    QByteArray bytes;
+    const QString runPath = header.folder + QLatin1Char('/') + QLatin1String(MonteCarloFiles::kRunFile);
+    header.runFile = runPath.toStdString();
+    const std::string &runFile = header.runFile;
+    QByteArray &bytes = header.bytes;
     std::string error;
     if (!readFile(runPath, bytes, error))
         return fail(name + ": not a Monte Carlo shard folder (" + error + ")");
@@ -76,7 +102,8 @@ bool MonteCarloMerger::add(const std::string &dir)
         return failInvalid(runFile + ":" + std::to_string(line) + ": not valid JSON: "
                            + parseError.errorString().toStdString());
     }
-    const QJsonObject run = document.object();
+    header.run = document.object();
+    const QJsonObject &run = header.run;
     const std::string format = run.value(QStringLiteral("format")).toString().toStdString();
     if (format != MonteCarloFiles::kShardFormat) {
         if (format == MonteCarloFiles::kStudyFormat)
@@ -99,10 +126,23 @@ bool MonteCarloMerger::add(const std::string &dir)
         || !readCount(shardObject, bytes, runFile, {"shard", "count"}, 1, kMonteCarloMaxShards, shardCount, error)
         || !readCount(shardObject, bytes, runFile, {"shard", "index"}, 0, shardCount - 1, shardIndex, error))
         return failInvalid(error);
-    MonteCarloShard shard;
-    shard.index = static_cast<int>(shardIndex);
-    shard.count = static_cast<int>(shardCount);
+    header.shard.index = static_cast<int>(shardIndex);
+    header.shard.count = static_cast<int>(shardCount);
+    header.runs = runs;
+    header.steps = steps;
+    header.policies = std::move(policies);
+    return true;
+}
 
+bool MonteCarloMerger::joinStudy(const ShardHeader &header)
+{
+    const QJsonObject &run = header.run;
+    const std::string &name = header.name;
+    const std::string &runFile = header.runFile;
+    const std::int64_t runs = header.runs;
+    const std::int64_t steps = header.steps;
+    const std::vector<std::string> &policies = header.policies;
+    const MonteCarloShard &shard = header.shard;
     const QJsonObject scenarioObject = run.value(QStringLiteral("scenario")).toObject();
     const std::string scenarioJson = compactJson(scenarioObject);
     const std::string programVersion = run.value(QStringLiteral("program_version")).toString().toStdString();
@@ -146,12 +186,14 @@ bool MonteCarloMerger::add(const std::string &dir)
         if (programVersion != m_programVersion)
             return fail(differs + "program version " + programVersion + ", not " + m_programVersion);
     }
-    const std::string shardName = std::to_string(shard.index) + "/" + std::to_string(shard.count);
-    if (const auto given = m_shardPaths.find(shard.index); given != m_shardPaths.end())
-        return fail(name + ": shard " + shardName + " was already given (" + given->second + ")");
+    return true;
+}
 
-    const std::vector<int> blocks = monteCarloShardBlocks(runs, shard); // runs <= kMonteCarloMaxRuns
-    const QJsonArray listedBlocks = run.value(QStringLiteral("blocks")).toArray();
+bool MonteCarloMerger::checkBlocks(const ShardHeader &header, const std::vector<int> &blocks,
+                                   const std::string &shardName)
+{
+    const std::string &runFile = header.runFile;
+    const QJsonArray listedBlocks = header.run.value(QStringLiteral("blocks")).toArray();
     bool sameBlocks = listedBlocks.size() == static_cast<qsizetype>(blocks.size());
     for (qsizetype i = 0; sameBlocks && i < listedBlocks.size(); ++i)
         sameBlocks = listedBlocks.at(i).toInt(-1) == blocks[static_cast<std::size_t>(i)];
@@ -164,27 +206,34 @@ bool MonteCarloMerger::add(const std::string &dir)
 
     // blocks.csv must hold one row per block, policy, target and step: counted now (finish()
     // reads it), so that finish() allocates the P x T x K sums only when the files hold them.
-    const QString blocksPath = folder + QLatin1Char('/') + QLatin1String(MonteCarloFiles::kBlocksFile);
+    const QString blocksPath = header.folder + QLatin1Char('/') + QLatin1String(MonteCarloFiles::kBlocksFile);
     std::int64_t blockRows = 0;
+    std::string error;
     if (!countRecords(blocksPath, MonteCarloFiles::kBlocksHeader, blockRows, error))
         return fail(error);
     const std::int64_t expectedBlockRows = static_cast<std::int64_t>(blocks.size()) * P * T * K;
     if (blockRows != expectedBlockRows) // like a truncated file: exit 1, as before
-        return fail(blocksPath.toStdString() + ": " + std::to_string(blockRows) + " rows, but "
-                           + keyWhere(runFile, bytes, {"blocks"}) + " lists " + std::to_string(blocks.size())
-                           + " blocks of " + std::to_string(P) + " policies x " + std::to_string(T) + " targets x "
-                           + std::to_string(K) + " steps (" + std::to_string(expectedBlockRows) + " rows)");
+        return fail(blocksPath.toStdString() + ": " + std::to_string(blockRows) + " rows, but " +
+                    keyWhere(runFile, header.bytes, {"blocks"}) + " lists " + std::to_string(blocks.size()) +
+                    " blocks of " + std::to_string(P) + " policies x " + std::to_string(T) + " targets x " +
+                    std::to_string(K) + " steps (" + std::to_string(expectedBlockRows) + " rows)");
+    return true;
+}
 
+bool MonteCarloMerger::readRunRows(const ShardHeader &header, const std::vector<int> &blocks, std::vector<RunRow> &rows)
+{
+    const int P = m_data.policyCount();
+    const int T = m_data.targetCount();
+    std::string error;
     // runs.csv: run-major (the shard's runs ascending), then policy, target. The rows are kept as
     // read (one per row actually present) until finish().
-    const QString runsPath = folder + QLatin1Char('/') + QLatin1String(MonteCarloFiles::kRunsFile);
+    const QString runsPath = header.folder + QLatin1Char('/') + QLatin1String(MonteCarloFiles::kRunsFile);
     CsvReader reader;
     if (!openShardFile(reader, runsPath, MonteCarloFiles::kRunsHeader, error))
         return fail(error);
-    std::vector<RunRow> rows;
     std::vector<std::string> f;
     for (int b : blocks)
-        for (std::int64_t r = monteCarloBlockBegin(b); r < monteCarloBlockEnd(b, runs); ++r)
+        for (std::int64_t r = monteCarloBlockBegin(b); r < monteCarloBlockEnd(b, header.runs); ++r)
             for (int p = 0; p < P; ++p)
                 for (int t = 0; t < T; ++t) {
                     if (!nextShardRow(reader, f, error))
@@ -209,13 +258,6 @@ bool MonteCarloMerger::add(const std::string &dir)
     if (!atShardFileEnd(reader, error))
         return fail(error);
 
-    m_shardPaths[shard.index] = name;
-    m_runRows[shard.index] = std::move(rows);
-    MonteCarloProvenance::Source &source = m_sources[shard.index];
-    source.path = folder.toStdString();
-    source.shardIndex = shard.index;
-    source.threads = run.value(QStringLiteral("threads")).toInt();
-    source.wallTimeS = run.value(QStringLiteral("wall_time_s")).toDouble();
     return true;
 }
 

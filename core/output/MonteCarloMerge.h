@@ -6,7 +6,13 @@
 // (MonteCarloData::addBlock). The shards' blocks.csv files are read side by side, block 0 from
 // shard 0, block 1 from shard 1, ..., so memory holds one block at a time.
 #include "output/MonteCarloWriter.h"
+#include "sim/MonteCarlo.h"
 
+#include <QByteArray>
+#include <QJsonObject>
+#include <QString>
+
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -38,6 +44,27 @@ private:
         MonteCarloRunValues values;
         double computeUs = 0.0;
     };
+
+    // What a shard folder's run.json says, its counts checked (add's first part).
+    struct ShardHeader {
+        QString folder;      // absolute
+        std::string name;    // as given
+        std::string runFile; // folder/run.json
+        QByteArray bytes;    // run.json's text, for line numbers in messages
+        QJsonObject run;
+        std::int64_t runs = 0;
+        std::int64_t steps = 0;
+        std::vector<std::string> policies;
+        MonteCarloShard shard;
+    };
+
+    // The parts of add(), in order; each false after fail() or failInvalid().
+    bool readShardHeader(const std::string &dir, ShardHeader &header);
+    // The first shard fixes the study (its scenario must load); the others must match it.
+    bool joinStudy(const ShardHeader &header);
+    // run.json lists exactly the shard's blocks, and blocks.csv holds their rows.
+    bool checkBlocks(const ShardHeader &header, const std::vector<int> &blocks, const std::string &shardName);
+    bool readRunRows(const ShardHeader &header, const std::vector<int> &blocks, std::vector<RunRow> &rows);
 
     bool fail(const std::string &message);
     bool failInvalid(const std::string &message);
