@@ -53,6 +53,72 @@ std::string summaryHeaderText(const Scenario &s, std::int64_t runs, std::size_t 
                   policies == 1 ? "policy" : "policies", s.time.steps(), s.time.stepS, threads, wallTimeS);
 }
 
+// The runs of each policy that the shard computes.
+std::int64_t runsInShard(long long runs, const MonteCarloShard &shard)
+{
+    std::int64_t count = 0;
+    for (int b : monteCarloShardBlocks(runs, shard))
+        count += monteCarloBlockEnd(b, runs) - monteCarloBlockBegin(b);
+    return count;
+}
+
+// Writes the study (a shard folder when sharded) to `out` and says what it wrote; the exit code.
+int writeStudy(const Scenario &scenario, const MonteCarloOptions &options, bool sharded,
+               const MonteCarloOutcome &outcome, const std::string &out)
+{
+    const long long runs = options.runs;
+    MonteCarloProvenance provenance;
+    provenance.scenario = scenario;
+    provenance.policies = options.policies;
+    provenance.runs = runs;
+    provenance.threads = outcome.threads;
+    provenance.wallTimeS = outcome.wallTimeS;
+    provenance.shard = options.shard;
+    std::string error;
+    std::string target;
+    std::string warning;
+    std::vector<NonFiniteColumn> nonFinite;
+    bool written = false;
+    MonteCarloSummary summary;
+    if (sharded) {
+        written = writeMonteCarloShard(out, outcome.data, provenance, error, &target, InterruptGuard::flag(), &warning);
+    } else {
+        summary = summarizeMonteCarlo(outcome.data);
+        written = writeMonteCarloStudy(out, outcome.data, summary, provenance, error, &target, InterruptGuard::flag(),
+                                       &warning, &nonFinite);
+    }
+    if (!written) {
+        if (InterruptGuard::interrupted()) {
+            printErr("msts montecarlo: interrupted; no output written\n");
+            return InterruptGuard::exitCode();
+        }
+        printErr("msts montecarlo: " + error + "\n");
+        return kExitFailure;
+    }
+
+    if (sharded) {
+        const std::vector<int> blocks = monteCarloShardBlocks(runs, options.shard);
+        const std::int64_t shardRuns = runsInShard(runs, options.shard);
+        printOut(format("msts montecarlo: wrote shard %d/%d to %s (blocks.csv, runs.csv, run.json): %zu of %d blocks, "
+                        "%lld of %lld runs per policy\n",
+                        options.shard.index, options.shard.count, target.c_str(), blocks.size(),
+                        monteCarloBlockCount(runs), static_cast<long long>(shardRuns), runs) +
+                 summaryHeaderText(scenario, runs, options.policies.size(), outcome.threads, outcome.wallTimeS) +
+                 "combine the shard folders with: msts merge SHARD_DIR... --out DIR\n");
+    } else {
+        printOut("msts montecarlo: wrote " + target + " (summary.csv, per_step.csv, run.json)\n" +
+                 summaryHeaderText(scenario, runs, options.policies.size(), outcome.threads, outcome.wallTimeS) +
+                 monteCarloSummaryTable(summary) + nonFiniteWarning(nonFinite));
+    }
+    if (!warning.empty())
+        printErr("msts montecarlo: warning: " + warning + "\n");
+    if (InterruptGuard::interrupted()) { // too late to stop: the folder is complete
+        printErr("msts montecarlo: interrupted after " + target + " was written (it is complete)\n");
+        return InterruptGuard::exitCode();
+    }
+    return kExitOk;
+}
+
 } // namespace
 
 std::string monteCarloSummaryTable(const MonteCarloSummary &summary)
@@ -128,12 +194,9 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
 
     InterruptGuard interrupts;
     {
-        std::int64_t runsToDo = 0;
-        for (int b : monteCarloShardBlocks(runs, options.shard))
-            runsToDo += monteCarloBlockEnd(b, runs) - monteCarloBlockBegin(b);
         const std::string shardText =
             sharded ? format(" (shard %d/%d: %lld of them)", options.shard.index, options.shard.count,
-                             static_cast<long long>(runsToDo))
+                             static_cast<long long>(runsInShard(runs, options.shard)))
                     : std::string();
         printErr(format("msts montecarlo: %lld runs x %zu %s%s, %d steps each, on %d threads; Ctrl-C stops\n", runs,
                         options.policies.size(), options.policies.size() == 1 ? "policy" : "policies",
@@ -160,57 +223,7 @@ int monteCarloCommand(const std::vector<std::string> &arguments)
         return kExitFailure;
     }
 
-    MonteCarloProvenance provenance;
-    provenance.scenario = scenario;
-    provenance.policies = options.policies;
-    provenance.runs = runs;
-    provenance.threads = outcome.threads;
-    provenance.wallTimeS = outcome.wallTimeS;
-    provenance.shard = options.shard;
-    std::string target;
-    std::string warning;
-    std::vector<NonFiniteColumn> nonFinite;
-    bool written = false;
-    MonteCarloSummary summary;
-    if (sharded) {
-        written = writeMonteCarloShard(out, outcome.data, provenance, error, &target, InterruptGuard::flag(), &warning);
-    } else {
-        summary = summarizeMonteCarlo(outcome.data);
-        written = writeMonteCarloStudy(out, outcome.data, summary, provenance, error, &target, InterruptGuard::flag(),
-                                       &warning, &nonFinite);
-    }
-    if (!written) {
-        if (InterruptGuard::interrupted()) {
-            printErr("msts montecarlo: interrupted; no output written\n");
-            return InterruptGuard::exitCode();
-        }
-        printErr("msts montecarlo: " + error + "\n");
-        return kExitFailure;
-    }
-
-    if (sharded) {
-        const std::vector<int> blocks = monteCarloShardBlocks(runs, options.shard);
-        std::int64_t shardRuns = 0;
-        for (int b : blocks)
-            shardRuns += monteCarloBlockEnd(b, runs) - monteCarloBlockBegin(b);
-        printOut(format("msts montecarlo: wrote shard %d/%d to %s (blocks.csv, runs.csv, run.json): %zu of %d blocks, "
-                        "%lld of %lld runs per policy\n",
-                        options.shard.index, options.shard.count, target.c_str(), blocks.size(),
-                        monteCarloBlockCount(runs), static_cast<long long>(shardRuns), runs)
-                 + summaryHeaderText(scenario, runs, options.policies.size(), outcome.threads, outcome.wallTimeS)
-                 + "combine the shard folders with: msts merge SHARD_DIR... --out DIR\n");
-    } else {
-        printOut("msts montecarlo: wrote " + target + " (summary.csv, per_step.csv, run.json)\n"
-                 + summaryHeaderText(scenario, runs, options.policies.size(), outcome.threads, outcome.wallTimeS)
-                 + monteCarloSummaryTable(summary) + nonFiniteWarning(nonFinite));
-    }
-    if (!warning.empty())
-        printErr("msts montecarlo: warning: " + warning + "\n");
-    if (InterruptGuard::interrupted()) { // too late to stop: the folder is complete
-        printErr("msts montecarlo: interrupted after " + target + " was written (it is complete)\n");
-        return InterruptGuard::exitCode();
-    }
-    return kExitOk;
+    return writeStudy(scenario, options, sharded, outcome, out);
 }
 
 } // namespace msts::cli
