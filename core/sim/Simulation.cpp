@@ -99,9 +99,6 @@ const StepRecord &Simulation::step()
     if (finished())
         return m_current;
     const int k = ++m_k;
-    const int M = static_cast<int>(m_scenario.transmitters.size());
-    const int N = static_cast<int>(m_scenario.receivers.size());
-    const int T = static_cast<int>(m_scenario.targets.size());
     StepRecord &record = m_current;
     record = StepRecord{};
     record.step = k;
@@ -122,6 +119,24 @@ const StepRecord &Simulation::step()
     m_counters.priorFallbacks += decision.priorFallbacks;
 
     // 3. receivers move with theta_k; transmitters move to p_j,k.
+    moveReceivers(decision, context);
+    const std::vector<TransmitterKinematics> transmitters = transmittersAt(k);
+
+    // 4. the true targets move to x_k.
+    moveTargets();
+
+    // 5.-6. each channel measures at the true geometry; each filter updates at the predicted one.
+    measureAndUpdate(transmitters, record);
+
+    // 7. metrics.
+    recordPlatforms(record);
+    recordTracks(record);
+    return record;
+}
+
+void Simulation::moveReceivers(const HeadingDecision &decision, const PolicyContext &context)
+{
+    const int N = static_cast<int>(m_scenario.receivers.size());
     for (int i = 0; i < N; ++i) {
         ReceiverKinematics &r = m_receivers[i];
         if (!r.mobile)
@@ -135,9 +150,11 @@ const StepRecord &Simulation::step()
         }
         r = context.receiverAt(i, heading);
     }
-    const std::vector<TransmitterKinematics> transmitters = transmittersAt(k);
+}
 
-    // 4. the true targets move to x_k.
+void Simulation::moveTargets()
+{
+    const int T = static_cast<int>(m_scenario.targets.size());
     for (int t = 0; t < T; ++t) {
         Vec4 w;
         for (int s = 0; s < 4; ++s)
@@ -145,7 +162,13 @@ const StepRecord &Simulation::step()
         m_truth[t] = m_A * m_truth[t] + w;
     }
 
-    // 5.-6. each channel measures at the true geometry; each filter updates at the predicted one.
+}
+
+void Simulation::measureAndUpdate(const std::vector<TransmitterKinematics> &transmitters, StepRecord &record)
+{
+    const int M = static_cast<int>(m_scenario.transmitters.size());
+    const int N = static_cast<int>(m_scenario.receivers.size());
+    const int T = static_cast<int>(m_scenario.targets.size());
     const MeasurementKind kind = m_scenario.measurement.kind;
     record.measurements.resize(static_cast<std::size_t>(T) * M * N);
     std::vector<ChannelEvaluation> predicted(static_cast<std::size_t>(M) * N);
@@ -189,10 +212,6 @@ const StepRecord &Simulation::step()
         m_pcrlb[t].advance(m_A, m_truthQ[t], phiAtTruth);
     }
 
-    // 7. metrics.
-    recordPlatforms(record);
-    recordTracks(record);
-    return record;
 }
 
 void Simulation::recordPlatforms(StepRecord &record) const

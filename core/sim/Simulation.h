@@ -49,6 +49,10 @@ public:
     PolicyContext makePolicyContext(const std::vector<Ekf> &predictedFilters, int k) const;
 
 private:
+    // The parts of step(), in order.
+    void moveReceivers(const HeadingDecision &decision, const PolicyContext &context);
+    void moveTargets();
+    void measureAndUpdate(const std::vector<TransmitterKinematics> &transmitters, StepRecord &record);
     void recordPlatforms(StepRecord &record) const;
     void recordTracks(StepRecord &record);
     std::vector<TransmitterKinematics> transmittersAt(int k) const;
