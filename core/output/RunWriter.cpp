@@ -81,6 +81,12 @@ struct RunWriter::Impl {
     CsvFile &measurements() { return files[2]; }
     CsvFile &decisions() { return files[3]; }
 
+    // A step's rows of each file (writeStep's parts).
+    void appendTrackRows(const StepRecord &record);
+    void appendPlatformRows(const StepRecord &record);
+    void appendMeasurementRows(const StepRecord &record);
+    void appendDecisionRow(const StepRecord &record);
+
     // Records the error and discards the temporary folder: a failed run leaves nothing behind.
     bool fail(const QString &message)
     {
@@ -180,6 +186,96 @@ bool RunWriter::open(const Scenario &scenario)
     return true;
 }
 
+// One row of tracks.csv per target.
+void RunWriter::Impl::appendTrackRows(const StepRecord &record)
+{
+    const std::size_t T = targetNames.size();
+    std::string &out = tracks().buffer;
+    for (std::size_t t = 0; t < T; ++t) {
+        const TrackRecord &tr = record.tracks[t];
+        CsvRow row(out, &tracks().nonFinite);
+        row.integer(record.step).number(record.timeS).field(targetNames[t]);
+        for (int s = 0; s < 4; ++s)
+            row.number(tr.truth[s]);
+        for (int s = 0; s < 4; ++s)
+            row.number(tr.estimate[s]);
+        for (int a = 0; a < 4; ++a)
+            for (int b = a; b < 4; ++b)
+                row.number(tr.covariance(a, b)); // upper triangle, row by row
+        row.number(tr.positionErrorM).number(tr.velocityErrorMps).number(tr.nees).number(tr.pcrlbPositionM);
+        row.end();
+    }
+}
+
+// One row of platforms.csv per transmitter, then per receiver.
+void RunWriter::Impl::appendPlatformRows(const StepRecord &record)
+{
+    const std::size_t M = transmitterNames.size();
+    const std::size_t N = receiverNames.size();
+    std::string &out = platforms().buffer;
+    for (std::size_t p = 0; p < M + N; ++p) {
+        const PlatformRecord &pr = record.platforms[p];
+        const bool transmitter = p < M;
+        CsvRow row(out, &platforms().nonFinite);
+        row.integer(record.step)
+            .number(record.timeS)
+            .field(transmitter ? transmitterNames[p] : receiverNames[p - M])
+            .field(transmitter ? "transmitter" : "receiver")
+            .number(pr.positionM.x())
+            .number(pr.positionM.y())
+            .number(pr.velocityMps.x())
+            .number(pr.velocityMps.y());
+        if (pr.headingDeg)
+            row.number(*pr.headingDeg);
+        else
+            row.empty();
+        row.end();
+    }
+}
+
+// One row of measurements.csv per target, transmitter and receiver (channel-major as recorded).
+void RunWriter::Impl::appendMeasurementRows(const StepRecord &record)
+{
+    const std::size_t T = targetNames.size();
+    const std::size_t M = transmitterNames.size();
+    const std::size_t N = receiverNames.size();
+    std::string &out = measurements().buffer;
+    for (std::size_t t = 0; t < T; ++t)
+        for (std::size_t j = 0; j < M; ++j)
+            for (std::size_t i = 0; i < N; ++i) {
+                const MeasurementRecord &mr = record.measurements[(t * M + j) * N + i];
+                CsvRow row(out, &measurements().nonFinite);
+                row.integer(record.step)
+                    .number(record.timeS)
+                    .field(targetNames[t])
+                    .field(transmitterNames[j])
+                    .field(receiverNames[i]);
+                if (mr.ok)
+                    row.field("ok")
+                        .number(mr.delayS)
+                        .number(mr.dopplerHz)
+                        .number(mr.sigmaDelayS)
+                        .number(mr.sigmaDopplerHz)
+                        .number(mr.snrDb);
+                else
+                    row.field("excluded").empty(5);
+                row.end();
+            }
+}
+
+// The step's row of decisions.csv.
+void RunWriter::Impl::appendDecisionRow(const StepRecord &record)
+{
+    CsvRow row(decisions().buffer, &decisions().nonFinite);
+    row.integer(record.step).number(record.timeS).field(policyName);
+    if (record.costKind == CostKind::None)
+        row.empty(2);
+    else // a cost that is not finite: the kind stays, the cost cell is empty and counted
+        row.field(costKindName(record.costKind)).number(record.cost);
+    row.number(record.computeUs);
+    row.end();
+}
+
 bool RunWriter::writeStep(const StepRecord &record)
 {
     Impl &d = *m_impl;
@@ -197,76 +293,11 @@ bool RunWriter::writeStep(const StepRecord &record)
                           .arg(d.target)
                           .arg(record.step));
 
-    {
-        std::string &out = d.tracks().buffer;
-        for (std::size_t t = 0; t < T; ++t) {
-            const TrackRecord &tr = record.tracks[t];
-            CsvRow row(out, &d.tracks().nonFinite);
-            row.integer(record.step).number(record.timeS).field(d.targetNames[t]);
-            for (int s = 0; s < 4; ++s)
-                row.number(tr.truth[s]);
-            for (int s = 0; s < 4; ++s)
-                row.number(tr.estimate[s]);
-            for (int a = 0; a < 4; ++a)
-                for (int b = a; b < 4; ++b)
-                    row.number(tr.covariance(a, b)); // upper triangle, row by row
-            row.number(tr.positionErrorM).number(tr.velocityErrorMps).number(tr.nees).number(tr.pcrlbPositionM);
-            row.end();
-        }
-    }
-    {
-        std::string &out = d.platforms().buffer;
-        for (std::size_t p = 0; p < M + N; ++p) {
-            const PlatformRecord &pr = record.platforms[p];
-            const bool transmitter = p < M;
-            CsvRow row(out, &d.platforms().nonFinite);
-            row.integer(record.step)
-                .number(record.timeS)
-                .field(transmitter ? d.transmitterNames[p] : d.receiverNames[p - M])
-                .field(transmitter ? "transmitter" : "receiver")
-                .number(pr.positionM.x())
-                .number(pr.positionM.y())
-                .number(pr.velocityMps.x())
-                .number(pr.velocityMps.y());
-            if (pr.headingDeg)
-                row.number(*pr.headingDeg);
-            else
-                row.empty();
-            row.end();
-        }
-    }
-    if (!initial) {
-        std::string &out = d.measurements().buffer;
-        for (std::size_t t = 0; t < T; ++t)
-            for (std::size_t j = 0; j < M; ++j)
-                for (std::size_t i = 0; i < N; ++i) {
-                    const MeasurementRecord &mr = record.measurements[(t * M + j) * N + i];
-                    CsvRow row(out, &d.measurements().nonFinite);
-                    row.integer(record.step)
-                        .number(record.timeS)
-                        .field(d.targetNames[t])
-                        .field(d.transmitterNames[j])
-                        .field(d.receiverNames[i]);
-                    if (mr.ok)
-                        row.field("ok")
-                            .number(mr.delayS)
-                            .number(mr.dopplerHz)
-                            .number(mr.sigmaDelayS)
-                            .number(mr.sigmaDopplerHz)
-                            .number(mr.snrDb);
-                    else
-                        row.field("excluded").empty(5);
-                    row.end();
-                }
-
-        CsvRow row(d.decisions().buffer, &d.decisions().nonFinite);
-        row.integer(record.step).number(record.timeS).field(d.policyName);
-        if (record.costKind == CostKind::None)
-            row.empty(2);
-        else // a cost that is not finite: the kind stays, the cost cell is empty and counted
-            row.field(costKindName(record.costKind)).number(record.cost);
-        row.number(record.computeUs);
-        row.end();
+    d.appendTrackRows(record);
+    d.appendPlatformRows(record);
+    if (!initial) { // step 0 has neither measurements nor a decision
+        d.appendMeasurementRows(record);
+        d.appendDecisionRow(record);
         ++d.steps;
     }
 
