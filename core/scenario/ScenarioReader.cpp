@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <string_view>
 #include <utility>
 
@@ -36,38 +37,29 @@ class ScenarioReader : public JsonFieldReader {
         checkKeys(root, std::string(), keysOf(SchemaObject::Document));
 
         s.name = defaultName;
-        readString(root, std::string(), "name", s.name);
-        readString(root, std::string(), "description", s.description);
-        if (const auto v = member(root, "seed")) {
-            double seed = 0.0;
-            if (number(*v, "seed", seed)) {
-                if (seed != std::trunc(seed) || seed < 0.0 || seed >= 9007199254740992.0)
-                    error("seed", "must be an integer in [0, 2^53) (got " + describe(*v) + ")");
-                else
-                    s.seed = static_cast<std::uint64_t>(seed);
-            }
-        }
+        readFields(root, std::string(), O::Document, &s, [&](const FieldSchema &f) {
+            if (f.key == "seed")
+                readSeed(root, s);
+            return f.key == "format" || f.key == "version" || f.key == "seed"; // the header: read first
+        });
 
-        if (const auto o = section(root, "time")) {
-            checkKeys(*o, "time", keysOf(SchemaObject::Time));
-            readNumber(*o, "time", field(O::Time, "step_s"), s.time.stepS);
-            readNumber(*o, "time", field(O::Time, "duration_s"), s.time.durationS);
-        }
+        if (const auto o = section(root, "time"))
+            readSection(*o, "time", O::Time, s);
         report(stepCountIssue(s.time));
 
-        if (const auto o = section(root, "environment")) {
-            checkKeys(*o, "environment", keysOf(SchemaObject::Environment));
-            readNumber(*o, "environment", field(O::Environment, "noise_temperature_k"), s.noiseTemperatureK);
-        }
+        if (const auto o = section(root, "environment"))
+            readSection(*o, "environment", O::Environment, s);
 
         if (const auto o = section(root, "measurement")) {
             checkKeys(*o, "measurement", keysOf(SchemaObject::Measurement));
-            std::string kind;
-            if (readChoice(*o, "measurement", "kind", kMeasurementKindNames, kind))
-                s.measurement.kind = *measurementKindNamed(kind);
-            readBool(*o, "measurement", "noise", s.measurement.noise);
-            readNumber(*o, "measurement", field(O::Measurement, "floor_delay_s"), s.measurement.floorDelayS);
-            readNumber(*o, "measurement", field(O::Measurement, "floor_doppler_hz"), s.measurement.floorDopplerHz);
+            readFields(*o, "measurement", O::Measurement, &s, [&](const FieldSchema &f) {
+                if (f.key != "kind")
+                    return false;
+                std::string kind;
+                if (readChoice(*o, "measurement", "kind", kMeasurementKindNames, kind))
+                    s.measurement.kind = *measurementKindNamed(kind);
+                return true;
+            });
         }
 
         readList(root, "transmitters", "transmitter", listLimit("transmitters"),
@@ -80,25 +72,75 @@ class ScenarioReader : public JsonFieldReader {
 
         if (const auto o = section(root, "filter")) {
             checkKeys(*o, "filter", keysOf(SchemaObject::Filter));
-            readVec4(*o, "filter", field(O::Filter, "process_noise"), s.filter.processNoise);
-            readVec4(*o, "filter", field(O::Filter, "initial_covariance"), s.filter.initialCovariance);
-            if (const auto v = member(*o, "initial_estimate"))
-                readInitialEstimate(*v, "filter.initial_estimate", s.filter.initialEstimate);
+            readFields(*o, "filter", O::Filter, &s, [&](const FieldSchema &f) {
+                if (f.key != "initial_estimate")
+                    return false;
+                if (const auto v = member(*o, "initial_estimate"))
+                    readInitialEstimate(*v, "filter.initial_estimate", s.filter.initialEstimate);
+                return true;
+            });
         }
 
         if (const auto o = section(root, "policy"))
             readPolicy(*o, root, s);
 
-        if (const auto o = section(root, "metrics")) {
-            checkKeys(*o, "metrics", keysOf(SchemaObject::Metrics));
-            readNumber(*o, "metrics", field(O::Metrics, "divergence_m"), s.divergenceM);
-        }
+        if (const auto o = section(root, "metrics"))
+            readSection(*o, "metrics", O::Metrics, s);
         return s;
     }
 
   private:
     const std::vector<std::string> &m_policies;               // the names policy.name may take
     std::vector<std::pair<std::string, std::string>> m_names; // (name, key path of the name)
+
+    // Reads field f of o into its member of target (FieldSchema::member): false when it is absent
+    // or invalid (then reported).
+    bool readMember(const QJsonObject &o, const std::string &path, const FieldSchema &f, void *target)
+    {
+        const Member &m = f.member;
+        if (m.number)
+            return readNumber(o, path, f, *m.number(target));
+        if (m.integer)
+            return readInteger(o, path, f, *m.integer(target));
+        if (m.boolean)
+            return readBool(o, path, f.key, *m.boolean(target));
+        if (m.text)
+            return readString(o, path, f.key, *m.text(target));
+        if (m.point)
+            return readVec2(o, path, f, *m.point(target), f.required);
+        if (m.quadruple)
+            return readVec4(o, path, f, *m.quadruple(target));
+        throw std::logic_error("scenario schema: " + childPath(path, f.key) + " has no member and is not read by hand");
+    }
+
+    // Reads the fields of `object` in the schema's order: by hand where byHand(field) does so (it
+    // returns true for the fields it took), else into their members of target.
+    template <typename ByHand>
+    void readFields(const QJsonObject &o, const std::string &path, SchemaObject object, void *target, ByHand byHand)
+    {
+        for (const FieldSchema &f : scenarioSchema())
+            if (f.object == object && f.type != FieldType::Section && f.type != FieldType::List && !byHand(f))
+                readMember(o, path, f, target);
+    }
+
+    // A section whose fields are all plain members of the scenario.
+    void readSection(const QJsonObject &o, const std::string &key, SchemaObject object, Scenario &s)
+    {
+        checkKeys(o, key, keysOf(object));
+        readFields(o, key, object, &s, [](const FieldSchema &) { return false; });
+    }
+
+    void readSeed(const QJsonObject &root, Scenario &s)
+    {
+        const auto v = member(root, "seed");
+        double seed = 0.0;
+        if (!v || !number(*v, "seed", seed))
+            return;
+        if (seed != std::trunc(seed) || seed < 0.0 || seed >= 9007199254740992.0)
+            error("seed", "must be an integer in [0, 2^53) (got " + describe(*v) + ")");
+        else
+            s.seed = static_cast<std::uint64_t>(seed);
+    }
 
     // format and version; false when the document is of another format or version.
     bool readHeader(const QJsonObject &root)
@@ -225,19 +267,21 @@ class ScenarioReader : public JsonFieldReader {
     {
         Transmitter t;
         checkKeys(o, p, keysOf(SchemaObject::Transmitter));
-        readName(o, p, t.name);
-        readVec2(o, p, field(O::Transmitter, "position_m"), t.positionM, true);
-        readVec2(o, p, field(O::Transmitter, "velocity_mps"), t.velocityMps, false);
-        readNumber(o, p, field(O::Transmitter, "avg_power_w"), t.avgPowerW);
-        readNumber(o, p, field(O::Transmitter, "carrier_hz"), t.carrierHz);
-        readNumber(o, p, field(O::Transmitter, "gain_db"), t.gainDb);
-        readInteger(o, p, field(O::Transmitter, "pulses"), t.pulses);
-        const bool ippOk = readNumber(o, p, field(O::Transmitter, "ipp_s"), t.ippS) || !member(o, "ipp_s");
-        const bool alphaOk = readNumber(o, p, field(O::Transmitter, "pulse_alpha_per_s"), t.pulseAlphaPerS) ||
-                             !member(o, "pulse_alpha_per_s");
-        if (ippOk && alphaOk)
-            report(pulseTrainIssue(t, p));
-        readNumber(o, p, field(O::Transmitter, "losses_db"), t.lossesDb);
+        bool ippOk = true;
+        readFields(o, p, O::Transmitter, &t, [&](const FieldSchema &f) {
+            if (f.key == "name") {
+                readName(o, p, t.name);
+            } else if (f.key == "ipp_s") {
+                ippOk = readMember(o, p, f, &t) || !member(o, f.key);
+            } else if (f.key == "pulse_alpha_per_s") {
+                const bool alphaOk = readMember(o, p, f, &t) || !member(o, f.key);
+                if (ippOk && alphaOk)
+                    report(pulseTrainIssue(t, p));
+            } else {
+                return false;
+            }
+            return true;
+        });
         return t;
     }
 
@@ -245,15 +289,19 @@ class ScenarioReader : public JsonFieldReader {
     {
         Receiver r;
         checkKeys(o, p, keysOf(SchemaObject::Receiver));
-        readName(o, p, r.name);
-        readVec2(o, p, field(O::Receiver, "position_m"), r.positionM, true);
-        readNumber(o, p, field(O::Receiver, "heading_deg"), r.headingDeg);
-        // When `mobile` itself is invalid (reported), only the weaker rule is checked.
-        const bool mobileKnown = readBool(o, p, "mobile", r.mobile) || !member(o, "mobile");
-        readNumber(o, p, "speed_mps", receiverSpeedRange(mobileKnown && r.mobile), r.speedMps);
-        readNumber(o, p, field(O::Receiver, "max_turn_deg_per_step"), r.maxTurnDegPerStep);
-        readNumber(o, p, field(O::Receiver, "gain_db"), r.gainDb);
-        readNumber(o, p, field(O::Receiver, "noise_figure_db"), r.noiseFigureDb);
+        readFields(o, p, O::Receiver, &r, [&](const FieldSchema &f) {
+            if (f.key == "name") {
+                readName(o, p, r.name);
+            } else if (f.key == "speed_mps") {
+                // speed_mps' range depends on `mobile`, read first; when `mobile` itself is
+                // invalid (reported), only the weaker rule is checked.
+                const bool mobileKnown = readBool(o, p, "mobile", r.mobile) || !member(o, "mobile");
+                readNumber(o, p, f.key, receiverSpeedRange(mobileKnown && r.mobile), r.speedMps);
+            } else if (f.key != "mobile") { // mobile: read with speed_mps
+                return false;
+            }
+            return true;
+        });
         return r;
     }
 
@@ -261,20 +309,22 @@ class ScenarioReader : public JsonFieldReader {
     {
         Target t;
         checkKeys(o, p, keysOf(SchemaObject::Target));
-        readName(o, p, t.name);
-        readVec2(o, p, field(O::Target, "position_m"), t.positionM, true);
-        readNumber(o, p, field(O::Target, "speed_mps"), t.speedMps);
-        readNumber(o, p, field(O::Target, "heading_deg"), t.headingDeg);
-        readNumber(o, p, field(O::Target, "rcs_m2"), t.rcsM2);
-        readVec4(o, p, field(O::Target, "process_noise"), t.processNoise);
-        readNumber(o, p, field(O::Target, "weight"), t.weight);
-        if (const auto v = member(o, "initial_estimate")) {
-            InitialEstimate estimate;
-            const std::size_t before = issues.size();
-            readInitialEstimate(*v, childPath(p, "initial_estimate"), estimate);
-            if (issues.size() == before)
-                t.initialEstimate = estimate;
-        }
+        readFields(o, p, O::Target, &t, [&](const FieldSchema &f) {
+            if (f.key == "name") {
+                readName(o, p, t.name);
+            } else if (f.key == "initial_estimate") {
+                if (const auto v = member(o, "initial_estimate")) {
+                    InitialEstimate estimate;
+                    const std::size_t before = issues.size();
+                    readInitialEstimate(*v, childPath(p, "initial_estimate"), estimate);
+                    if (issues.size() == before)
+                        t.initialEstimate = estimate;
+                }
+            } else {
+                return false;
+            }
+            return true;
+        });
         return t;
     }
 
@@ -282,58 +332,88 @@ class ScenarioReader : public JsonFieldReader {
     {
         const std::string p = "policy";
         checkKeys(o, p, keysOf(SchemaObject::Policy));
-        if (const auto v = member(o, "name")) {
-            const std::vector<std::string> &known = m_policies;
-            const std::string name = v->isString() ? v->toString().toStdString() : std::string();
-            if (!v->isString() || std::find(known.begin(), known.end(), name) == known.end())
-                error("policy.name", "unknown policy " + describe(*v) + " (known: " + joinNames(known) + ")");
-            else
-                s.policy.name = name;
-        }
-        if (const auto v = member(o, "ecm_weights")) {
-            Vec4 w = s.policy.ecmWeights;
-            if (numberArray<4>(*v, "policy.ecm_weights", field(O::Policy, "ecm_weights").range, w, "")) {
-                if ((w.array() == 0.0).all())
-                    error("policy.ecm_weights", "must not be all zero (got " + describe(*v) + ")");
-                else
-                    s.policy.ecmWeights = w;
-            }
-        }
-        std::string solver;
-        if (readChoice(o, p, "solver", kSolverNames, solver))
-            s.policy.solver = *solverNamed(solver);
-        const bool gridOk =
-            readInteger(o, p, field(O::Policy, "grid_points"), s.policy.gridPoints) || !member(o, "grid_points");
-        if (const auto v = member(o, "mia_samples")) {
-            // M: the transmitters as listed (a wrong list is reported on its own).
-            const auto tx = member(root, "transmitters");
-            const qsizetype m = tx && tx->isArray() ? std::max<qsizetype>(1, tx->toArray().size()) : 1;
-            const Range range = miaSamplesRange(static_cast<std::size_t>(m));
-            if (v->isString() && v->toString() == QLatin1StringView("auto")) {
-                s.policy.miaSamples = 0;
-            } else if (!v->isDouble() || !std::isfinite(v->toDouble()) || v->toDouble() != std::trunc(v->toDouble()) ||
-                       !range.contains(v->toDouble())) {
-                error("policy.mia_samples",
-                      "must be \"auto\" or an integer " + range.text() + " (got " + describe(*v) +
-                          "); at least 4M + 1 = " + shortestNumber(range.lo) + " for M = " + std::to_string(m) +
-                          (m == 1 ? " transmitter" : " transmitters"),
-                      {"transmitters"});
+        bool gridOk = true;
+        readFields(o, p, O::Policy, &s, [&](const FieldSchema &f) {
+            if (f.key == "name") {
+                readPolicyName(o, s);
+            } else if (f.key == "ecm_weights") {
+                readEcmWeights(o, s);
+            } else if (f.key == "solver") {
+                std::string solver;
+                if (readChoice(o, p, "solver", kSolverNames, solver))
+                    s.policy.solver = *solverNamed(solver);
+            } else if (f.key == "grid_points") {
+                gridOk = readMember(o, p, f, &s) || !member(o, "grid_points");
+            } else if (f.key == "mia_samples") {
+                readMiaSamples(o, root, s);
+            } else if (f.key == "horizon_steps") {
+                int horizon = 1;
+                if (readInteger(o, p, f, horizon)) {
+                    if (horizon != 1)
+                        error("policy.horizon_steps",
+                              "receding horizon is not implemented yet; must be 1 (got " + std::to_string(horizon) +
+                                  ")");
+                    else
+                        s.policy.horizonSteps = horizon;
+                }
             } else {
-                s.policy.miaSamples = static_cast<int>(v->toDouble());
+                return false;
             }
-        }
-        readNumber(o, p, field(O::Policy, "standoff_m"), s.policy.standoffM);
-        int horizon = 1;
-        if (readInteger(o, p, field(O::Policy, "horizon_steps"), horizon)) {
-            if (horizon != 1)
-                error("policy.horizon_steps",
-                      "receding horizon is not implemented yet; must be 1 (got " + std::to_string(horizon) + ")");
-            else
-                s.policy.horizonSteps = horizon;
-        }
-
+            return true;
+        });
         if (gridOk)
             report(gridCostIssue(s));
+    }
+
+    void readPolicyName(const QJsonObject &o, Scenario &s)
+    {
+        const auto v = member(o, "name");
+        if (!v)
+            return;
+        const std::vector<std::string> &known = m_policies;
+        const std::string name = v->isString() ? v->toString().toStdString() : std::string();
+        if (!v->isString() || std::find(known.begin(), known.end(), name) == known.end())
+            error("policy.name", "unknown policy " + describe(*v) + " (known: " + joinNames(known) + ")");
+        else
+            s.policy.name = name;
+    }
+
+    void readEcmWeights(const QJsonObject &o, Scenario &s)
+    {
+        const auto v = member(o, "ecm_weights");
+        if (!v)
+            return;
+        Vec4 w = s.policy.ecmWeights;
+        if (numberArray<4>(*v, "policy.ecm_weights", field(O::Policy, "ecm_weights").range, w, "")) {
+            if ((w.array() == 0.0).all())
+                error("policy.ecm_weights", "must not be all zero (got " + describe(*v) + ")");
+            else
+                s.policy.ecmWeights = w;
+        }
+    }
+
+    // "auto", or an integer from 4M + 1 for the M transmitters as listed (a wrong list is
+    // reported on its own).
+    void readMiaSamples(const QJsonObject &o, const QJsonObject &root, Scenario &s)
+    {
+        const auto v = member(o, "mia_samples");
+        if (!v)
+            return;
+        const auto tx = member(root, "transmitters");
+        const qsizetype m = tx && tx->isArray() ? std::max<qsizetype>(1, tx->toArray().size()) : 1;
+        const Range range = miaSamplesRange(static_cast<std::size_t>(m));
+        if (v->isString() && v->toString() == QLatin1StringView("auto")) {
+            s.policy.miaSamples = 0;
+        } else if (!v->isDouble() || !std::isfinite(v->toDouble()) || v->toDouble() != std::trunc(v->toDouble()) ||
+                   !range.contains(v->toDouble())) {
+            error("policy.mia_samples",
+                  "must be \"auto\" or an integer " + range.text() + " (got " + describe(*v) +
+                      "); at least 4M + 1 = " + shortestNumber(range.lo) + " for M = " + std::to_string(m) +
+                      (m == 1 ? " transmitter" : " transmitters"),
+                  {"transmitters"});
+        } else {
+            s.policy.miaSamples = static_cast<int>(v->toDouble());
+        }
     }
 };
 

@@ -14,6 +14,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 
 namespace msts::scenariofile {
@@ -77,6 +78,64 @@ enum class FieldType {
     Section,         // an object
 };
 
+// Where a field's value lives in the model: given the object the field belongs to (the Scenario
+// for the document and its sections, the element for those of transmitters, receivers and
+// targets), the address of its member. Exactly one accessor is set, by the member's type; none
+// for fields the reader and writer handle by hand (enumerations, initial estimates, MIA's "auto").
+// The member's initial value in model/Scenario.h is the field's default.
+struct Member {
+    double *(*number)(void *) = nullptr;
+    int *(*integer)(void *) = nullptr;
+    bool *(*boolean)(void *) = nullptr;
+    std::string *(*text)(void *) = nullptr;
+    Vec2 *(*point)(void *) = nullptr;
+    Vec4 *(*quadruple)(void *) = nullptr;
+
+    bool bound() const { return number || integer || boolean || text || point || quadruple; }
+};
+
+namespace detail {
+template <typename> struct MemberPointer;
+template <typename Class, typename Value> struct MemberPointer<Value Class::*> {
+    using Object = Class;
+};
+
+template <auto First, auto... Rest> constexpr auto &reach(typename MemberPointer<decltype(First)>::Object &object)
+{
+    if constexpr (sizeof...(Rest) == 0)
+        return object.*First;
+    else
+        return reach<Rest...>(object.*First);
+}
+} // namespace detail
+
+// member<&Transmitter::avgPowerW>(), member<&Scenario::time, &TimeConfig::stepS>(): the accessor
+// of the member the path of member pointers reaches.
+template <auto First, auto... Rest> constexpr Member member()
+{
+    using Object = typename detail::MemberPointer<decltype(First)>::Object;
+    using Value = std::remove_reference_t<decltype(detail::reach<First, Rest...>(std::declval<Object &>()))>;
+    constexpr auto at = [](void *object) -> Value * {
+        return &detail::reach<First, Rest...>(*static_cast<Object *>(object));
+    };
+    Member m;
+    if constexpr (std::is_same_v<Value, double>)
+        m.number = at;
+    else if constexpr (std::is_same_v<Value, int>)
+        m.integer = at;
+    else if constexpr (std::is_same_v<Value, bool>)
+        m.boolean = at;
+    else if constexpr (std::is_same_v<Value, std::string>)
+        m.text = at;
+    else if constexpr (std::is_same_v<Value, Vec2>)
+        m.point = at;
+    else
+        static_assert(std::is_same_v<Value, Vec4>, "a scenario field is a number, integer, boolean, string or vector");
+    if constexpr (std::is_same_v<Value, Vec4>)
+        m.quadruple = at;
+    return m;
+}
+
 struct FieldSchema {
     SchemaObject object;
     std::string_view key;
@@ -86,6 +145,8 @@ struct FieldSchema {
     std::string_view rule;        // a rule the range does not say (depends on other fields), or ""
     std::string_view paper;       // the paper's value (Zhan et al. 2010, Sec. IV-A), or ""
     std::string_view description; // one line
+    Member member = {};           // where the value lives; unbound for the fields read by hand
+    bool required = false;        // the object must hold it (absent fields keep the member's default)
     KeyList choices = {};         // Choice: the names it may take
 };
 

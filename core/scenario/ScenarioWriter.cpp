@@ -138,80 +138,75 @@ QJsonValue toJson(const InitialEstimate &e)
     return toArray(e.value);
 }
 
+QString latin(std::string_view text) { return QString::fromLatin1(text.data(), static_cast<qsizetype>(text.size())); }
+
+// The fields of `object` that live in members (FieldSchema::member), read from source: the
+// Scenario for the document and its sections, the element for those of the lists.
+QJsonObject membersOf(SchemaObject object, const void *source)
+{
+    void *from = const_cast<void *>(source); // the accessors only read here
+    QJsonObject o;
+    for (const FieldSchema &f : scenarioSchema()) {
+        if (f.object != object || !f.member.bound())
+            continue;
+        const Member &m = f.member;
+        const QString key = latin(f.key);
+        if (m.number)
+            o.insert(key, *m.number(from));
+        else if (m.integer)
+            o.insert(key, *m.integer(from));
+        else if (m.boolean)
+            o.insert(key, *m.boolean(from));
+        else if (m.text)
+            o.insert(key, qs(*m.text(from)));
+        else if (m.point)
+            o.insert(key, toArray(*m.point(from)));
+        else
+            o.insert(key, toArray(*m.quadruple(from)));
+    }
+    return o;
+}
+
 } // namespace
 
 QJsonObject scenarioToJson(const Scenario &s)
 {
     QJsonArray transmitters;
     for (const Transmitter &t : s.transmitters)
-        transmitters.append(QJsonObject{
-            {"name", qs(t.name)},
-            {"position_m", toArray(t.positionM)},
-            {"velocity_mps", toArray(t.velocityMps)},
-            {"avg_power_w", t.avgPowerW},
-            {"carrier_hz", t.carrierHz},
-            {"gain_db", t.gainDb},
-            {"pulses", t.pulses},
-            {"ipp_s", t.ippS},
-            {"pulse_alpha_per_s", t.pulseAlphaPerS},
-            {"losses_db", t.lossesDb},
-        });
+        transmitters.append(membersOf(SchemaObject::Transmitter, &t));
     QJsonArray receivers;
     for (const Receiver &r : s.receivers)
-        receivers.append(QJsonObject{
-            {"name", qs(r.name)},
-            {"position_m", toArray(r.positionM)},
-            {"heading_deg", r.headingDeg},
-            {"speed_mps", r.speedMps},
-            {"max_turn_deg_per_step", r.maxTurnDegPerStep},
-            {"gain_db", r.gainDb},
-            {"noise_figure_db", r.noiseFigureDb},
-            {"mobile", r.mobile},
-        });
+        receivers.append(membersOf(SchemaObject::Receiver, &r));
     QJsonArray targets;
     for (const Target &t : s.targets) {
-        QJsonObject o{
-            {"name", qs(t.name)},
-            {"position_m", toArray(t.positionM)},
-            {"speed_mps", t.speedMps},
-            {"heading_deg", t.headingDeg},
-            {"rcs_m2", t.rcsM2},
-            {"process_noise", toArray(t.processNoise)},
-            {"weight", t.weight},
-        };
+        QJsonObject o = membersOf(SchemaObject::Target, &t);
         if (t.initialEstimate) // absent: the filter's initial_estimate applies
             o.insert("initial_estimate", toJson(*t.initialEstimate));
         targets.append(o);
     }
-    const auto name = [](std::string_view n) { return QString::fromLatin1(n.data(), static_cast<qsizetype>(n.size())); };
-    return QJsonObject{
-        {"format", name(kFormat)},
-        {"version", kVersion},
-        {"name", qs(s.name)},
-        {"description", qs(s.description)},
-        {"seed", static_cast<qint64>(s.seed)},
-        {"time", QJsonObject{{"step_s", s.time.stepS}, {"duration_s", s.time.durationS}}},
-        {"environment", QJsonObject{{"noise_temperature_k", s.noiseTemperatureK}}},
-        {"measurement", QJsonObject{{"kind", name(nameOf(s.measurement.kind))},
-                                    {"noise", s.measurement.noise},
-                                    {"floor_delay_s", s.measurement.floorDelayS},
-                                    {"floor_doppler_hz", s.measurement.floorDopplerHz}}},
-        {"transmitters", transmitters},
-        {"receivers", receivers},
-        {"targets", targets},
-        {"filter", QJsonObject{{"process_noise", toArray(s.filter.processNoise)},
-                               {"initial_covariance", toArray(s.filter.initialCovariance)},
-                               {"initial_estimate", toJson(s.filter.initialEstimate)}}},
-        {"policy", QJsonObject{{"name", qs(s.policy.name)},
-                               {"ecm_weights", toArray(s.policy.ecmWeights)},
-                               {"solver", name(nameOf(s.policy.solver))},
-                               {"grid_points", s.policy.gridPoints},
-                               {"mia_samples", s.policy.miaSamples > 0 ? QJsonValue(s.policy.miaSamples)
-                                                                       : QJsonValue(QStringLiteral("auto"))},
-                               {"standoff_m", s.policy.standoffM},
-                               {"horizon_steps", s.policy.horizonSteps}}},
-        {"metrics", QJsonObject{{"divergence_m", s.divergenceM}}},
-    };
+    QJsonObject measurement = membersOf(SchemaObject::Measurement, &s);
+    measurement.insert("kind", latin(nameOf(s.measurement.kind)));
+    QJsonObject filter = membersOf(SchemaObject::Filter, &s);
+    filter.insert("initial_estimate", toJson(s.filter.initialEstimate));
+    QJsonObject policy = membersOf(SchemaObject::Policy, &s);
+    policy.insert("solver", latin(nameOf(s.policy.solver)));
+    policy.insert("mia_samples",
+                  s.policy.miaSamples > 0 ? QJsonValue(s.policy.miaSamples) : QJsonValue(QStringLiteral("auto")));
+
+    QJsonObject document = membersOf(SchemaObject::Document, &s); // name, description
+    document.insert("format", latin(kFormat));
+    document.insert("version", kVersion);
+    document.insert("seed", static_cast<qint64>(s.seed));
+    document.insert("time", membersOf(SchemaObject::Time, &s));
+    document.insert("environment", membersOf(SchemaObject::Environment, &s));
+    document.insert("measurement", measurement);
+    document.insert("transmitters", transmitters);
+    document.insert("receivers", receivers);
+    document.insert("targets", targets);
+    document.insert("filter", filter);
+    document.insert("policy", policy);
+    document.insert("metrics", membersOf(SchemaObject::Metrics, &s));
+    return document;
 }
 
 QByteArray serializeScenario(const Scenario &scenario)
