@@ -1,7 +1,8 @@
 // The scenario schema (core/scenario/ScenarioSchema): every bounded number of the table is
 // refused just outside its range and accepted just inside it by the reader, with the message
 // FORMATS.md shows; the writer writes every object's keys in the table's order and no other;
-// enumeration names round-trip.
+// enumeration names round-trip; every field bound to a model member reaches inside its object, and
+// a changed value of each survives save and load.
 #include "policy/PolicyRegistry.h"
 #include "scenario/ScenarioIo.h"
 #include "scenario/ScenarioSchema.h"
@@ -44,6 +45,64 @@ std::string valuePath(const FieldSchema &f)
     return path;
 }
 
+// The object a field of s belongs to: the scenario for the document and its sections, the first
+// element for a list's; and its size, to check that an accessor stays inside it.
+std::pair<void *, std::size_t> ownerOf(Scenario &s, SchemaObject object)
+{
+    switch (object) {
+    case SchemaObject::Transmitter: return {&s.transmitters.front(), sizeof(Transmitter)};
+    case SchemaObject::Receiver: return {&s.receivers.front(), sizeof(Receiver)};
+    case SchemaObject::Target: return {&s.targets.front(), sizeof(Target)};
+    default: return {&s, sizeof(Scenario)};
+    }
+}
+
+const void *addressOf(const Member &m, void *owner)
+{
+    if (m.number)
+        return m.number(owner);
+    if (m.integer)
+        return m.integer(owner);
+    if (m.boolean)
+        return m.boolean(owner);
+    if (m.text)
+        return m.text(owner);
+    if (m.point)
+        return m.point(owner);
+    return m.quadruple(owner);
+}
+
+// A valid value different from v, within range (1.5 v, v + 1 or the middle of the range).
+double otherNumber(double v, const Range &range, bool integer)
+{
+    const double middle = std::isfinite(range.lo) && std::isfinite(range.hi) ? std::round((range.lo + range.hi) / 2)
+                                                                             : v + 1.0;
+    for (const double candidate : {v * 1.5, v + 1.0, middle, range.lo + 1.0})
+        if (candidate != v && range.contains(candidate) && (!integer || candidate == std::trunc(candidate)))
+            return candidate;
+    return v;
+}
+
+// Changes the value of f in its owner to another valid one.
+void changeMember(const FieldSchema &f, void *owner)
+{
+    const Member &m = f.member;
+    if (m.number)
+        *m.number(owner) = otherNumber(*m.number(owner), f.range, false);
+    else if (m.integer)
+        *m.integer(owner) = static_cast<int>(otherNumber(*m.integer(owner), f.range, true));
+    else if (m.boolean)
+        *m.boolean(owner) = !*m.boolean(owner);
+    else if (m.text && f.type == FieldType::Choice) // policy.name: another registered policy
+        *m.text(owner) = *m.text(owner) == "mii" ? "ecm" : "mii";
+    else if (m.text)
+        *m.text(owner) = "changed " + std::string(f.key);
+    else if (m.point)
+        *m.point(owner) += Vec2(1.5, -2.5);
+    else
+        *m.quadruple(owner) = 1.5 * *m.quadruple(owner) + Vec4::Constant(0.5);
+}
+
 std::string numberText(double v)
 {
     char buffer[64];
@@ -76,6 +135,9 @@ private slots:
     void everyWrittenKeyIsInTheSchema();
     void enumerationNamesRoundTrip();
     void unknownFieldIsAProgrammingError();
+    void membersLieInsideTheirObject();
+    void everyBoundFieldRoundTrips_data();
+    void everyBoundFieldRoundTrips();
 };
 
 void TestScenarioSchema::boundsAreTheReadersChecks_data()
@@ -194,6 +256,48 @@ void TestScenarioSchema::unknownFieldIsAProgrammingError()
 {
     QVERIFY_THROWS_EXCEPTION(std::logic_error, schemaField(SchemaObject::Receiver, "colour"));
     QCOMPARE(schemaField(SchemaObject::Policy, "grid_points").range.hi, 721.0);
+}
+
+void TestScenarioSchema::membersLieInsideTheirObject()
+{
+    const ScenarioLoadResult r = parseScenario(paperScenario(), "paper", policyNames());
+    QVERIFY2(r.ok(), allMessages(r).c_str());
+    Scenario s = *r.scenario;
+    int bound = 0;
+    for (const FieldSchema &f : scenarioSchema()) {
+        if (!f.member.bound())
+            continue;
+        ++bound;
+        const auto [owner, size] = ownerOf(s, f.object);
+        const auto *at = static_cast<const char *>(addressOf(f.member, owner));
+        const auto *begin = static_cast<const char *>(owner);
+        QVERIFY2(at >= begin && at < begin + size, qPrintable(QString::fromStdString(valuePath(f))));
+    }
+    QVERIFY(bound >= 40); // every field but the header, the sections, choices and estimates
+}
+
+void TestScenarioSchema::everyBoundFieldRoundTrips_data()
+{
+    QTest::addColumn<int>("index");
+    const auto schema = scenarioSchema();
+    for (std::size_t i = 0; i < schema.size(); ++i)
+        if (schema[i].member.bound() && schema[i].key != "horizon_steps") // must be 1 for now
+            QTest::newRow(valuePath(schema[i]).c_str()) << static_cast<int>(i);
+}
+
+// The writer writes what the member holds and the reader reads it back into the same member.
+void TestScenarioSchema::everyBoundFieldRoundTrips()
+{
+    QFETCH(int, index);
+    const FieldSchema &f = scenarioSchema()[static_cast<std::size_t>(index)];
+    const ScenarioLoadResult r = parseScenario(paperScenario(), "paper", policyNames());
+    QVERIFY2(r.ok(), allMessages(r).c_str());
+    Scenario changed = *r.scenario;
+    changeMember(f, ownerOf(changed, f.object).first);
+    QVERIFY(!(changed == *r.scenario));
+    const ScenarioLoadResult again = parseScenario(serializeScenario(changed), "paper", policyNames());
+    QVERIFY2(again.ok(), allMessages(again).c_str());
+    QVERIFY(*again.scenario == changed);
 }
 
 QTEST_GUILESS_MAIN(TestScenarioSchema)
