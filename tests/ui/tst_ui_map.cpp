@@ -1,7 +1,8 @@
-// The map canvas (ui/map): placing, dragging, turning and deleting entities with simulated mouse
-// and keys, each one undo step; two-way selection sync and multi-selection; fit all; the run
-// overlays fed from a RunHistory (incremental paths, rebuild on thinning, cleared on reset); and
-// rendering to an image. Runs offscreen.
+// The map canvas (ui/map): its items follow the document; fit all, wheel zoom and panning; the
+// run overlays fed from a RunHistory (incremental paths, rebuild on thinning, cleared on reset);
+// and rendering to an image. Runs offscreen. (Editing with mouse and keys: tst_ui_mapedit; how the
+// track, ellipse and marker items draw: tst_ui_mapdrawing.)
+#include "MapTestSupport.h"
 #include "TestSupport.h"
 
 #include "RunHistory.h"
@@ -14,72 +15,22 @@
 #include "map/PlatformItem.h"
 #include "map/TrackOverlay.h"
 
-#include <QAction>
-#include <QElapsedTimer>
 #include <QImage>
-#include <QMouseEvent>
-#include <QMenu>
 #include <QPainter>
-#include <QRandomGenerator>
-#include <QRegularExpression>
 #include <QSignalSpy>
-#include <QStyleOptionGraphicsItem>
 #include <QTest>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
-#include <memory>
 
 using namespace msts;
 using namespace msts::ui;
 using map::toScene;
+using msts::test::itemsOfType;
+using msts::test::MapFixture;
 
 namespace {
-
-// A scene and a view on the paper scenario (Base, UAV 1, UAV 2, Target), shown offscreen at a
-// fixed zoom of 100 m per pixel centred on (10 km, 25 km).
-struct MapFixture {
-    ScenarioDocument document;
-    std::unique_ptr<MapScene> scene;
-    std::unique_ptr<MapView> view;
-
-    MapFixture()
-    {
-        document.reset(test::paperScenario());
-        scene = std::make_unique<MapScene>(&document);
-        view = std::make_unique<MapView>(scene.get());
-        view->resize(900, 700);
-        view->show();
-        QVERIFY(QTest::qWaitForWindowExposed(view.get()));
-        QCoreApplication::processEvents(); // the first show's deferred fit
-        view->zoomBy(0.01 / view->pixelsPerMetre()); // 0.01 px/m
-        view->centerOn(toScene(Vec2(10000.0, 25000.0)));
-    }
-
-    double metresPerPixel() const { return 1.0 / view->pixelsPerMetre(); }
-    QPoint viewportPoint(const Vec2 &eastNorthM) const { return view->mapFromScene(toScene(eastNorthM)); }
-    QWidget *viewport() const { return view->viewport(); }
-    map::PlatformItem *item(EntityKind kind, int index) const { return scene->platformItem({kind, index}); }
-    QPoint itemPoint(EntityKind kind, int index) const { return view->mapFromScene(item(kind, index)->pos()); }
-};
-
-// QTest::mouseMove() carries no keyboard modifiers: a move with the left button and modifiers held.
-void mouseMoveWith(QWidget *widget, const QPoint &pos, Qt::KeyboardModifiers modifiers)
-{
-    QMouseEvent move(QEvent::MouseMove, QPointF(pos), widget->mapToGlobal(QPointF(pos)), Qt::NoButton, Qt::LeftButton,
-                     modifiers);
-    QCoreApplication::sendEvent(widget, &move);
-}
-
-template <typename Item>
-QList<Item *> itemsOfType(QGraphicsScene *scene)
-{
-    QList<Item *> found;
-    for (QGraphicsItem *i : scene->items())
-        if (auto *cast = qgraphicsitem_cast<Item *>(i))
-            found.push_back(cast);
-    return found;
-}
 
 // A fabricated step: one transmitter at the origin (or moving east at 1 m/s), two UAVs flying east
 // and north, one target flying north-east; the estimate 20 m east and 10 m south of the truth.
@@ -120,98 +71,6 @@ QList<map::TrackPathItem *> tracksWithRole(QGraphicsScene *scene, map::TrackPath
     return found;
 }
 
-// The drawing the track items must look like, as the map drew them before the simplification:
-// the path mapped to the device, thinned to steps of half a pixel, stroked in one polyline (or
-// polygon) with the item's pen.
-QImage drawReference(const QPainterPath &path, const QPen &pen, const QBrush &brush, const QTransform &world,
-                     const QSize &size)
-{
-    QImage image(size, QImage::Format_ARGB32_Premultiplied);
-    image.fill(Qt::white);
-    QPainter painter(&image);
-    painter.setRenderHint(QPainter::Antialiasing);
-    QPolygonF device;
-    const int n = path.elementCount();
-    for (int k = 0; k < n; ++k) {
-        const QPointF q = world.map(QPointF(path.elementAt(k).x, path.elementAt(k).y));
-        if (device.isEmpty() || k == n - 1 || (q - device.constLast()).manhattanLength() >= 0.5)
-            device.push_back(q);
-    }
-    painter.setPen(pen);
-    painter.setBrush(brush);
-    if (brush.style() == Qt::NoBrush)
-        painter.drawPolyline(device);
-    else
-        painter.drawPolygon(device);
-    return image;
-}
-
-QImage drawItem(QGraphicsItem &item, const QTransform &world, const QSize &size)
-{
-    QImage image(size, QImage::Format_ARGB32_Premultiplied);
-    image.fill(Qt::white);
-    QPainter painter(&image);
-    painter.setRenderHint(QPainter::Antialiasing);
-    painter.setWorldTransform(world);
-    QStyleOptionGraphicsItem option;
-    item.paint(&painter, &option, nullptr);
-    return image;
-}
-
-// Pixels that differ by more than `threshold` (of 255) in any channel, and the pixels that are
-// not white in either image (what was drawn).
-struct ImageDifference {
-    int differing = 0;
-    int drawn = 0;
-};
-
-ImageDifference compareImages(const QImage &a, const QImage &b, int threshold)
-{
-    ImageDifference d;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const QRgb p = a.pixel(x, y);
-            const QRgb q = b.pixel(x, y);
-            d.drawn += p != 0xffffffff || q != 0xffffffff;
-            d.differing += std::abs(qRed(p) - qRed(q)) > threshold || std::abs(qGreen(p) - qGreen(q)) > threshold
-                || std::abs(qBlue(p) - qBlue(q)) > threshold;
-        }
-    return d;
-}
-
-QPen trackPen(Qt::PenStyle style = Qt::SolidLine)
-{
-    QPen pen(QColor(200, 40, 40), style == Qt::SolidLine ? 2.0 : 1.3, Qt::SolidLine, Qt::FlatCap, Qt::BevelJoin);
-    if (style != Qt::SolidLine)
-        pen.setDashPattern({4.0 / 1.3, 3.0 / 1.3});
-    pen.setCosmetic(true);
-    return pen;
-}
-
-// The fraction of 16 x 16 tiles with ink in either image whose ink (darkness summed) differs by
-// more than a third: how dashes compare, which may start a little earlier or later along the line.
-double tileInkDifference(const QImage &a, const QImage &b)
-{
-    constexpr int tile = 16;
-    int inked = 0;
-    int differing = 0;
-    for (int ty = 0; ty < a.height(); ty += tile)
-        for (int tx = 0; tx < a.width(); tx += tile) {
-            double inkA = 0.0;
-            double inkB = 0.0;
-            for (int y = ty; y < std::min(ty + tile, a.height()); ++y)
-                for (int x = tx; x < std::min(tx + tile, a.width()); ++x) {
-                    inkA += 255 - qGray(a.pixel(x, y));
-                    inkB += 255 - qGray(b.pixel(x, y));
-                }
-            if (std::max(inkA, inkB) < 255.0)
-                continue; // less than a pixel's worth
-            ++inked;
-            differing += std::abs(inkA - inkB) > std::max(inkA, inkB) / 3.0;
-        }
-    return inked > 0 ? static_cast<double>(differing) / inked : 0.0;
-}
-
 } // namespace
 
 class TestUiMap : public QObject {
@@ -223,18 +82,6 @@ private slots:
     void kmLabels_data();
     void kmLabels();
     void itemsFollowTheDocument();
-    void placeEachKind_data();
-    void placeEachKind();
-    void shiftClickKeepsThePlaceTool();
-    void dragMovesOneUndoStep();
-    void dragHeadingHandleSetsHeading();
-    void shiftDragHeadingHandleSetsSpeed();
-    void fixedReceiverKeepsItsSpeed();
-    void deleteKeyRemovesSelection();
-    void deleteRefusesTheLastTransmitter();
-    void selectionSyncsBothWays();
-    void multiSelection();
-    void contextMenuActions();
     void fitAllContainsEverything();
     void wheelZoomKeepsThePointUnderTheCursor();
     void arrowKeysAndMiddleDragPan();
@@ -243,11 +90,6 @@ private slots:
     void covarianceSigmaScalesTheEllipse();
     void rangeEllipsesPassThroughTheTarget();
     void renderMapDrawsPixels();
-    void simplifiedTrackLooksLikeTheFullPath_data();
-    void simplifiedTrackLooksLikeTheFullPath();
-    void appendingMatchesDrawingAtOnce();
-    void hugeEllipseIsClippedNotDropped();
-    void markerSpriteMatchesTheVectorMarker();
 };
 
 void TestUiMap::niceNumbers_data()
@@ -322,290 +164,6 @@ void TestUiMap::itemsFollowTheDocument()
     big.receivers.resize(5, big.receivers.front());
     f.document.reset(big);
     QCOMPARE(itemsOfType<map::ReceiverItem>(f.scene.get()).size(), 5);
-}
-
-void TestUiMap::placeEachKind_data()
-{
-    QTest::addColumn<int>("tool");
-    QTest::addColumn<int>("kind");
-    QTest::newRow("transmitter") << int(MapScene::Tool::PlaceTransmitter) << int(EntityKind::Transmitter);
-    QTest::newRow("receiver") << int(MapScene::Tool::PlaceReceiver) << int(EntityKind::Receiver);
-    QTest::newRow("target") << int(MapScene::Tool::PlaceTarget) << int(EntityKind::Target);
-}
-
-void TestUiMap::placeEachKind()
-{
-    QFETCH(int, tool);
-    QFETCH(int, kind);
-    MapFixture f;
-    const auto entityKind = static_cast<EntityKind>(kind);
-    const int before = f.document.count(entityKind);
-    const Vec2 wantedM(23456.0, 31234.0);
-    QSignalSpy toolSpy(f.scene.get(), &MapScene::toolChanged);
-    f.scene->setTool(static_cast<MapScene::Tool>(tool));
-    QTest::mouseClick(f.viewport(), Qt::LeftButton, {}, f.viewportPoint(wantedM));
-
-    QCOMPARE(f.document.count(entityKind), before + 1);
-    const EntityRef added{entityKind, before};
-    const Vec2 placed = f.document.positionOf(added);
-    QVERIFY2((placed - wantedM).cwiseAbs().maxCoeff() <= f.metresPerPixel(),
-             qPrintable(QStringLiteral("placed at %1, %2").arg(placed.x()).arg(placed.y())));
-    QCOMPARE(f.document.selection(), QList<EntityRef>{added});
-    QVERIFY(f.scene->platformItem(added)->isSelected());
-    QCOMPARE(f.scene->tool(), MapScene::Tool::Select); // one click, one entity
-    QCOMPARE(toolSpy.size(), 2);
-
-    f.document.undoStack()->undo();
-    QCOMPARE(f.document.count(entityKind), before);
-    QVERIFY(f.scene->platformItem(added) == nullptr);
-}
-
-void TestUiMap::shiftClickKeepsThePlaceTool()
-{
-    MapFixture f;
-    f.scene->setTool(MapScene::Tool::PlaceTarget);
-    QTest::mouseClick(f.viewport(), Qt::LeftButton, Qt::ShiftModifier, f.viewportPoint(Vec2(30000.0, 30000.0)));
-    QTest::mouseClick(f.viewport(), Qt::LeftButton, Qt::ShiftModifier, f.viewportPoint(Vec2(35000.0, 30000.0)));
-    QCOMPARE(f.document.count(EntityKind::Target), 3);
-    QCOMPARE(f.scene->tool(), MapScene::Tool::PlaceTarget);
-    QTest::keyClick(f.view.get(), Qt::Key_Escape);
-    QCOMPARE(f.scene->tool(), MapScene::Tool::Select);
-}
-
-void TestUiMap::dragMovesOneUndoStep()
-{
-    MapFixture f;
-    QUndoStack *undo = f.document.undoStack();
-    const int commands = undo->count();
-    const Vec2 start = f.document.positionOf({EntityKind::Receiver, 0});
-    const QPoint p0 = f.itemPoint(EntityKind::Receiver, 0);
-    const QPoint delta(60, -40); // 60 px east, 40 px north
-    QTest::mousePress(f.viewport(), Qt::LeftButton, {}, p0);
-    for (int k = 1; k <= 4; ++k)
-        QTest::mouseMove(f.viewport(), p0 + delta * k / 4);
-    QTest::mouseRelease(f.viewport(), Qt::LeftButton, {}, p0 + delta);
-
-    const Vec2 moved = f.document.positionOf({EntityKind::Receiver, 0});
-    const Vec2 expected = start + Vec2(60.0, 40.0) * f.metresPerPixel();
-    QVERIFY2((moved - expected).norm() < 1.5 * f.metresPerPixel(),
-             qPrintable(QStringLiteral("moved to %1, %2").arg(moved.x()).arg(moved.y())));
-    QCOMPARE(undo->count(), commands + 1);
-    QCOMPARE(f.item(EntityKind::Receiver, 0)->pos(), toScene(moved));
-    // The other UAV did not move.
-    QCOMPARE(f.document.positionOf({EntityKind::Receiver, 1}), Vec2(10000.0, 10000.0));
-
-    undo->undo();
-    QCOMPARE(f.document.positionOf({EntityKind::Receiver, 0}), start);
-
-    // A second drag is a second undo step (the burst ended on release).
-    undo->redo();
-    QTest::mousePress(f.viewport(), Qt::LeftButton, {}, f.itemPoint(EntityKind::Receiver, 0));
-    QTest::mouseMove(f.viewport(), f.itemPoint(EntityKind::Receiver, 0) + QPoint(20, 0));
-    QTest::mouseRelease(f.viewport(), Qt::LeftButton, {}, f.itemPoint(EntityKind::Receiver, 0));
-    QCOMPARE(undo->count(), commands + 2);
-}
-
-void TestUiMap::dragHeadingHandleSetsHeading()
-{
-    MapFixture f;
-    const EntityRef uav{EntityKind::Receiver, 0};
-    QCOMPARE(f.document.scenario().receivers[0].headingDeg, 0.0);
-    const double speed = f.document.scenario().receivers[0].speedMps;
-    map::HeadingHandle *handle = f.item(EntityKind::Receiver, 0)->headingHandle();
-    QVERIFY(handle);
-    const QPoint centre = f.itemPoint(EntityKind::Receiver, 0);
-    const QPoint tip = centre + handle->tipPosition().toPoint(); // items are in pixels
-    const int commands = f.document.undoStack()->count();
-
-    QTest::mousePress(f.viewport(), Qt::LeftButton, {}, tip);
-    QTest::mouseMove(f.viewport(), centre + QPoint(40, -40));
-    QTest::mouseMove(f.viewport(), centre + QPoint(0, -50)); // straight up: north
-    QTest::mouseRelease(f.viewport(), Qt::LeftButton, {}, centre + QPoint(0, -50));
-
-    QCOMPARE(f.document.scenario().receivers[0].headingDeg, 90.0);
-    QCOMPARE(f.document.scenario().receivers[0].speedMps, speed); // only Shift changes the speed
-    QCOMPARE(f.document.positionOf(uav), Vec2(10000.0, 20000.0)); // the UAV did not move
-    QCOMPARE(f.document.undoStack()->count(), commands + 1);
-    QCOMPARE(f.item(EntityKind::Receiver, 0)->display().headingDeg, 90.0);
-    // The handle now points north on screen.
-    QVERIFY(std::abs(handle->tipPosition().x()) < 1e-9 && handle->tipPosition().y() < 0.0);
-
-    f.document.undoStack()->undo();
-    QCOMPARE(f.document.scenario().receivers[0].headingDeg, 0.0);
-}
-
-void TestUiMap::shiftDragHeadingHandleSetsSpeed()
-{
-    MapFixture f;
-    map::HeadingHandle *handle = f.item(EntityKind::Target, 0)->headingHandle();
-    const QPoint centre = f.itemPoint(EntityKind::Target, 0);
-    const QPoint tip = centre + handle->tipPosition().toPoint();
-    const int lengthPx = 70;
-    QTest::mousePress(f.viewport(), Qt::LeftButton, Qt::ShiftModifier, tip);
-    mouseMoveWith(f.viewport(), centre + QPoint(-lengthPx, 0), Qt::ShiftModifier); // west
-    QTest::mouseRelease(f.viewport(), Qt::LeftButton, Qt::ShiftModifier, centre + QPoint(-lengthPx, 0));
-    const Target &target = f.document.scenario().targets[0];
-    QCOMPARE(target.headingDeg, 180.0);
-    QCOMPARE(target.speedMps, std::round(lengthPx / map::style::kHandlePxPerMps));
-    QCOMPARE(handle->tipPosition().x(), -double(lengthPx));
-}
-
-void TestUiMap::fixedReceiverKeepsItsSpeed()
-{
-    MapFixture f;
-    Scenario s = f.document.scenario();
-    s.receivers[1].mobile = false;
-    f.document.edit(s, QStringLiteral("fix"));
-    const double speed = s.receivers[1].speedMps;
-    map::HeadingHandle *handle = f.item(EntityKind::Receiver, 1)->headingHandle();
-    const QPoint centre = f.itemPoint(EntityKind::Receiver, 1);
-    QTest::mousePress(f.viewport(), Qt::LeftButton, {}, centre + handle->tipPosition().toPoint());
-    QTest::mouseMove(f.viewport(), centre + QPoint(0, 30)); // south
-    QTest::mouseRelease(f.viewport(), Qt::LeftButton, {}, centre + QPoint(0, 30));
-    QCOMPARE(f.document.scenario().receivers[1].headingDeg, -90.0);
-    QCOMPARE(f.document.scenario().receivers[1].speedMps, speed); // drawn short, but not changed
-}
-
-void TestUiMap::deleteKeyRemovesSelection()
-{
-    MapFixture f;
-    f.document.setSelection({{EntityKind::Receiver, 0}});
-    QVERIFY(f.item(EntityKind::Receiver, 0)->isSelected());
-    f.view->setFocus();
-    QTest::keyClick(f.view.get(), Qt::Key_Delete);
-    QCOMPARE(f.document.count(EntityKind::Receiver), 1);
-    QCOMPARE(f.document.nameOf({EntityKind::Receiver, 0}), QStringLiteral("UAV 2"));
-    QCOMPARE(itemsOfType<map::ReceiverItem>(f.scene.get()).size(), 1);
-    QCOMPARE(f.item(EntityKind::Receiver, 0)->display().name, QStringLiteral("UAV 2"));
-    QVERIFY(f.document.selection().isEmpty());
-    QVERIFY(f.scene->selectedItems().isEmpty()); // the remaining item is not left selected
-
-    f.document.undoStack()->undo();
-    QCOMPARE(f.document.count(EntityKind::Receiver), 2);
-    QCOMPARE(f.document.nameOf({EntityKind::Receiver, 0}), QStringLiteral("UAV 1"));
-    QCOMPARE(f.item(EntityKind::Receiver, 0)->pos(), QPointF(10000.0, -20000.0));
-}
-
-void TestUiMap::deleteRefusesTheLastTransmitter()
-{
-    MapFixture f;
-    QSignalSpy messages(f.scene.get(), &MapScene::statusMessage);
-    f.document.setSelection({{EntityKind::Transmitter, 0}});
-    QTest::keyClick(f.view.get(), Qt::Key_Delete);
-    QCOMPARE(f.document.count(EntityKind::Transmitter), 1);
-    QCOMPARE(messages.size(), 1);
-}
-
-void TestUiMap::selectionSyncsBothWays()
-{
-    MapFixture f;
-    // Document to map.
-    f.document.setSelection({{EntityKind::Receiver, 1}, {EntityKind::Target, 0}});
-    QCOMPARE(f.scene->selectedItems().size(), 2);
-    QVERIFY(f.item(EntityKind::Receiver, 1)->isSelected());
-    QVERIFY(f.item(EntityKind::Target, 0)->isSelected());
-    // Map to document: a click selects that item alone.
-    QSignalSpy spy(&f.document, &ScenarioDocument::selectionChanged);
-    QTest::mouseClick(f.viewport(), Qt::LeftButton, {}, f.itemPoint(EntityKind::Transmitter, 0));
-    QCOMPARE(f.document.selection(), (QList<EntityRef>{{EntityKind::Transmitter, 0}}));
-    QVERIFY(spy.size() >= 1);
-    // A click on empty space clears it.
-    QTest::mouseClick(f.viewport(), Qt::LeftButton, {}, f.viewportPoint(Vec2(40000.0, 5000.0)));
-    QVERIFY(f.document.selection().isEmpty());
-    QVERIFY(f.scene->selectedItems().isEmpty());
-    // Undo of an addition prunes the document's selection, and the map follows.
-    f.document.addEntity(EntityKind::Target, Vec2(1000.0, 1000.0));
-    QCOMPARE(f.scene->selectedItems().size(), 1);
-    f.document.undoStack()->undo();
-    QVERIFY(f.scene->selectedItems().isEmpty());
-}
-
-void TestUiMap::multiSelection()
-{
-    MapFixture f;
-    // Ctrl-click adds.
-    QTest::mouseClick(f.viewport(), Qt::LeftButton, {}, f.itemPoint(EntityKind::Receiver, 0));
-    QTest::mouseClick(f.viewport(), Qt::LeftButton, Qt::ControlModifier, f.itemPoint(EntityKind::Receiver, 1));
-    QCOMPARE(f.document.selection(), (QList<EntityRef>{{EntityKind::Receiver, 0}, {EntityKind::Receiver, 1}}));
-    // Ctrl-click again removes.
-    QTest::mouseClick(f.viewport(), Qt::LeftButton, Qt::ControlModifier, f.itemPoint(EntityKind::Receiver, 1));
-    QCOMPARE(f.document.selection(), (QList<EntityRef>{{EntityKind::Receiver, 0}}));
-    QTest::mouseClick(f.viewport(), Qt::LeftButton, Qt::ControlModifier, f.itemPoint(EntityKind::Receiver, 1));
-    // A right-click on one of them keeps both for the context menu, which acts on both.
-    QTest::mouseClick(f.viewport(), Qt::RightButton, {}, f.itemPoint(EntityKind::Receiver, 0));
-    QCOMPARE(f.document.selection().size(), 2);
-    std::unique_ptr<QMenu> menu(f.scene->createContextMenu(QPointF(), f.item(EntityKind::Receiver, 0)));
-    QCOMPARE(menu->actions().value(0)->text(), QStringLiteral("Delete 2 items"));
-
-    // Dragging one of the selected items moves both, as one undo step.
-    const int commands = f.document.undoStack()->count();
-    const QPoint p0 = f.itemPoint(EntityKind::Receiver, 1);
-    QTest::mousePress(f.viewport(), Qt::LeftButton, {}, p0);
-    QTest::mouseMove(f.viewport(), p0 + QPoint(15, 0));
-    QTest::mouseMove(f.viewport(), p0 + QPoint(30, 0));
-    QTest::mouseRelease(f.viewport(), Qt::LeftButton, {}, p0 + QPoint(30, 0));
-    QCOMPARE(f.document.undoStack()->count(), commands + 1);
-    const double dx = 30.0 * f.metresPerPixel();
-    QVERIFY(std::abs(f.document.positionOf({EntityKind::Receiver, 0}).x() - (10000.0 + dx)) < f.metresPerPixel());
-    QVERIFY(std::abs(f.document.positionOf({EntityKind::Receiver, 1}).x() - (10000.0 + dx)) < f.metresPerPixel());
-    QCOMPARE(f.document.selection().size(), 2);
-
-    // Shift + drag on empty space: a rubber band around the UAVs and the base (not the target).
-    const QPoint corner1 = f.viewportPoint(Vec2(-5000.0, 30000.0));
-    const QPoint corner2 = f.viewportPoint(Vec2(20000.0, -5000.0));
-    QTest::mousePress(f.viewport(), Qt::LeftButton, Qt::ShiftModifier, corner1);
-    QTest::mouseMove(f.viewport(), (corner1 + corner2) / 2);
-    QTest::mouseMove(f.viewport(), corner2);
-    QTest::mouseRelease(f.viewport(), Qt::LeftButton, Qt::ShiftModifier, corner2);
-    QCOMPARE(f.document.selection(),
-             (QList<EntityRef>{{EntityKind::Transmitter, 0}, {EntityKind::Receiver, 0}, {EntityKind::Receiver, 1}}));
-    QCOMPARE(f.view->dragMode(), QGraphicsView::ScrollHandDrag); // back to panning
-
-    // Delete removes all three? Refused (the last transmitter), nothing removed.
-    QTest::keyClick(f.view.get(), Qt::Key_Delete);
-    QCOMPARE(f.document.count(EntityKind::Receiver), 2);
-}
-
-void TestUiMap::contextMenuActions()
-{
-    MapFixture f;
-    auto find = [](QMenu *menu, const QString &prefix) -> QAction * {
-        QList<QAction *> all = menu->actions();
-        for (QAction *a : menu->actions())
-            if (a->menu())
-                all += a->menu()->actions();
-        for (QAction *a : all)
-            if (a->text().startsWith(prefix))
-                return a;
-        return nullptr;
-    };
-    // On a UAV: heading presets, then Delete.
-    std::unique_ptr<QMenu> menu(f.scene->createContextMenu(QPointF(), f.item(EntityKind::Receiver, 1)));
-    QAction *north = find(menu.get(), QStringLiteral("North"));
-    QVERIFY(north);
-    north->trigger();
-    QCOMPARE(f.document.scenario().receivers[1].headingDeg, 90.0);
-    QAction *remove = find(menu.get(), QStringLiteral("Delete"));
-    QVERIFY(remove);
-    QCOMPARE(remove->text(), QStringLiteral("Delete UAV 2"));
-    remove->trigger();
-    QCOMPARE(f.document.count(EntityKind::Receiver), 1);
-    // A transmitter has no heading.
-    menu.reset(f.scene->createContextMenu(QPointF(), f.item(EntityKind::Transmitter, 0)));
-    QVERIFY(!find(menu.get(), QStringLiteral("North")));
-    // On empty space: add here, fit all.
-    const Vec2 here(-7000.0, 12000.0);
-    menu.reset(f.scene->createContextMenu(toScene(here), nullptr));
-    QAction *add = find(menu.get(), QStringLiteral("Add UAV here"));
-    QVERIFY(add);
-    add->trigger();
-    QCOMPARE(f.document.count(EntityKind::Receiver), 2);
-    QVERIFY((f.document.positionOf({EntityKind::Receiver, 1}) - here).norm() < 1.0);
-    QSignalSpy fit(f.scene.get(), &MapScene::fitAllRequested);
-    QAction *fitAll = find(menu.get(), QStringLiteral("Fit all"));
-    QVERIFY(fitAll);
-    fitAll->trigger();
-    QCOMPARE(fit.size(), 1);
 }
 
 void TestUiMap::fitAllContainsEverything()
@@ -901,145 +459,6 @@ void TestUiMap::renderMapDrawsPixels()
     // Export leaves the scene as it was.
     QVERIFY(!f.scene->isExporting());
     QCOMPARE(f.item(EntityKind::Receiver, 0)->transform(), QTransform());
-}
-
-
-void TestUiMap::simplifiedTrackLooksLikeTheFullPath_data()
-{
-    QTest::addColumn<QString>("shape");
-    QTest::addColumn<double>("pixelsPerMetre");
-    QTest::addColumn<bool>("dashed");
-    for (const char *shape : {"spiral", "random walk", "zigzag"})
-        for (double ppm : {1.0 / 2000.0, 1.0 / 100.0, 0.2})
-            for (bool dashed : {false, true})
-                QTest::addRow("%s, %g px/m%s", shape, ppm, dashed ? ", dashed" : "")
-                    << QString::fromLatin1(shape) << ppm << dashed;
-}
-
-void TestUiMap::simplifiedTrackLooksLikeTheFullPath()
-{
-    // 8192 points (RunHistory::kMaxPoints) of a track: a widening spiral (a UAV circling), a
-    // random walk (a jittery estimate) and a zigzag of sharp turns. Zoomed out, in and far in
-    // (most of the track off the image): the simplified, clipped drawing is the full one to the eye.
-    QFETCH(QString, shape);
-    QFETCH(double, pixelsPerMetre);
-    QFETCH(bool, dashed);
-    QRandomGenerator random(7);
-    std::vector<Vec2> points;
-    Vec2 walk(0.0, 0.0);
-    for (int k = 0; k < RunHistory::kMaxPoints; ++k) {
-        const double t = k / 8192.0;
-        if (shape == QLatin1String("spiral"))
-            points.emplace_back((2000.0 + 60000.0 * t) * std::cos(60.0 * t), (2000.0 + 60000.0 * t) * std::sin(60.0 * t));
-        else if (shape == QLatin1String("random walk"))
-            points.push_back(walk += Vec2(random.bounded(40.0) - 15.0, random.bounded(40.0) - 20.0));
-        else
-            points.emplace_back(10.0 * k, (k / 64) % 2 ? 3000.0 * (k % 64) / 64.0 : 3000.0 * (1.0 - (k % 64) / 64.0));
-    }
-    map::TrackPathItem item(map::TrackPathItem::Role::TrueTrack, 0);
-    const QPen pen = trackPen(dashed ? Qt::CustomDashLine : Qt::SolidLine);
-    item.setBasePen(pen);
-    item.appendFrom(points);
-    const QSize size(480, 360);
-    const QPointF centre = toScene(points[points.size() / 2]);
-    const QTransform world = QTransform::fromTranslate(-centre.x(), -centre.y())
-        * QTransform::fromScale(pixelsPerMetre, pixelsPerMetre) * QTransform::fromTranslate(240.3, 180.6);
-
-    const QImage reference = drawReference(item.path(), pen, Qt::NoBrush, world, size);
-    const QImage drawn = drawItem(item, world, size);
-    if (qEnvironmentVariableIsSet("MSTS_MAP_SHOT")) {
-        const QString name = QStringLiteral("%1-track-%2").arg(qEnvironmentVariable("MSTS_MAP_SHOT"),
-                                                               QString::fromLatin1(QTest::currentDataTag()).replace(QRegularExpression(QStringLiteral("[^a-z0-9.]+")), QStringLiteral("_")));
-        reference.save(name + QStringLiteral("-reference.png"));
-        drawn.save(name + QStringLiteral("-drawn.png"));
-    }
-    const ImageDifference d = compareImages(reference, drawn, 96);
-    QVERIFY2(d.drawn > 30, qPrintable(QString::number(d.drawn)));
-    if (dashed) { // the dashes fall a little earlier or later along the line: compare the ink
-        const double tiles = tileInkDifference(reference, drawn);
-        QVERIFY2(tiles <= 0.1, qPrintable(QStringLiteral("%1 of the tiles differ").arg(tiles)));
-    } else {
-        QVERIFY2(d.differing <= 0.02 * d.drawn,
-                 qPrintable(QStringLiteral("%1 of %2 pixels differ").arg(d.differing).arg(d.drawn)));
-    }
-    QVERIFY(item.simplifiedVertexCount() > 1);
-    if (shape == QLatin1String("spiral") && pixelsPerMetre < 0.01)
-        QVERIFY2(item.simplifiedVertexCount() < RunHistory::kMaxPoints / 4, qPrintable(QString::number(item.simplifiedVertexCount())));
-}
-
-void TestUiMap::appendingMatchesDrawingAtOnce()
-{
-    // Frame by frame, the cache is extended; the result is the one of all the points at once.
-    std::vector<Vec2> points;
-    for (int k = 0; k < 3000; ++k)
-        points.emplace_back(50.0 * k * std::cos(k / 300.0), 50.0 * k * std::sin(k / 200.0));
-    const QTransform world = QTransform::fromScale(1.0 / 400.0, 1.0 / 400.0) * QTransform::fromTranslate(200.5, 150.5);
-    const QSize size(400, 300);
-    map::TrackPathItem atOnce(map::TrackPathItem::Role::ReceiverTrack, 0);
-    atOnce.setBasePen(trackPen());
-    atOnce.appendFrom(points);
-    const QImage once = drawItem(atOnce, world, size);
-
-    map::TrackPathItem growing(map::TrackPathItem::Role::ReceiverTrack, 0);
-    growing.setBasePen(trackPen());
-    std::vector<Vec2> part;
-    for (const Vec2 &p : points) {
-        part.push_back(p);
-        if (part.size() % 97 == 0) {
-            growing.appendFrom(part);
-            drawItem(growing, world, size);
-        }
-    }
-    growing.appendFrom(part);
-    QCOMPARE(drawItem(growing, world, size), once);
-    QCOMPARE(growing.simplifiedVertexCount(), atOnce.simplifiedVertexCount());
-    // A pan (translation only) keeps the cache; a zoom recomputes it.
-    drawItem(growing, world * QTransform::fromTranslate(-37.0, 12.0), size);
-    QCOMPARE(growing.simplifiedVertexCount(), atOnce.simplifiedVertexCount());
-    drawItem(growing, world * QTransform::fromScale(8.0, 8.0), size);
-    QVERIFY(growing.simplifiedVertexCount() > atOnce.simplifiedVertexCount());
-}
-
-void TestUiMap::hugeEllipseIsClippedNotDropped()
-{
-    // A diverged filter's 3-sigma ellipse, thousands of km across, seen at 100 m per pixel: only its
-    // visible part is filled and stroked, and it looks as the whole one does.
-    map::CovarianceEllipseItem ellipse(0);
-    QPen edge(QColor(200, 40, 40, 190), 1.2, Qt::SolidLine, Qt::FlatCap, Qt::BevelJoin);
-    edge.setCosmetic(true);
-    ellipse.setBasePen(edge);
-    ellipse.setBrush(QColor(200, 40, 40, 38));
-    ellipse.setEllipse(Vec2(0.0, 0.0), Vec2(1e12, 4e11).asDiagonal(), 3.0);
-    const QSize size(400, 300);
-    // The image straddles the ellipse's east end (at 3e6 m): part of it inside, part outside.
-    const QTransform world = QTransform::fromTranslate(-3.0e6, 0.0) * QTransform::fromScale(0.01, 0.01)
-        * QTransform::fromTranslate(200.0, 150.0);
-    QElapsedTimer clock;
-    clock.start();
-    const QImage drawn = drawItem(ellipse, world, size);
-    const qint64 ms = clock.elapsed();
-    const QImage reference = drawReference(ellipse.path(), ellipse.pen(), ellipse.brush(), world, size);
-    const ImageDifference d = compareImages(reference, drawn, 24);
-    QVERIFY2(d.drawn > size.width() * size.height() / 4, qPrintable(QString::number(d.drawn)));
-    QVERIFY2(d.differing <= d.drawn / 200, qPrintable(QStringLiteral("%1 of %2 pixels differ").arg(d.differing).arg(d.drawn)));
-    QVERIFY2(ms < 50, qPrintable(QString::number(ms)));
-}
-
-void TestUiMap::markerSpriteMatchesTheVectorMarker()
-{
-    // On screen a marker is blitted from a sprite; at any other scale (export) it is drawn as
-    // vectors. At the same place the two agree.
-    const QSize size(40, 40);
-    for (auto shape : {map::MarkerItem::Shape::Dot, map::MarkerItem::Shape::SmallDot, map::MarkerItem::Shape::Cross,
-                       map::MarkerItem::Shape::Ring}) {
-        map::MarkerItem marker(shape, QColor(30, 110, 200));
-        const QImage sprite = drawItem(marker, QTransform::fromTranslate(20.0, 20.0), size);
-        // A scale of 1 + 1e-9 is not a translation: the vector path, at the same pixels.
-        const QImage vector = drawItem(marker, QTransform::fromScale(1.0 + 1e-9, 1.0 + 1e-9) * QTransform::fromTranslate(20.0, 20.0), size);
-        const ImageDifference d = compareImages(sprite, vector, 8);
-        QVERIFY(d.drawn > 20);
-        QCOMPARE(d.differing, 0);
-    }
 }
 
 QTEST_MAIN(TestUiMap)
