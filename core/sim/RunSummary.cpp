@@ -30,8 +30,7 @@ void RunSummary::add(const StepRecord &record)
         a.positionSquaredSum += track.positionErrorM * track.positionErrorM;
         a.velocitySquaredSum += track.velocityErrorMps * track.velocityErrorMps;
         a.summary.maxPositionErrorM = std::max(a.summary.maxPositionErrorM, track.positionErrorM);
-        // A non-finite error is a lost track too.
-        if (!(track.positionErrorM <= m_divergenceM))
+        if (trackLost(track.positionErrorM, m_divergenceM))
             a.summary.diverged = true;
     }
 }

@@ -18,6 +18,10 @@ struct TrackRecord {
     double pcrlbPositionM = 0.0;
 };
 
+// The divergence test of MODEL.md sec. 9: a position error above the threshold, or one that is not
+// finite (a NaN compares false with everything, so the test is written as "not within").
+inline bool trackLost(double positionErrorM, double divergenceM) { return !(positionErrorM <= divergenceM); }
+
 struct PlatformRecord {
     Vec2 positionM = Vec2::Zero();
     Vec2 velocityMps = Vec2::Zero();

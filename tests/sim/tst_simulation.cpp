@@ -11,6 +11,8 @@
 #include <QDir>
 #include <QtTest>
 
+#include <limits>
+
 using namespace msts;
 
 namespace {
@@ -48,6 +50,7 @@ class TestSimulation : public QObject {
     Q_OBJECT
 
 private slots:
+    void aLostTrackIsOneNotWithinTheThreshold();
     void recordsHaveTheFormatsShape();
     void neesIsConsistentOnNearLinearGeometry();
     void covarianceStaysPositiveDefiniteInEveryScenario_data();
@@ -326,6 +329,16 @@ void TestSimulation::paperQualitativeResultWithStandoff()
         worstOptimising = std::max(worstOptimising, e);
     }
     QVERIFY2(fixed > 2.0 * worstOptimising, qPrintable(QStringLiteral("fixed %1 m").arg(fixed)));
+}
+
+// The run summary and the simulation's counters use the same test (they once disagreed on NaN).
+void TestSimulation::aLostTrackIsOneNotWithinTheThreshold()
+{
+    QVERIFY(!trackLost(4999.0, 5000.0));
+    QVERIFY(!trackLost(5000.0, 5000.0)); // "exceeds": the threshold itself is still tracking
+    QVERIFY(trackLost(5000.5, 5000.0));
+    QVERIFY(trackLost(std::numeric_limits<double>::infinity(), 5000.0));
+    QVERIFY(trackLost(std::numeric_limits<double>::quiet_NaN(), 5000.0));
 }
 
 QTEST_GUILESS_MAIN(TestSimulation)

@@ -2,7 +2,6 @@
 
 #include "FormFields.h"
 #include "ValidationMessage.h"
-#include "scenario/ScenarioIo.h"
 
 #include <QCheckBox>
 #include <QComboBox>
