@@ -112,26 +112,26 @@ inline double ldltDeterminant(const SymmetricPacked4 &m)
     return d0 * d1 * d2 * d3;
 }
 
+// The 2x2 minors of rows (0, 1) (s) and of rows (2, 3) (c) of a symmetric 4x4 matrix: the
+// Laplace expansion's terms, shared by cofactorDeterminant and the grid's adjugate (HeadingGrid).
+struct LaplaceMinors {
+    explicit LaplaceMinors(const SymmetricPacked4 &m)
+        : s0(m[0] * m[4] - m[1] * m[1]), s1(m[0] * m[5] - m[1] * m[2]), s2(m[0] * m[6] - m[1] * m[3]),
+          s3(m[1] * m[5] - m[4] * m[2]), s4(m[1] * m[6] - m[4] * m[3]), s5(m[2] * m[6] - m[5] * m[3]),
+          c1(m[2] * m[8] - m[3] * m[7]), c2(m[2] * m[9] - m[3] * m[8]), c3(m[5] * m[8] - m[6] * m[7]),
+          c4(m[5] * m[9] - m[6] * m[8]), c5(m[7] * m[9] - m[8] * m[8])
+    {
+    }
+    // c0 = a02 a13 - a03 a12 is s5, by symmetry.
+    double determinant() const { return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * s5; }
+
+    double s0, s1, s2, s3, s4, s5;
+    double c1, c2, c3, c4, c5;
+};
+
 // det M by the Laplace expansion in 2x2 minors of rows (0, 1) and (2, 3): no division, but no test
 // of definiteness either, and it loses digits when the entries' scales spread. The heading grid's
 // score: it equilibrates its matrices first and confirms a new best with ldltDeterminant.
-inline double cofactorDeterminant(const SymmetricPacked4 &m)
-{
-    const double a00 = m[0], a01 = m[1], a02 = m[2], a03 = m[3];
-    const double a11 = m[4], a12 = m[5], a13 = m[6];
-    const double a22 = m[7], a23 = m[8], a33 = m[9];
-    const double s0 = a00 * a11 - a01 * a01;
-    const double s1 = a00 * a12 - a01 * a02;
-    const double s2 = a00 * a13 - a01 * a03;
-    const double s3 = a01 * a12 - a11 * a02;
-    const double s4 = a01 * a13 - a11 * a03;
-    const double s5 = a02 * a13 - a12 * a03;
-    const double c5 = a22 * a33 - a23 * a23;
-    const double c4 = a12 * a33 - a13 * a23;
-    const double c3 = a12 * a23 - a13 * a22;
-    const double c2 = a02 * a33 - a03 * a23;
-    const double c1 = a02 * a23 - a03 * a22;
-    return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * s5;
-}
+inline double cofactorDeterminant(const SymmetricPacked4 &m) { return LaplaceMinors(m).determinant(); }
 
 } // namespace msts

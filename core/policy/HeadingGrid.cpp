@@ -21,31 +21,19 @@ inline double traceTimesInverseInline(const SymmetricPacked4 &c, const Symmetric
     const double a00 = b[P00], a01 = b[P01], a02 = b[P02], a03 = b[P03];
     const double a11 = b[P11], a12 = b[P12], a13 = b[P13];
     const double a22 = b[P22], a23 = b[P23], a33 = b[P33];
-    // 2x2 minors of rows (0, 1) and of rows (2, 3).
-    const double s0 = a00 * a11 - a01 * a01;
-    const double s1 = a00 * a12 - a01 * a02;
-    const double s2 = a00 * a13 - a01 * a03;
-    const double s3 = a01 * a12 - a11 * a02;
-    const double s4 = a01 * a13 - a11 * a03;
-    const double s5 = a02 * a13 - a12 * a03;
-    const double c5 = a22 * a33 - a23 * a23;
-    const double c4 = a12 * a33 - a13 * a23;
-    const double c3 = a12 * a23 - a13 * a22;
-    const double c2 = a02 * a33 - a03 * a23;
-    const double c1 = a02 * a23 - a03 * a22;
-    const double c0 = s5; // a02 a13 - a03 a12, by symmetry
-    const double det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
+    const LaplaceMinors n(b);
+    const double det = n.determinant();
     // The upper triangle of the adjugate (det B times B^-1).
-    const double i00 = a11 * c5 - a12 * c4 + a13 * c3;
-    const double i01 = -a01 * c5 + a02 * c4 - a03 * c3;
-    const double i02 = a13 * s5 - a23 * s4 + a33 * s3;
-    const double i03 = -a12 * s5 + a22 * s4 - a23 * s3;
-    const double i11 = a00 * c5 - a02 * c2 + a03 * c1;
-    const double i12 = -a03 * s5 + a23 * s2 - a33 * s1;
-    const double i13 = a02 * s5 - a22 * s2 + a23 * s1;
-    const double i22 = a03 * s4 - a13 * s2 + a33 * s0;
-    const double i23 = -a02 * s4 + a12 * s2 - a23 * s0;
-    const double i33 = a02 * s3 - a12 * s1 + a22 * s0;
+    const double i00 = a11 * n.c5 - a12 * n.c4 + a13 * n.c3;
+    const double i01 = -a01 * n.c5 + a02 * n.c4 - a03 * n.c3;
+    const double i02 = a13 * n.s5 - a23 * n.s4 + a33 * n.s3;
+    const double i03 = -a12 * n.s5 + a22 * n.s4 - a23 * n.s3;
+    const double i11 = a00 * n.c5 - a02 * n.c2 + a03 * n.c1;
+    const double i12 = -a03 * n.s5 + a23 * n.s2 - a33 * n.s1;
+    const double i13 = a02 * n.s5 - a22 * n.s2 + a23 * n.s1;
+    const double i22 = a03 * n.s4 - a13 * n.s2 + a33 * n.s0;
+    const double i23 = -a02 * n.s4 + a12 * n.s2 - a23 * n.s0;
+    const double i33 = a02 * n.s3 - a12 * n.s1 + a22 * n.s0;
     const double diagonal = c[P00] * i00 + c[P11] * i11 + c[P22] * i22 + c[P33] * i33;
     const double offDiagonal
         = c[P01] * i01 + c[P02] * i02 + c[P03] * i03 + c[P12] * i12 + c[P13] * i13 + c[P23] * i23;
