@@ -1,27 +1,25 @@
 #include "MapExport.h"
 
 #include "map/MapView.h"
+#include "model/WriteError.h"
 
 #include <QBuffer>
 #include <QImage>
 #include <QPainter>
-#include <QSaveFile>
 #include <QSvgGenerator>
 
 namespace msts::ui {
 
 bool writeMapImage(MapView *view, const QString &path, const QSize &size, QString *error)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        if (error)
-            *error = QStringLiteral("%1: %2").arg(path, file.errorString());
-        return false;
-    }
+    // Rendered in memory, then written at once: a failure leaves the old file (or none).
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
     const QRectF target(QPointF(0, 0), QSizeF(size));
     if (path.endsWith(QStringLiteral(".svg"), Qt::CaseInsensitive)) {
         QSvgGenerator generator;
-        generator.setOutputDevice(&file);
+        generator.setOutputDevice(&buffer);
         generator.setSize(size);
         generator.setViewBox(target);
         generator.setTitle(QStringLiteral("MSTS map"));
@@ -35,16 +33,17 @@ bool writeMapImage(MapView *view, const QString &path, const QSize &size, QStrin
             painter.setRenderHint(QPainter::Antialiasing);
             view->renderMap(&painter, target);
         }
-        if (!image.save(&file, "PNG")) {
-            file.cancelWriting();
+        if (!image.save(&buffer, "PNG")) {
             if (error)
                 *error = QStringLiteral("%1: cannot encode the PNG image").arg(path);
             return false;
         }
     }
-    if (!file.commit()) {
+    buffer.close();
+    QString reason;
+    if (!saveFileAtomically(path, bytes, reason)) {
         if (error)
-            *error = QStringLiteral("%1: %2").arg(path, file.errorString());
+            *error = QStringLiteral("%1: %2").arg(path, reason);
         return false;
     }
     return true;

@@ -3,9 +3,9 @@
 // folders of dead processes are StaleTemporaries'.
 #include "output/AtomicFolder.h"
 
+#include "model/WriteError.h"
 #include "output/FolderInspection.h"
 #include "output/StaleTemporaries.h"
-#include "output/WriteError.h"
 
 #include <QDir>
 #include <QFile>

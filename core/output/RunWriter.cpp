@@ -1,10 +1,10 @@
 #include "output/RunWriter.h"
 
 #include "model/QtStrings.h"
+#include "model/WriteError.h"
 #include "output/AtomicFolder.h"
 #include "output/CsvRow.h"
 #include "output/OutputKinds.h"
-#include "output/WriteError.h"
 #include "scenario/ScenarioIo.h"
 
 #include <QFile>

@@ -4,6 +4,7 @@
 #include "scenario/ScenarioIo.h"
 
 #include "model/QtStrings.h"
+#include "model/WriteError.h"
 #include "scenario/JsonScanner.h"
 #include "scenario/JsonText.h"
 #include "scenario/LineIndex.h"
@@ -14,7 +15,6 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
-#include <QSaveFile>
 
 #include <algorithm>
 #include <optional>
@@ -282,11 +282,10 @@ std::vector<ScenarioError> validateScenario(const Scenario &scenario, const Poli
 
 bool saveScenarioFile(const Scenario &scenario, const std::string &path, std::string *error)
 {
-    QSaveFile file(qs(path));
-    const QByteArray bytes = serializeScenario(scenario);
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
+    QString reason;
+    if (!saveFileAtomically(qs(path), serializeScenario(scenario), reason)) {
         if (error)
-            *error = path + ": cannot write the scenario file: " + file.errorString().toStdString();
+            *error = path + ": cannot write the scenario file: " + reason.toStdString();
         return false;
     }
     return true;

@@ -2,11 +2,11 @@
 // which it refuses untouched (every kind of msts output, and everything that only looks like one),
 // the modes it gives folders and files under a umask, the one-step exchange over an existing
 // target, the removal of stale temporary folders (ours only), and write errors in words.
+#include "model/WriteError.h"
 #include "output/AtomicFolder.h"
 #include "output/MonteCarloWriter.h"
 #include "output/OutputKinds.h"
 #include "output/RunToFolder.h"
-#include "output/WriteError.h"
 #include "sim/MonteCarlo.h"
 
 #include "OutputFiles.h"
@@ -247,17 +247,18 @@ class TestAtomicFolder : public QObject {
     Q_OBJECT
 
 private slots:
-    void replaceRules_data();
-    void replaceRules();
-    void unusableNames();
-    void modesFollowTheUmask_data();
-    void modesFollowTheUmask();
-    void exchangeLeavesTheTargetComplete();
-    void renameFallbackReplacesToo_data();
-    void renameFallbackReplacesToo();
-    void preflightLeavesNothing();
-    void staleTemporariesRemovedOnlyWhenOurs();
-    void writeErrorsSayWhy();
+  void savedFileReplacesOnlyARegularFile();
+  void replaceRules_data();
+  void replaceRules();
+  void unusableNames();
+  void modesFollowTheUmask_data();
+  void modesFollowTheUmask();
+  void exchangeLeavesTheTargetComplete();
+  void renameFallbackReplacesToo_data();
+  void renameFallbackReplacesToo();
+  void preflightLeavesNothing();
+  void staleTemporariesRemovedOnlyWhenOurs();
+  void writeErrorsSayWhy();
 };
 
 void TestAtomicFolder::replaceRules_data()
@@ -544,6 +545,38 @@ void TestAtomicFolder::writeErrorsSayWhy()
     QVERIFY(parent.isValid());
     QVERIFY(!writeWholeFile(parent.filePath(QStringLiteral("missing/x")), "x", error));
     QVERIFY2(error.contains(QStringLiteral("No such file or directory")), qPrintable(error));
+}
+
+// The single files (a saved scenario, an exported chart or map) are written by saveFileAtomically:
+// a regular file is replaced whole, with nothing left beside it; a FIFO, a device or a folder in
+// the way is refused and left as it was (a rename over it would have replaced it).
+void TestAtomicFolder::savedFileReplacesOnlyARegularFile()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString file = dir.filePath(QStringLiteral("chart.png"));
+    QString reason;
+    QVERIFY2(saveFileAtomically(file, "first", reason), qPrintable(reason));
+    QVERIFY2(saveFileAtomically(file, "second", reason), qPrintable(reason));
+    QCOMPARE(test::readAll(file), QByteArray("second"));
+    QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden),
+             QStringList{QStringLiteral("chart.png")});
+
+    const QString fifo = dir.filePath(QStringLiteral("pipe"));
+    QCOMPARE(::mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+    QVERIFY(!saveFileAtomically(fifo, "data", reason));
+    QCOMPARE(reason, QStringLiteral("not a regular file"));
+    struct stat st {};
+    QCOMPARE(::lstat(QFile::encodeName(fifo).constData(), &st), 0);
+    QVERIFY(S_ISFIFO(st.st_mode));
+
+    const QString folder = dir.filePath(QStringLiteral("folder"));
+    QVERIFY(QDir().mkdir(folder));
+    QVERIFY(!saveFileAtomically(folder, "data", reason));
+    QCOMPARE(reason, QStringLiteral("a folder is in the way"));
+    QVERIFY(QFileInfo(folder).isDir());
+    QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::System | QDir::NoDotAndDotDot | QDir::Hidden).size(),
+             3);
 }
 
 QTEST_GUILESS_MAIN(TestAtomicFolder)

@@ -1,15 +1,12 @@
 #include "ChartExport.h"
 
-#include "output/WriteError.h"
+#include "model/WriteError.h"
 
 #include <QBuffer>
 #include <QCoreApplication>
 #include <QImage>
 #include <QPainter>
-#include <QSaveFile>
 #include <QSvgGenerator>
-
-#include <cerrno>
 
 namespace msts::ui {
 namespace {
@@ -37,26 +34,8 @@ bool validSize(const QString &path, QSize size, QString *error)
 
 bool writeAtomically(const QString &path, const QByteArray &data, QString *error)
 {
-    // errno is read right after each call: a short write (a full disk) leaves QSaveFile without an
-    // error of its own (WriteError.h).
-    QSaveFile file(path);
-    errno = 0;
-    if (!file.open(QIODevice::WriteOnly)) {
-        const int saved = errno;
-        return fail(error, tr("Cannot write %1: %2").arg(path, writeErrorText(file, saved)));
-    }
-    errno = 0;
-    if (file.write(data) != data.size()) {
-        const QString why = writeErrorText(file, errno);
-        file.cancelWriting();
-        return fail(error, tr("Cannot write %1: %2").arg(path, why));
-    }
-    errno = 0;
-    if (!file.commit()) {
-        const int saved = errno;
-        return fail(error, tr("Cannot write %1: %2").arg(path, writeErrorText(file, saved)));
-    }
-    return true;
+    QString reason;
+    return saveFileAtomically(path, data, reason) || fail(error, tr("Cannot write %1: %2").arg(path, reason));
 }
 
 } // namespace

@@ -7,11 +7,11 @@
 #include "charts/RmseComparisonChart.h"
 
 #include "model/QtStrings.h"
+#include "model/WriteError.h"
 #include "output/AtomicFolder.h"
 #include "output/OutputKinds.h"
-#include "output/WriteError.h"
-#include "sim/MonteCarlo.h"
 #include "scenario/ScenarioIo.h"
+#include "sim/MonteCarlo.h"
 #include "sim/Simulation.h"
 
 #include <QChart>

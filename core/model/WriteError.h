@@ -16,4 +16,10 @@ QString writeErrorText(const QFileDevice &file, int savedErrno);
 // "PATH: cannot write: REASON" in `error`.
 bool writeWholeFile(const QString &path, const QByteArray &data, QString &error);
 
+// Replaces (or creates) the file `path` with `data` atomically (QSaveFile: a temporary file beside
+// it, renamed over it when complete), so that a failure leaves the old file or nothing. Refuses a
+// `path` that exists and is not a regular file (a folder, a FIFO, a device such as /dev/null),
+// which the rename would replace. False with the reason in `reason` ("No space left on device").
+bool saveFileAtomically(const QString &path, const QByteArray &data, QString &reason);
+
 } // namespace msts

@@ -1,6 +1,8 @@
-#include "output/WriteError.h"
+#include "model/WriteError.h"
 
 #include <QFile>
+#include <QFileInfo>
+#include <QSaveFile>
 
 #include <cerrno>
 #include <cstring>
@@ -17,6 +19,34 @@ QString writeErrorText(const QFileDevice &file, int savedErrno)
     if (savedErrno != 0)
         return QString::fromLocal8Bit(std::strerror(savedErrno));
     return QStringLiteral("write incomplete");
+}
+
+bool saveFileAtomically(const QString &path, const QByteArray &data, QString &reason)
+{
+    if (const QFileInfo info(path); info.exists() && !info.isFile()) {
+        reason = info.isDir() ? QStringLiteral("a folder is in the way") : QStringLiteral("not a regular file");
+        return false;
+    }
+    // errno is read right after each call: a short write (a full disk) leaves QSaveFile without an
+    // error of its own.
+    QSaveFile file(path);
+    errno = 0;
+    if (!file.open(QIODevice::WriteOnly)) {
+        reason = writeErrorText(file, errno);
+        return false;
+    }
+    errno = 0;
+    if (file.write(data) != data.size()) {
+        reason = writeErrorText(file, errno);
+        file.cancelWriting();
+        return false;
+    }
+    errno = 0;
+    if (!file.commit()) {
+        reason = writeErrorText(file, errno);
+        return false;
+    }
+    return true;
 }
 
 bool writeWholeFile(const QString &path, const QByteArray &data, QString &error)
