@@ -50,6 +50,11 @@ add_test(NAME readme_links_detects_broken
 set_tests_properties(readme_links_detects_broken PROPERTIES
   PASS_REGULAR_EXPRESSION "links.md:12: 'does-not-exist.md' does not exist.*links.md:12: '../../outside-the-fixture.md' points outside the repository.*links.md:13: '/etc/hostname' is an absolute path.*links.md:16: 'missing-reference.md' does not exist.*4 broken link")
 
+# msts-studio answers --help and --version without a display (over ssh, in scripts).
+add_test(NAME studio_help_without_display
+  COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM $<TARGET_FILE:msts-studio> --help)
+set_tests_properties(studio_help_without_display PROPERTIES PASS_REGULAR_EXPRESSION "Usage: .*msts-studio.*--run")
+
 # Not Qt Tests: the fuzz targets' corpus replay (its sources are not named tst_*.cpp).
 add_subdirectory(fuzz)
 

@@ -38,6 +38,7 @@ void RunHistory::reset(const Scenario &scenario)
     m_transmitters = M;
     m_receivers = N;
     m_latest = StepRecord{};
+    m_health.assign(T, TrackHealth(scenario.divergenceM));
     m_timeS.clear();
     m_computeUs.clear();
     m_headingDeg.assign(N, {});
@@ -69,6 +70,9 @@ bool RunHistory::append(const StepRecord &record)
     }
     m_latest = record;
     m_hasLatest = true;
+    if (record.step > 0)
+        for (std::size_t t = 0; t < m_health.size(); ++t)
+            m_health[t].add(record.timeS, record.tracks[t]);
     const std::size_t M = m_transmitterTrack.size();
     // Markers at every whole multiple of 300 s, whatever the step and the thinning.
     const double markerPhase = std::remainder(record.timeS, kMarkerIntervalS);

@@ -5,6 +5,7 @@
 // StepRecords the worker produced.
 #include "model/Scenario.h"
 #include "sim/StepRecord.h"
+#include "sim/TrackHealth.h"
 
 #include <vector>
 
@@ -47,6 +48,8 @@ public:
     // Per channel in measurements order ((t * M + j) * N + i); NaN where the channel was excluded.
     const std::vector<double> &snrDb(int channel) const { return m_snrDb[channel]; }
     const std::vector<double> &computeUs() const { return m_computeUs; }
+    // Each target's health after the latest step (every step counts, kept or not).
+    const std::vector<TrackHealth> &health() const { return m_health; }
 
     const std::vector<Vec2> &trueTrack(int target) const { return m_trueTrack[target]; }
     const std::vector<Vec2> &estimatedTrack(int target) const { return m_estimatedTrack[target]; }
@@ -73,6 +76,7 @@ private:
     int m_refused = 0;
     std::size_t m_targets = 0, m_transmitters = 0, m_receivers = 0; // the shape of the last reset
     StepRecord m_latest;
+    std::vector<TrackHealth> m_health;
 
     std::vector<double> m_timeS;
     std::vector<double> m_computeUs;

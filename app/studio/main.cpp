@@ -6,21 +6,59 @@
 #include <QCommandLineParser>
 #include <QTimer>
 
-int main(int argc, char **argv)
-{
-    QApplication app(argc, argv);
-    QApplication::setApplicationName(QStringLiteral("msts-studio"));
-    QApplication::setOrganizationName(QStringLiteral("MSTS"));
-    QApplication::setApplicationVersion(QStringLiteral(MSTS_VERSION));
-    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/msts-studio.svg")));
+#include <cstring>
 
-    QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Multistatic Tracking Studio: plan UAV receiver headings for multistatic radar tracking."));
+namespace {
+
+void describeApplication()
+{
+    QCoreApplication::setApplicationName(QStringLiteral("msts-studio"));
+    QCoreApplication::setOrganizationName(QStringLiteral("MSTS"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(MSTS_VERSION));
+}
+
+// The options, added to `parser`; the --run option is returned.
+QCommandLineOption addOptions(QCommandLineParser &parser)
+{
+    parser.setApplicationDescription(
+        QStringLiteral("Multistatic Tracking Studio: plan UAV receiver headings for multistatic radar tracking."));
     parser.addHelpOption();
     parser.addVersionOption();
     const QCommandLineOption runOption(QStringLiteral("run"), QStringLiteral("Start the run as soon as the window is up."));
     parser.addOption(runOption);
     parser.addPositionalArgument(QStringLiteral("scenario"), QStringLiteral("A *.msts.json scenario file to open."));
+    return runOption;
+}
+
+// --help and --version are answered without a display: a QApplication needs one, a
+// QCoreApplication does not (so they work over ssh and in scripts).
+bool onlyAsksForText(int argc, char **argv)
+{
+    for (int i = 1; i < argc; ++i)
+        for (const char *option : {"-h", "--help", "--help-all", "-?", "-v", "--version"})
+            if (std::strcmp(argv[i], option) == 0)
+                return true;
+    return false;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    if (onlyAsksForText(argc, argv)) {
+        QCoreApplication core(argc, argv);
+        describeApplication();
+        QCommandLineParser parser;
+        addOptions(parser);
+        parser.process(core); // prints the text and exits
+        return 0;
+    }
+    QApplication app(argc, argv);
+    describeApplication();
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/msts-studio.svg")));
+
+    QCommandLineParser parser;
+    const QCommandLineOption runOption = addOptions(parser);
     parser.process(app);
 
     msts::ui::MainWindow window;

@@ -3,6 +3,8 @@
 #include "ChartView.h"
 
 #include <QChart>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QValueAxis>
@@ -89,6 +91,12 @@ void ChartView::setValueAxisLog(bool log)
             series->attachAxis(m_valueAxis);
         for (QLineSeries *series : line.spares)
             series->attachAxis(m_valueAxis);
+    }
+    for (QScatterSeries *series : m_marks) {
+        series->clear(); // set again by the caller, at the values the new axis draws
+        series->attachAxis(m_valueAxis);
+        for (QLegendMarker *marker : chart()->legend()->markers(series))
+            marker->setVisible(false);
     }
     m_log = log;
     m_logFloor = 1.0;

@@ -156,6 +156,37 @@ QLineSeries *ChartView::createSeries(int index, bool inLegend)
     return series;
 }
 
+int ChartView::addMarks(const QString &name, const QColor &color)
+{
+    auto *series = new QScatterSeries;
+    series->setName(name);
+    chart()->addSeries(series); // the chart owns it
+    series->attachAxis(m_timeAxis);
+    series->attachAxis(m_valueAxis);
+    series->setMarkerShape(QScatterSeries::MarkerShapeCircle);
+    series->setMarkerSize(11.0);
+    series->setColor(color); // after addSeries, which applies the theme's colours
+    series->setBorderColor(Qt::white);
+    for (QLegendMarker *marker : chart()->legend()->markers(series))
+        marker->setVisible(false);
+    m_marks.push_back(series);
+    return marksCount() - 1;
+}
+
+void ChartView::setMarks(int marks, const QList<QPointF> &points)
+{
+    QScatterSeries *series = m_marks[static_cast<std::size_t>(marks)];
+    if (series->points() == points)
+        return; // unchanged: no repaint
+    series->replace(points);
+    for (QLegendMarker *marker : chart()->legend()->markers(series))
+        marker->setVisible(!points.isEmpty());
+}
+
+QString ChartView::marksName(int marks) const { return m_marks[static_cast<std::size_t>(marks)]->name(); }
+
+QList<QPointF> ChartView::marksPoints(int marks) const { return m_marks[static_cast<std::size_t>(marks)]->points(); }
+
 QLineSeries *ChartView::addPiece(int index)
 {
     Line &line = m_lines[index];
@@ -182,6 +213,11 @@ void ChartView::removeAllLines()
             delete series;
         }
     }
+    for (QScatterSeries *series : m_marks) {
+        chart()->removeSeries(series);
+        delete series;
+    }
+    m_marks.clear();
     m_lines.clear();
     m_lineOfSeries.clear();
     m_itemOfSeries.clear();

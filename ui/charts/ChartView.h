@@ -16,11 +16,12 @@
 // has more points than the screen can show; spikes survive, and a run of up to kBuckets steps
 // over the axis keeps every point.
 #include <QChartView>
-#include <QHash>
 #include <QGraphicsObject>
-#include <QPointer>
+#include <QHash>
 #include <QList>
 #include <QPointF>
+#include <QPointer>
+#include <QScatterSeries>
 #include <QSize>
 #include <QString>
 
@@ -95,6 +96,9 @@ public:
     QList<QPointF> linePoints(int line) const;
     int linePieceCount(int line) const;
     QList<QLineSeries *> lineSeries(int line) const;
+    int marksCount() const { return static_cast<int>(m_marks.size()); }
+    QString marksName(int marks) const;
+    QList<QPointF> marksPoints(int marks) const;
     // What hovering `series` at `point` shows: the line's name, the time and the value of the point
     // of the series nearest in time. Empty for a series that is not one of this chart's.
     QString toolTipText(const QLineSeries *series, const QPointF &point) const;
@@ -125,6 +129,12 @@ protected:
     void breakLine(int line); // the next point starts a new piece
     void flushLines();        // hands the changed pieces to Qt Charts: one replace() each
     void noteRebuild() { ++m_rebuilds; }
+
+    // Marks: a few points drawn as dots over the lines, for events such as the step a target's
+    // track was lost; in the legend (as `name`) only while they hold a point.
+    int addMarks(const QString &name, const QColor &color);
+    // Replaces the marks' points (y as the value axis draws it: see plotted()).
+    void setMarks(int marks, const QList<QPointF> &points);
 
     // [0, maxS] s. True when the display buckets changed: the caller must append every point again.
     bool setTimeRange(double maxS);
@@ -169,6 +179,7 @@ private:
     double m_timeMaxS = 0.0;
     double m_bucketWidthS = 0.0;
     std::vector<Line> m_lines;
+    std::vector<QScatterSeries *> m_marks; // owned by the chart
     QHash<const QLineSeries *, int> m_lineOfSeries;
     // The item Qt Charts draws each series with (not public API: found as the item addSeries()
     // adds; a series whose item is not found is drawn uncached, as before).

@@ -1,5 +1,7 @@
 #include "ErrorChart.h"
 
+#include "map/MapStyle.h"
+
 #include "ChartExport.h"
 #include "Palette.h"
 
@@ -80,6 +82,9 @@ void ErrorNormChart::createLines(const RunHistory &history)
             addLine(bound);
         }
     }
+    if (m_quantity == Quantity::Position) // marks t: where target t's track was lost (TrackHealth)
+        for (int t = 0; t < m_targets; ++t)
+            addMarks(several ? tr("%1: diverged").arg(targetName(t)) : tr("diverged"), map::style::diverged());
     // One line (the velocity error of one target): the chart's title says it all.
     chart()->legend()->setVisible(lineCount() > 1);
 }
@@ -112,6 +117,13 @@ void ErrorNormChart::appendPoints(const RunHistory &history, int from, int to)
             for (int k = from; k < to; ++k)
                 appendPoint(boundIndex, times[k], bound[k]);
         }
+    }
+    if (m_quantity != Quantity::Position)
+        return;
+    const std::vector<TrackHealth> &health = history.health();
+    for (int t = 0; t < m_targets && t < marksCount() && t < static_cast<int>(health.size()); ++t) {
+        const std::optional<double> at = health[t].divergedAtS();
+        setMarks(t, at ? QList<QPointF>{QPointF(*at, plotted(health[t].errorWhenDivergedM()))} : QList<QPointF>{});
     }
 }
 

@@ -40,6 +40,10 @@ inline QColor rulerText() { return {0x5c, 0x66, 0x70}; }
 inline QColor text() { return {0x26, 0x2d, 0x34}; }
 inline QColor labelBackground() { return {255, 255, 255, 205}; }
 inline QColor selection() { return {0x1a, 0x73, 0xe8}; }
+// A target's track health (sim/TrackHealth): the map's labels and rings, the status bar, the
+// charts' marks. Dark enough for white text.
+inline QColor diverged() { return {0xc6, 0x28, 0x28}; }
+inline QColor overconfident() { return {0xb3, 0x5c, 0x00}; }
 inline QColor transmitter() { return {0x37, 0x47, 0x4f}; }
 
 // One colour per UAV, muted and mutually distinct on the light background (no red: red is the

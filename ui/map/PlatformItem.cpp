@@ -46,9 +46,10 @@ double PlatformItem::symbolRadiusForHandle(EntityKind kind)
 
 void PlatformItem::setDisplay(const PlatformDisplay &display)
 {
-    const bool geometry = display.name != m_display.name || display.headingDeg != m_display.headingDeg
-        || display.mobile != m_display.mobile;
-    const bool look = geometry || display.color != m_display.color || display.speedMps != m_display.speedMps;
+    const bool geometry = display.name != m_display.name || display.headingDeg != m_display.headingDeg ||
+                          display.mobile != m_display.mobile || display.status != m_display.status;
+    const bool look = geometry || display.color != m_display.color || display.speedMps != m_display.speedMps ||
+                      display.statusColor != m_display.statusColor;
     const bool moved = pos() != toScene(display.positionM);
     m_display = display;
     setPos(toScene(display.positionM));
@@ -70,6 +71,8 @@ void PlatformItem::updateToolTip()
                       .arg(m_display.positionM.y() / 1000.0, 0, 'f', 2);
     if (m_handle)
         tip += QObject::tr("<br>heading %1\u00b0, %2 m/s").arg(m_display.headingDeg, 0, 'f', 0).arg(m_display.speedMps, 0, 'f', 0);
+    if (!m_display.status.isEmpty())
+        tip += QStringLiteral("<br><b>%1</b>").arg(m_display.status.toHtmlEscaped());
     setToolTip(tip);
 }
 
@@ -88,7 +91,7 @@ void PlatformItem::updateGeometry()
 {
     prepareGeometryChange();
     const QFontMetricsF fm(style::labelFont());
-    const QSizeF size(fm.horizontalAdvance(m_display.name) + 2 * kLabelPadX, fm.height() + 2 * kLabelPadY);
+    const QSizeF size(fm.horizontalAdvance(labelText()) + 2 * kLabelPadX, fm.height() + 2 * kLabelPadY);
     // The label sits on the side away from the heading handle (below a transmitter): its nearest
     // corner or edge midpoint at a fixed distance from the centre.
     QPointF away(0.0, 1.0);
@@ -114,6 +117,12 @@ void PlatformItem::updateGeometry()
     update();
 }
 
+QString PlatformItem::labelText() const
+{
+    return m_display.status.isEmpty() ? m_display.name
+                                      : QStringLiteral("%1 \u2014 %2").arg(m_display.name, m_display.status);
+}
+
 QRectF PlatformItem::boundingRect() const { return m_bounds; }
 
 QPainterPath PlatformItem::shape() const { return m_shape; }
@@ -133,14 +142,20 @@ void PlatformItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QW
         painter->setBrush(QColor(255, 255, 255, isSelected() ? 230 : 170));
         painter->drawEllipse(QPointF(0, 0), halo, halo);
     }
+    const bool troubled = !m_display.status.isEmpty();
+    if (troubled) { // a ring in the status colour, seen at a glance among the tracks
+        painter->setPen(QPen(m_display.statusColor, 2.5));
+        painter->setBrush(Qt::NoBrush);
+        painter->drawEllipse(QPointF(0, 0), halo + 0.5, halo + 0.5); // inside the bounds (halo + 2)
+    }
     paintSymbol(painter);
 
     painter->setPen(!exporting && isSelected() ? QPen(style::selection(), 1.2) : QPen(QColor(0, 0, 0, 40), 0.8));
-    painter->setBrush(style::labelBackground());
+    painter->setBrush(troubled ? QBrush(m_display.statusColor) : QBrush(style::labelBackground()));
     painter->drawRoundedRect(m_labelRect, 3.0, 3.0);
     painter->setFont(style::labelFont());
-    painter->setPen(style::text());
-    painter->drawText(m_labelRect, Qt::AlignCenter, m_display.name);
+    painter->setPen(troubled ? QColor(Qt::white) : style::text());
+    painter->drawText(m_labelRect, Qt::AlignCenter, labelText());
 }
 
 QVariant PlatformItem::itemChange(GraphicsItemChange change, const QVariant &value)

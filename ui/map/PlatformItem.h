@@ -24,6 +24,10 @@ struct PlatformDisplay {
     double speedMps = 0.0;
     bool mobile = true;
     QColor color;
+    // A target whose track is in trouble ("diverged", "filter overconfident"): shown in its label,
+    // which takes statusColor, and as a ring around the symbol. Empty: all is well.
+    QString status;
+    QColor statusColor;
 };
 
 class PlatformItem : public QGraphicsItem {
@@ -68,6 +72,7 @@ private:
     static double symbolRadiusForHandle(EntityKind kind);
     void updateGeometry();
     void updateToolTip();
+    QString labelText() const; // the name, and the status when there is one
 
     EntityRef m_entity;
     PlatformDisplay m_display;

@@ -82,6 +82,13 @@ std::vector<PlatformDisplay> targetDisplays(const Scenario &s, const RunHistory 
             if (d.speedMps > 0.0)
                 d.headingDeg = headingDegOf(v);
         }
+        if (run && t < run->health().size()) {
+            const TrackState state = run->health()[t].state();
+            if (state != TrackState::Tracking) {
+                d.status = QObject::tr(trackStateName(state));
+                d.statusColor = state == TrackState::Diverged ? style::diverged() : style::overconfident();
+            }
+        }
         displays.push_back(d);
     }
     return displays;

@@ -1,25 +1,63 @@
 #include "RunStatusBar.h"
 
 #include "ScenarioDocument.h"
+#include "map/MapStyle.h"
 #include "map/MapView.h"
 #include "run/SimulationController.h"
+#include "sim/TrackHealth.h"
 
 #include <QLabel>
 #include <QProgressBar>
 #include <QStatusBar>
+#include <QStringList>
 
 #include <algorithm>
+#include <cmath>
 
 namespace msts::ui::window {
-namespace {
 
-QString formatTime(double seconds)
+QString formatRunTime(double seconds)
 {
-    const int s = static_cast<int>(seconds);
-    return QStringLiteral("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QLatin1Char('0'));
+    const long long s = static_cast<long long>(std::max(0.0, seconds));
+    const QString mmss = QStringLiteral("%1:%2")
+                             .arg(s / 60 % 60, s >= 3600 ? 2 : 1, 10, QLatin1Char('0'))
+                             .arg(s % 60, 2, 10, QLatin1Char('0'));
+    return s >= 3600 ? QStringLiteral("%1:%2").arg(s / 3600).arg(mmss) : mmss;
 }
 
-} // namespace
+QString formatDistance(double metres)
+{
+    if (!std::isfinite(metres))
+        return RunStatusBar::tr("not finite");
+    if (std::abs(metres) < 10000.0)
+        return RunStatusBar::tr("%1 m").arg(metres, 0, 'f', 1);
+    if (std::abs(metres) < 1e7)
+        return RunStatusBar::tr("%1 km").arg(metres / 1000.0, 0, 'f', 1);
+    return RunStatusBar::tr("%1 km").arg(metres / 1000.0, 0, 'g', 3);
+}
+
+QString trackHealthText(const QString &target, const TrackHealth &health, const TrackRecord &latest)
+{
+    QString state;
+    switch (health.state()) {
+    case TrackState::Tracking:
+        state = RunStatusBar::tr("tracking");
+        break;
+    case TrackState::Overconfident:
+        state = RunStatusBar::tr("filter overconfident (NEES %1 > %2)")
+                    .arg(health.windowMeanNees(), 0, 'f', 1)
+                    .arg(TrackHealth::neesBandHigh(), 0, 'f', 1);
+        break;
+    case TrackState::Diverged:
+        state = RunStatusBar::tr("diverged at t = %1").arg(formatRunTime(*health.divergedAtS()));
+        break;
+    }
+    const QString error = RunStatusBar::tr("error %1, %2 m/s")
+                              .arg(formatDistance(latest.positionErrorM))
+                              .arg(latest.velocityErrorMps, 0, 'f', 2);
+    return target.isEmpty() ? RunStatusBar::tr("%1 · %2").arg(state, error)
+                            : RunStatusBar::tr("%1: %2 · %3").arg(target, state, error);
+}
 
 RunStatusBar::RunStatusBar(QStatusBar *bar, const ScenarioDocument *document, const SimulationController *controller,
                            const MapView *mapView)
@@ -57,20 +95,52 @@ void RunStatusBar::refresh()
     const int steps = std::max(1, m_controller->stepCount());
     m_progress->setRange(0, steps);
     m_progress->setValue(m_controller->currentStep());
-    m_timeLabel->setText(tr("t = %1 / %2").arg(formatTime(m_controller->simTimeS()),
-                                               formatTime(m_document->scenario().time.durationS)));
+    m_timeLabel->setText(
+        tr("t = %1 / %2")
+            .arg(formatRunTime(m_controller->simTimeS()), formatRunTime(m_document->scenario().time.durationS)));
     const bool live = m_controller->state() == SimulationController::State::Running;
     m_rateLabel->setText(live ? tr("%1 steps/s").arg(m_controller->stepsPerSecond(), 0, 'f', 0) : QString());
     m_computeLabel->setText(m_controller->currentStep() > 0
                                 ? tr("policy %1 µs/step").arg(m_controller->meanComputeUs(), 0, 'f', 1)
                                 : QString());
     const RunHistory &h = m_controller->history();
-    if (h.isEmpty() || h.latest().tracks.empty() || h.lastStep() == 0) {
+    if (h.isEmpty() || h.latest().tracks.empty() || h.lastStep() == 0 ||
+        h.health().size() != h.latest().tracks.size()) {
         m_errorLabel->setText(QString());
+        m_errorLabel->setToolTip(QString());
+        m_errorLabel->setStyleSheet(QString());
+        m_errorLabel->setProperty("trackState", QVariant());
         return;
     }
-    const TrackRecord &t = h.latest().tracks.front();
-    m_errorLabel->setText(tr("error %1 m, %2 m/s").arg(t.positionErrorM, 0, 'f', 1).arg(t.velocityErrorMps, 0, 'f', 2));
+    // The worst target's health, coloured when it is not tracking; every target's in the tooltip.
+    const std::vector<TrackHealth> &health = h.health();
+    const std::vector<TrackRecord> &tracks = h.latest().tracks;
+    const auto nameOf = [&](std::size_t t) {
+        const std::vector<Target> &targets = m_document->scenario().targets;
+        return t < targets.size() ? QString::fromStdString(targets[t].name) : tr("Target %1").arg(t + 1);
+    };
+    const std::size_t worst = std::min(worstTrack(health), tracks.size() - 1);
+    const bool several = tracks.size() > 1;
+    m_errorLabel->setText(trackHealthText(several ? nameOf(worst) : QString(), health[worst], tracks[worst]));
+    QStringList lines;
+    for (std::size_t t = 0; t < tracks.size() && t < health.size(); ++t)
+        lines << trackHealthText(nameOf(t), health[t], tracks[t]).toHtmlEscaped();
+    lines << tr("Diverged: the position error exceeded %1 (metrics.divergence_m). Filter overconfident: the "
+                "mean NEES of the last %2 steps is above its 99% band [%3, %4].")
+                 .arg(formatDistance(m_document->scenario().divergenceM))
+                 .arg(TrackHealth::kWindowSteps)
+                 .arg(TrackHealth::neesBandLow(), 0, 'f', 2)
+                 .arg(TrackHealth::neesBandHigh(), 0, 'f', 2)
+                 .toHtmlEscaped();
+    m_errorLabel->setToolTip(lines.join(QStringLiteral("<br>")));
+    const TrackState state = health[worst].state();
+    m_errorLabel->setProperty("trackState", trackStateName(state));
+    const QColor colour = state == TrackState::Diverged ? map::style::diverged() : map::style::overconfident();
+    m_errorLabel->setStyleSheet(state == TrackState::Tracking
+                                    ? QString()
+                                    : QStringLiteral("QLabel { background: %1; color: white; font-weight: bold; "
+                                                     "padding: 0 6px; border-radius: 3px; }")
+                                          .arg(colour.name()));
 }
 
 } // namespace msts::ui::window

@@ -3,6 +3,7 @@
 // compute time, rate, time and progress. Brought up to date by refresh() (at each frame of a run
 // and after every edit) and on every state change of the controller.
 #include <QObject>
+#include <QString>
 
 class QLabel;
 class QProgressBar;
@@ -14,7 +15,20 @@ class ScenarioDocument;
 class SimulationController;
 } // namespace msts::ui
 
+namespace msts {
+class TrackHealth;
+struct TrackRecord;
+} // namespace msts
+
 namespace msts::ui::window {
+
+// "4:05", "10968:57" as "3:02:48": the run's time, h:mm:ss from an hour on.
+QString formatRunTime(double seconds);
+// "104.1 m", "104.1 km" (from 10 km), "8.18e+04 km".
+QString formatDistance(double metres);
+// "Target B: diverged at t = 15:50 · error 104.1 km, 3.20 m/s" (without "Target B: " when
+// `target` is empty).
+QString trackHealthText(const QString &target, const TrackHealth &health, const TrackRecord &latest);
 
 class RunStatusBar : public QObject {
     Q_OBJECT
