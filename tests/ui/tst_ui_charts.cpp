@@ -580,7 +580,7 @@ private slots:
         };
         QVERIFY(!lineItems().isEmpty());
         QCOMPARE(cached(), lineItems().size());
-        QCOMPARE(lineItems().size(), position->chart()->series().size() - position->marksCount()); // marks: scatter
+        QCOMPARE(lineItems().size(), position->chart()->series().size());
 
         QTemporaryDir dir;
         QVERIFY(dir.isValid());

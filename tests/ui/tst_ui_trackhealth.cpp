@@ -107,9 +107,12 @@ void TestUiTrackHealth::thePositionChartMarksTheStep()
     QCOMPARE(mark.front().x(), *m_lostAtS[1]);
     QCOMPARE(mark.front().y(), m_history.health()[1].errorWhenDivergedM());
     QVERIFY(position->marksName(1).contains(QStringLiteral("Target B")));
+    QVERIFY(position->marksInLegend(1));
+    QVERIFY(!position->marksInLegend(0));
     chart.setLogScale(true); // the mark is set again on the new axis
     chart.refresh();
     QCOMPARE(position->marksPoints(1).size(), 1);
+    QVERIFY(position->marksInLegend(1));
     QCOMPARE(chart.velocityChart()->marksCount(), 0);
 }
 

@@ -3,8 +3,6 @@
 #include "ChartView.h"
 
 #include <QChart>
-#include <QLegend>
-#include <QLegendMarker>
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QValueAxis>
@@ -92,12 +90,8 @@ void ChartView::setValueAxisLog(bool log)
         for (QLineSeries *series : line.spares)
             series->attachAxis(m_valueAxis);
     }
-    for (QScatterSeries *series : m_marks) {
-        series->clear(); // set again by the caller, at the values the new axis draws
-        series->attachAxis(m_valueAxis);
-        for (QLegendMarker *marker : chart()->legend()->markers(series))
-            marker->setVisible(false);
-    }
+    for (int m = 0; m < marksCount(); ++m)
+        setMarks(m, {}); // set again by the caller, at the values the new axis draws
     m_log = log;
     m_logFloor = 1.0;
 }

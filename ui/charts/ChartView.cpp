@@ -145,7 +145,7 @@ QLineSeries *ChartView::createSeries(int index, bool inLegend)
     pen.setCapStyle(Qt::SquareCap);
     pen.setJoinStyle(Qt::RoundJoin);
     series->setPen(pen); // after addSeries, which applies the theme's colours
-    if (!inLegend) {
+    if (!inLegend || !line.style.inLegend) {
         const QList<QLegendMarker *> markers = chart()->legend()->markers(series);
         for (QLegendMarker *marker : markers)
             marker->setVisible(false);
@@ -158,34 +158,54 @@ QLineSeries *ChartView::createSeries(int index, bool inLegend)
 
 int ChartView::addMarks(const QString &name, const QColor &color)
 {
-    auto *series = new QScatterSeries;
-    series->setName(name);
-    chart()->addSeries(series); // the chart owns it
-    series->attachAxis(m_timeAxis);
-    series->attachAxis(m_valueAxis);
-    series->setMarkerShape(QScatterSeries::MarkerShapeCircle);
-    series->setMarkerSize(11.0);
-    series->setColor(color); // after addSeries, which applies the theme's colours
-    series->setBorderColor(Qt::white);
-    for (QLegendMarker *marker : chart()->legend()->markers(series))
-        marker->setVisible(false);
-    m_marks.push_back(series);
+    m_marks.push_back({name, color, nullptr});
     return marksCount() - 1;
 }
 
 void ChartView::setMarks(int marks, const QList<QPointF> &points)
 {
-    QScatterSeries *series = m_marks[static_cast<std::size_t>(marks)];
-    if (series->points() == points)
-        return; // unchanged: no repaint
-    series->replace(points);
-    for (QLegendMarker *marker : chart()->legend()->markers(series))
-        marker->setVisible(!points.isEmpty());
+    Marks &m = m_marks[static_cast<std::size_t>(marks)];
+    if (points.isEmpty()) {
+        if (m.series) {
+            chart()->removeSeries(m.series);
+            delete m.series;
+            m.series = nullptr;
+        }
+        return;
+    }
+    if (!m.series) {
+        m.series = new QScatterSeries;
+        m.series->setName(m.name);
+        chart()->addSeries(m.series); // the chart owns it
+        m.series->attachAxis(m_timeAxis);
+        m.series->attachAxis(m_valueAxis);
+        m.series->setMarkerShape(QScatterSeries::MarkerShapeCircle);
+        m.series->setMarkerSize(11.0);
+        m.series->setColor(m.color); // after addSeries, which applies the theme's colours
+        m.series->setBorderColor(Qt::white);
+    }
+    if (m.series->points() != points) // unchanged: no repaint
+        m.series->replace(points);
 }
 
-QString ChartView::marksName(int marks) const { return m_marks[static_cast<std::size_t>(marks)]->name(); }
+QString ChartView::marksName(int marks) const
+{
+    return m_marks[static_cast<std::size_t>(marks)].name;
+}
 
-QList<QPointF> ChartView::marksPoints(int marks) const { return m_marks[static_cast<std::size_t>(marks)]->points(); }
+bool ChartView::marksInLegend(int marks) const
+{
+    const QScatterSeries *series = m_marks[static_cast<std::size_t>(marks)].series;
+    if (!series)
+        return false;
+    return !chart()->legend()->markers(const_cast<QScatterSeries *>(series)).isEmpty();
+}
+
+QList<QPointF> ChartView::marksPoints(int marks) const
+{
+    const QScatterSeries *series = m_marks[static_cast<std::size_t>(marks)].series;
+    return series ? series->points() : QList<QPointF>{};
+}
 
 QLineSeries *ChartView::addPiece(int index)
 {
@@ -213,10 +233,8 @@ void ChartView::removeAllLines()
             delete series;
         }
     }
-    for (QScatterSeries *series : m_marks) {
-        chart()->removeSeries(series);
-        delete series;
-    }
+    for (int m = 0; m < marksCount(); ++m)
+        setMarks(m, {});
     m_marks.clear();
     m_lines.clear();
     m_lineOfSeries.clear();

@@ -99,6 +99,7 @@ public:
     int marksCount() const { return static_cast<int>(m_marks.size()); }
     QString marksName(int marks) const;
     QList<QPointF> marksPoints(int marks) const;
+    bool marksInLegend(int marks) const;
     // What hovering `series` at `point` shows: the line's name, the time and the value of the point
     // of the series nearest in time. Empty for a series that is not one of this chart's.
     QString toolTipText(const QLineSeries *series, const QPointF &point) const;
@@ -118,6 +119,7 @@ protected:
         QString quantity; // in the tooltip: "heading", "position error"
         QString unit;     // "deg", "m"
         int decimals = 1;
+        bool inLegend = true; // false: a line the title explains (the bounds beside several targets)
     };
 
     void setTitles(const QString &title, const QString &valueTitle);
@@ -131,7 +133,8 @@ protected:
     void noteRebuild() { ++m_rebuilds; }
 
     // Marks: a few points drawn as dots over the lines, for events such as the step a target's
-    // track was lost; in the legend (as `name`) only while they hold a point.
+    // track was lost; in the legend (as `name`) only while they hold a point (their series is
+    // added to the chart then: a legend entry made visible later is not laid out).
     int addMarks(const QString &name, const QColor &color);
     // Replaces the marks' points (y as the value axis draws it: see plotted()).
     void setMarks(int marks, const QList<QPointF> &points);
@@ -179,7 +182,12 @@ private:
     double m_timeMaxS = 0.0;
     double m_bucketWidthS = 0.0;
     std::vector<Line> m_lines;
-    std::vector<QScatterSeries *> m_marks; // owned by the chart
+    struct Marks {
+        QString name;
+        QColor color;
+        QScatterSeries *series = nullptr; // owned by the chart; only while there are points
+    };
+    std::vector<Marks> m_marks;
     QHash<const QLineSeries *, int> m_lineOfSeries;
     // The item Qt Charts draws each series with (not public API: found as the item addSeries()
     // adds; a series whose item is not found is drawn uncached, as before).

@@ -55,36 +55,39 @@ void ErrorNormChart::createLines(const RunHistory &history)
 {
     m_targets = history.targetCount();
     const bool several = m_targets > 1;
+    if (m_quantity == Quantity::Position)
+        setTitles(several ? tr("Position error (dashed: PCRLB)") : tr("Position error"), tr("position error (m)"));
     for (int t = 0; t < m_targets; ++t) {
         LineStyle error;
         error.color = targetColor(t);
         error.width = 1.2; // a noisy line: thin, so that the bound beside it stays visible
         error.decimals = 2;
         if (m_quantity == Quantity::Position) {
-            error.name = several ? tr("%1: position error").arg(targetName(t)) : tr("position error");
+            error.name = several ? targetName(t) : tr("position error"); // the chart's title says which error
             error.quantity = tr("position error");
             error.unit = QStringLiteral("m");
         } else {
-            error.name = several ? tr("%1: velocity error").arg(targetName(t)) : tr("velocity error");
+            error.name = several ? targetName(t) : tr("velocity error");
             error.quantity = tr("velocity error");
             error.unit = QStringLiteral("m/s");
         }
         addLine(error);
         if (m_quantity == Quantity::Position) {
             LineStyle bound;
-            bound.name = several ? tr("%1: PCRLB").arg(targetName(t)) : tr("PCRLB");
+            bound.name = several ? tr("%1 PCRLB").arg(targetName(t)) : tr("PCRLB");
             bound.color = referenceColor(targetColor(t));
             bound.penStyle = Qt::DashLine;
             bound.width = 1.4;
             bound.quantity = tr("PCRLB");
             bound.unit = QStringLiteral("m");
             bound.decimals = 2;
+            bound.inLegend = !several; // the title says "dashed: PCRLB": the legend keeps room for the targets
             addLine(bound);
         }
     }
     if (m_quantity == Quantity::Position) // marks t: where target t's track was lost (TrackHealth)
         for (int t = 0; t < m_targets; ++t)
-            addMarks(several ? tr("%1: diverged").arg(targetName(t)) : tr("diverged"), map::style::diverged());
+            addMarks(several ? tr("%1 diverged").arg(targetName(t)) : tr("diverged"), map::style::diverged());
     // One line (the velocity error of one target): the chart's title says it all.
     chart()->legend()->setVisible(lineCount() > 1);
 }

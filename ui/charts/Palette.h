@@ -35,17 +35,20 @@ inline QColor seriesColor(int i)
 // Receiver (UAV) i, in scenario order.
 inline QColor receiverColor(int i) { return seriesColor(i); }
 
-// Target t: dark neutral tones, so that they never read as a UAV.
+// Target t: dark, saturated tones apart in hue (red, purple, gold, blue-grey), none of them a
+// UAV's: two targets must never be told apart by shade alone.
 inline QColor targetColor(int t)
 {
     static const std::array<QColor, 4> colors{
-        QColor(0x33, 0x33, 0x33), // charcoal
-        QColor(0x7A, 0x4E, 0x2D), // brown
-        QColor(0x4B, 0x5D, 0x73), // slate
-        QColor(0x6B, 0x3A, 0x5B), // plum
+        QColor(0xC6, 0x28, 0x28), // red
+        QColor(0x6A, 0x1B, 0x9A), // purple
+        QColor(0x9E, 0x7A, 0x00), // dark gold
+        QColor(0x37, 0x47, 0x4F), // blue-grey
     };
     const int n = static_cast<int>(colors.size());
-    return colors[((t % n) + n) % n];
+    const int cycle = t >= 0 ? t / n : 0;
+    const QColor c = colors[((t % n) + n) % n];
+    return cycle == 0 ? c : c.darker(100 + 30 * cycle);
 }
 
 // Transmitter j.

@@ -1,6 +1,8 @@
 #pragma once
 // Colours, sizes and item type ids of the map, in one place. Sizes are in device-independent
 // pixels (the symbols ignore the view's scale).
+#include "charts/Palette.h"
+
 #include <QColor>
 #include <QFont>
 #include <QGraphicsItem>
@@ -46,34 +48,15 @@ inline QColor diverged() { return {0xc6, 0x28, 0x28}; }
 inline QColor overconfident() { return {0xb3, 0x5c, 0x00}; }
 inline QColor transmitter() { return {0x37, 0x47, 0x4f}; }
 
-// One colour per UAV, muted and mutually distinct on the light background (no red: red is the
-// target's). Shared by index with anything else that draws UAVs.
+// UAVs and targets keep their colours of the charts (charts/Palette.h): one palette for the app.
 inline QColor receiverColor(int index)
 {
-    static const QColor palette[] = {
-        {0x2f, 0x6d, 0xb5}, // blue
-        {0xe0, 0x82, 0x1e}, // orange
-        {0x3a, 0x9a, 0x4a}, // green
-        {0x8a, 0x5a, 0xb8}, // purple
-        {0x1f, 0x9e, 0x9a}, // teal
-        {0x9c, 0x6b, 0x4e}, // brown
-        {0xd4, 0x6a, 0xa8}, // pink
-        {0x7a, 0x86, 0x2c}, // olive
-        {0x60, 0x6c, 0x7a}, // slate
-    };
-    constexpr int n = static_cast<int>(sizeof palette / sizeof palette[0]);
-    return palette[((index % n) + n) % n];
+    return ui::receiverColor(index);
 }
-
-// Targets: reds and wines.
 inline QColor targetColor(int index)
 {
-    static const QColor palette[] = {{0xc6, 0x28, 0x28}, {0x8e, 0x24, 0x5c}, {0xd8, 0x4f, 0x1f}, {0x6d, 0x1b, 0x1b}};
-    constexpr int n = static_cast<int>(sizeof palette / sizeof palette[0]);
-    return palette[((index % n) + n) % n];
+    return ui::targetColor(index);
 }
-
-// A target's estimated track: near black in the target's hue, dashed over the red truth.
 inline QColor estimateColor(int index) { return targetColor(index).darker(260); }
 
 inline QFont labelFont()
