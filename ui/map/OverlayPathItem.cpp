@@ -103,6 +103,49 @@ QPolygonF clipPolygon(const QPolygonF &polygon, const QRectF &r)
     return in;
 }
 
+// Strokes the runs of `line` (closed when `filled`) that lie inside `visible`, one polyline each,
+// with the dash pattern continuing the whole line's (paint()'s partly-outside case).
+void strokeVisibleRuns(QPainter *painter, const QPolygonF &line, bool filled, const QRectF &visible,
+                       const QPen &strokePen, double unitPx)
+{
+    const bool dashed = strokePen.style() != Qt::SolidLine;
+    QPolygonF run;
+    double alongPx = 0.0;
+    double runStartPx = 0.0;
+    auto flush = [&] {
+        if (run.size() >= 2) {
+            QPen p = strokePen;
+            if (dashed)
+                p.setDashOffset(strokePen.dashOffset() + runStartPx / unitPx);
+            painter->setPen(p);
+            painter->drawPolyline(run);
+        }
+        run.clear();
+    };
+    const qsizetype n = line.size();
+    const qsizetype segments = filled && line.front() != line.back() ? n : n - 1; // a polygon closes
+    for (qsizetype k = 0; k < segments; ++k) {
+        const QPointF a = line[k];
+        const QPointF b = line[(k + 1) % n];
+        QPointF from = a;
+        QPointF to = b;
+        if (clipSegment(from, to, visible)) {
+            if (run.isEmpty() || from != a) {
+                flush();
+                runStartPx = alongPx + QLineF(a, from).length();
+                run.push_back(from);
+            }
+            run.push_back(to);
+            if (to != b)
+                flush();
+        } else {
+            flush();
+        }
+        alongPx += QLineF(a, b).length();
+    }
+    flush();
+}
+
 } // namespace
 
 OverlayPathItem::OverlayPathItem()
@@ -252,42 +295,7 @@ void OverlayPathItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *,
         }
     }
     painter->setBrush(Qt::NoBrush);
-    const bool dashed = strokePen.style() != Qt::SolidLine;
-    QPolygonF run;
-    double alongPx = 0.0;
-    double runStartPx = 0.0;
-    auto flush = [&] {
-        if (run.size() >= 2) {
-            QPen p = strokePen;
-            if (dashed)
-                p.setDashOffset(strokePen.dashOffset() + runStartPx / unitPx);
-            painter->setPen(p);
-            painter->drawPolyline(run);
-        }
-        run.clear();
-    };
-    const qsizetype n = line.size();
-    const qsizetype segments = filled && line.front() != line.back() ? n : n - 1; // a polygon closes
-    for (qsizetype k = 0; k < segments; ++k) {
-        const QPointF a = line[k];
-        const QPointF b = line[(k + 1) % n];
-        QPointF from = a;
-        QPointF to = b;
-        if (clipSegment(from, to, visible)) {
-            if (run.isEmpty() || from != a) {
-                flush();
-                runStartPx = alongPx + QLineF(a, from).length();
-                run.push_back(from);
-            }
-            run.push_back(to);
-            if (to != b)
-                flush();
-        } else {
-            flush();
-        }
-        alongPx += QLineF(a, b).length();
-    }
-    flush();
+    strokeVisibleRuns(painter, line, filled, visible, strokePen, unitPx);
     painter->restore();
 }
 
