@@ -267,6 +267,19 @@ bool MonteCarloMerger::finish()
         return false;
     if (!m_started)
         return fail("no shard folder given");
+    if (!checkEveryShardGiven())
+        return false;
+    placeRunRows();
+    if (!addBlocksInOrder())
+        return false;
+    if (!m_data.complete())
+        return fail("the shards do not hold every block of the study");
+    recordMergedProvenance();
+    return true;
+}
+
+bool MonteCarloMerger::checkEveryShardGiven()
+{
     std::string missing;
     int missingCount = 0;
     for (int i = 0; i < m_shardCount; ++i)
@@ -276,7 +289,11 @@ bool MonteCarloMerger::finish()
         missing += " and " + std::to_string(missingCount - 20) + " more";
     if (!missing.empty())
         return fail("missing shard " + missing + " of the study of " + m_firstPath + " (give every shard folder)");
+    return true;
+}
 
+void MonteCarloMerger::placeRunRows()
+{
     // Every shard's files hold the rows of its blocks: now the study's vectors may be allocated,
     // and the runs.csv rows put in place (each shard's freed as soon as it is in).
     const int P = m_data.policyCount();
@@ -297,7 +314,13 @@ bool MonteCarloMerger::finish()
                     }
         std::vector<RunRow>().swap(rows);
     }
+}
 
+bool MonteCarloMerger::addBlocksInOrder()
+{
+    const int P = m_data.policyCount();
+    const int T = m_data.targetCount();
+    const int K = m_data.steps;
     // blocks.csv of every shard, side by side: block b is the next block of shard b mod N.
     const int N = m_shardCount;
     std::vector<CsvReader> readers(static_cast<std::size_t>(N));
@@ -336,8 +359,12 @@ bool MonteCarloMerger::finish()
     for (CsvReader &reader : readers)
         if (!atShardFileEnd(reader, error))
             return fail(error);
-    if (!m_data.complete())
-        return fail("the shards do not hold every block of the study");
+    return true;
+}
+
+void MonteCarloMerger::recordMergedProvenance()
+{
+    const int blockCount = monteCarloBlockCount(m_data.runs);
     m_data.blocks.clear();
     for (int b = 0; b < blockCount; ++b)
         m_data.blocks.push_back(b);
@@ -348,7 +375,6 @@ bool MonteCarloMerger::finish()
     for (const MonteCarloProvenance::Source &s : m_provenance.mergedFrom)
         m_provenance.threads = std::max(m_provenance.threads, s.threads);
     m_provenance.shard = MonteCarloShard{};
-    return true;
 }
 
 } // namespace msts

@@ -66,6 +66,16 @@ private:
     bool checkBlocks(const ShardHeader &header, const std::vector<int> &blocks, const std::string &shardName);
     bool readRunRows(const ShardHeader &header, const std::vector<int> &blocks, std::vector<RunRow> &rows);
 
+    // The parts of finish(), in order; each bool one false after fail() or failInvalid().
+    // Every shard 0..N-1 was given (else the message names up to 20 missing ones).
+    bool checkEveryShardGiven();
+    // Allocates the study's vectors and moves the kept runs.csv rows into them, shard by shard.
+    void placeRunRows();
+    // Reads the shards' blocks.csv side by side and adds the blocks in block order (addBlock).
+    bool addBlocksInOrder();
+    // The merged study's block list (every block) and provenance (the shards, their most threads).
+    void recordMergedProvenance();
+
     bool fail(const std::string &message);
     bool failInvalid(const std::string &message);
 
