@@ -104,6 +104,108 @@ QJsonObject runJson(const Scenario &scenario, const PaperFiguresOptions &options
     return run;
 }
 
+// Runs the study, run 0 of every policy kept whole in `histories` for the single-run figures, and
+// puts its threads and time into `outcome`; false with outcome.error (and .cancelled) set when it
+// throws, is interrupted or fails.
+bool runStudy(const Scenario &scenario, const PaperFiguresOptions &options, std::vector<RunHistory> &histories,
+              MonteCarloOutcome &study, PaperFiguresOutcome &outcome)
+{
+    try {
+        histories = startHistories(scenario, options.policies);
+        MonteCarloOptions mc;
+        mc.policies = options.policies;
+        mc.runs = options.runs;
+        mc.threads = options.threads > 0 ? options.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+        mc.cancel = options.cancel;
+        mc.progress = options.progress;
+        // Run 0 of a policy is one worker's, step after step, and no other run touches its
+        // history; the workers have finished when runMonteCarlo returns.
+        mc.onStep = [&histories](int policy, std::int64_t run, const StepRecord &record) {
+            if (run == 0)
+                histories[static_cast<std::size_t>(policy)].append(record);
+        };
+        study = runMonteCarlo(scenario, mc);
+    } catch (const std::exception &e) {
+        outcome.error = e.what();
+        return false;
+    }
+    outcome.threads = study.threads;
+    outcome.studyWallTimeS = study.wallTimeS;
+    if (study.cancelled || cancelled(options)) {
+        outcome.cancelled = true;
+        outcome.error = "interrupted";
+        return false;
+    }
+    if (!study.ok) {
+        outcome.error = study.error;
+        return false;
+    }
+    return true;
+}
+
+// The three figures of one policy's run 0 (trajectories, headings, errors), each into the file
+// `nextPath` gives; false with the reason at the first that cannot be written.
+bool writeRunFigures(const Scenario &scenario, const PaperFiguresOptions &options, double scale,
+                     const std::string &policy, const RunHistory &history, const std::function<QString()> &nextPath,
+                     std::string &error)
+{
+    const QString caption = runCaption(policy, scenario);
+
+    const QString mapTitle = QObject::tr("Trajectories: %1").arg(caption);
+    const FigurePainter map = [&](QPainter &painter, QSize size) {
+        paintTrajectoryFigure(painter, size, scale, scenario, history, mapTitle);
+    };
+    if (!writeFigure(nextPath(), options, map, mapTitle, error))
+        return false;
+
+    HeadingChart headings;
+    headings.setScenario(scenario);
+    headings.setHistory(&history);
+    headings.chart()->setTitle(QObject::tr("UAV headings: %1").arg(caption));
+    if (!writeFigure(
+            nextPath(), options,
+            scaled(scale, [&headings](QPainter &painter, QSize logical) { headings.renderTo(painter, logical); }),
+            headings.chart()->title(), error))
+        return false;
+
+    ErrorChart errors;
+    errors.setScenario(scenario);
+    errors.setHistory(&history);
+    errors.setLogScale(options.logErrors);
+    errors.positionChart()->chart()->setTitle(QObject::tr("Position error: %1").arg(caption));
+    return writeFigure(
+        nextPath(), options,
+        scaled(scale, [&errors](QPainter &painter, QSize logical) { errors.renderTo(painter, logical); }),
+        QObject::tr("Tracking errors: %1").arg(caption), error);
+}
+
+// Every policy's position RMSE over the study, with the PCRLB, into the file `nextPath` gives.
+bool writeComparisonFigure(const MonteCarloOutcome &study, const MonteCarloSummary &summary, const Scenario &scenario,
+                           const PaperFiguresOptions &options, double scale, const std::function<QString()> &nextPath,
+                           std::string &error)
+{
+    RmseComparisonChart comparison;
+    comparison.setLogScale(options.logRmse);
+    comparison.setStudy(study.data, summary, scenario, comparisonBoundPolicy(options.policies, scenario));
+    return writeFigure(
+        nextPath(), options,
+        scaled(scale, [&comparison](QPainter &painter, QSize logical) { comparison.renderTo(painter, logical); }),
+        comparison.chart()->title(), error);
+}
+
+// run.json (runJson()) into `path`; false with the reason.
+bool writeRunJson(const Scenario &scenario, const PaperFiguresOptions &options, const PaperFiguresOutcome &outcome,
+                  const std::vector<std::string> &files, const QString &path, std::string &error)
+{
+    const QByteArray json = QJsonDocument(runJson(scenario, options, outcome, files)).toJson(QJsonDocument::Indented);
+    QString why;
+    if (!writeWholeFile(path, json, why)) {
+        error = why.toStdString();
+        return false;
+    }
+    return true;
+}
+
 } // namespace
 
 const char *figureSuffix(FigureFormat format) { return format == FigureFormat::Svg ? "svg" : "png"; }
@@ -150,32 +252,8 @@ PaperFiguresOutcome writePaperFigures(const Scenario &scenario, const PaperFigur
     // --- The study; run 0 of every policy kept whole for the single-run figures. ---
     std::vector<RunHistory> histories;
     MonteCarloOutcome study;
-    try {
-        histories = startHistories(scenario, options.policies);
-        MonteCarloOptions mc;
-        mc.policies = options.policies;
-        mc.runs = options.runs;
-        mc.threads = options.threads > 0 ? options.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-        mc.cancel = options.cancel;
-        mc.progress = options.progress;
-        // Run 0 of a policy is one worker's, step after step, and no other run touches its
-        // history; the workers have finished when runMonteCarlo returns.
-        mc.onStep = [&histories](int policy, std::int64_t run, const StepRecord &record) {
-            if (run == 0)
-                histories[static_cast<std::size_t>(policy)].append(record);
-        };
-        study = runMonteCarlo(scenario, mc);
-    } catch (const std::exception &e) {
-        return fail(e.what());
-    }
-    outcome.threads = study.threads;
-    outcome.studyWallTimeS = study.wallTimeS;
-    if (study.cancelled || cancelled(options)) {
-        outcome.cancelled = true;
-        return fail("interrupted");
-    }
-    if (!study.ok)
-        return fail(study.error);
+    if (!runStudy(scenario, options, histories, study, outcome))
+        return outcome;
     const MonteCarloSummary summary = summarizeMonteCarlo(study.data);
 
     // --- The figures, into the temporary folder. ---
@@ -184,58 +262,23 @@ PaperFiguresOutcome writePaperFigures(const Scenario &scenario, const PaperFigur
     const double scale = figureScale(options.size);
     const std::vector<std::string> files = paperFigureFiles(options.policies, options.format);
     std::size_t next = 0;
-    const auto pathOf = [&](std::size_t index) { return folder.filePath(qs(files[index])); };
     std::string error;
+    const auto pathOf = [&](std::size_t index) { return folder.filePath(qs(files[index])); };
+    const std::function<QString()> nextPath = [&] { return pathOf(next++); };
     for (std::size_t p = 0; p < options.policies.size(); ++p) {
-        const std::string &policy = options.policies[p];
-        const RunHistory &history = histories[p];
-        const QString caption = runCaption(policy, scenario);
-
-        const QString mapTitle = QObject::tr("Trajectories: %1").arg(caption);
-        const FigurePainter map = [&](QPainter &painter, QSize size) {
-            paintTrajectoryFigure(painter, size, scale, scenario, history, mapTitle);
-        };
-        if (!writeFigure(pathOf(next++), options, map, mapTitle, error))
-            return fail(error);
-
-        HeadingChart headings;
-        headings.setScenario(scenario);
-        headings.setHistory(&history);
-        headings.chart()->setTitle(QObject::tr("UAV headings: %1").arg(caption));
-        if (!writeFigure(pathOf(next++), options,
-                         scaled(scale, [&headings](QPainter &painter, QSize logical) { headings.renderTo(painter, logical); }),
-                         headings.chart()->title(), error))
-            return fail(error);
-
-        ErrorChart errors;
-        errors.setScenario(scenario);
-        errors.setHistory(&history);
-        errors.setLogScale(options.logErrors);
-        errors.positionChart()->chart()->setTitle(QObject::tr("Position error: %1").arg(caption));
-        if (!writeFigure(pathOf(next++), options,
-                         scaled(scale, [&errors](QPainter &painter, QSize logical) { errors.renderTo(painter, logical); }),
-                         QObject::tr("Tracking errors: %1").arg(caption), error))
+        if (!writeRunFigures(scenario, options, scale, options.policies[p], histories[p], nextPath, error))
             return fail(error);
         if (cancelled(options)) {
             outcome.cancelled = true;
             return fail("interrupted");
         }
     }
-    RmseComparisonChart comparison;
-    comparison.setLogScale(options.logRmse);
-    comparison.setStudy(study.data, summary, scenario, comparisonBoundPolicy(options.policies, scenario));
-    if (!writeFigure(pathOf(next++), options,
-                     scaled(scale, [&comparison](QPainter &painter, QSize logical) { comparison.renderTo(painter, logical); }),
-                     comparison.chart()->title(), error))
+    if (!writeComparisonFigure(study, summary, scenario, options, scale, nextPath, error))
         return fail(error);
 
     // --- run.json, the marker that lets a later run replace the folder; then publish. ---
-    {
-        const QByteArray json = QJsonDocument(runJson(scenario, options, outcome, files)).toJson(QJsonDocument::Indented);
-        QString why;
-        if (!writeWholeFile(pathOf(next), json, why))
-            return fail(why.toStdString());
-    }
+    if (!writeRunJson(scenario, options, outcome, files, pathOf(next), error))
+        return fail(error);
     if (cancelled(options)) {
         outcome.cancelled = true;
         folder.discard();
