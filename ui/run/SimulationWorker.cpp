@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <optional>
 #include <utility>
 
 #if defined(__linux__)
@@ -134,113 +135,150 @@ void SimulationWorker::take(WorkerBatch &batch)
         m_wake.notify_one();
 }
 
-void SimulationWorker::threadMain()
-{
-    lowerThisThreadsPriority();
-    const auto budget = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(kChunkBudgetMs));
-    const auto maxLag = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(kMaxLagMs));
-
-    // Worker-local: the run being computed and its pacing.
+// Worker-local: the run being computed and its pacing; only the worker thread touches it.
+struct SimulationWorker::RunState {
     std::unique_ptr<Simulation> simulation;
     std::uint64_t generation = 0;
     std::vector<StepRecord> chunk; // [0, chunkCount) this chunk's records, the rest spare
     std::size_t chunkCount = 0;
     Clock::time_point anchor{}; // when step `anchorStep` was due
     int anchorStep = 0;
+};
+
+// What the worker decided under the lock for one chunk, which it then computes without the lock.
+struct SimulationWorker::ChunkPlan {
+    bool stepping = false;                              // a requested step: one step, never paced
+    bool paced = false;                                 // 1x/10x/100x, not a requested step
+    Clock::duration interval = Clock::duration::zero(); // between two paced steps
+    std::size_t room = 0;                               // records the pending batch can still take
+    std::uint64_t serial = 0;                           // of the commands when the chunk was planned
+};
+
+void SimulationWorker::threadMain()
+{
+    lowerThisThreadsPriority();
+    const auto budget = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(kChunkBudgetMs));
+    const auto maxLag = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(kMaxLagMs));
+
+    RunState run;
 
     std::unique_lock lock(m_mutex);
     while (!m_quit) {
         if (m_loaded) { // a new run (reset): adopt it, free the old one outside the lock
-            std::unique_ptr<Simulation> old = std::move(simulation);
-            simulation = std::move(m_next);
-            generation = m_generation;
-            m_loaded = false;
-            m_finished = simulation && simulation->finished();
+            std::unique_ptr<Simulation> old = adoptLoadedRun(run);
             lock.unlock();
             old.reset();
             lock.lock();
             continue;
         }
-        const bool canStep = simulation && !m_failed && !simulation->finished();
+        const bool canStep = run.simulation && !m_failed && !run.simulation->finished();
         if (!canStep)
             m_stepsRequested = 0;
-        const bool stepping = m_stepsRequested > 0;
-        if (!canStep || (!m_running && !stepping) || m_pendingCount >= kMaxPendingRecords) {
+        ChunkPlan plan;
+        plan.stepping = m_stepsRequested > 0;
+        if (!canStep || (!m_running && !plan.stepping) || m_pendingCount >= kMaxPendingRecords) {
             m_wake.wait(lock); // a command, or take() making room
             continue;
         }
 
         // Pacing (1x, 10x, 100x): step k is due at anchor + (k - anchorStep) dt / multiplier on
         // the steady clock. A requested step is never paced.
-        const bool paced = !stepping && m_speed > 0;
-        Clock::duration interval = Clock::duration::zero();
-        if (paced) {
-            interval = std::chrono::duration_cast<Clock::duration>(
-                std::chrono::duration<double>(simulation->scenario().time.stepS / m_speed));
-            const int next = simulation->currentStep() + 1;
-            const auto now = Clock::now();
-            if (m_reanchor || now - (anchor + (next - anchorStep) * interval) > maxLag) {
-                anchor = now; // the first step of a run is due at once
-                anchorStep = next;
-                m_reanchor = false;
-            }
-            const auto due = anchor + (next - anchorStep) * interval;
-            if (now < due) {
-                m_wake.wait_until(lock, due); // or earlier, on a command
+        plan.paced = !plan.stepping && m_speed > 0;
+        if (plan.paced) {
+            plan.interval = std::chrono::duration_cast<Clock::duration>(
+                std::chrono::duration<double>(run.simulation->scenario().time.stepS / m_speed));
+            if (const std::optional<Clock::time_point> due = nextStepNotYetDue(run, plan.interval, maxLag)) {
+                m_wake.wait_until(lock, *due); // or earlier, on a command
                 continue;
             }
         }
 
-        if (stepping)
+        if (plan.stepping)
             --m_stepsRequested;
-        const std::size_t room = kMaxPendingRecords - m_pendingCount; // > 0, checked above
-        const std::uint64_t serial = m_serial.load(std::memory_order_acquire);
+        plan.room = kMaxPendingRecords - m_pendingCount; // > 0, checked above
+        plan.serial = m_serial.load(std::memory_order_acquire);
         m_inFlight = true;
         lock.unlock();
 
-        // One chunk: at most kChunkBudgetMs of work, cut short by any command.
-        chunkCount = 0;
-        bool failed = false;
         std::string error;
-        const auto started = Clock::now();
-        try {
-            for (;;) {
-                if (chunkCount == chunk.size())
-                    chunk.emplace_back();
-                chunk[chunkCount++] = simulation->step(); // copy-assigned: reuses the spare's vectors
-                if (stepping || simulation->finished() || chunkCount >= room)
-                    break;
-                if (m_serial.load(std::memory_order_acquire) != serial)
-                    break;
-                const auto now = Clock::now();
-                if (now - started >= budget)
-                    break;
-                if (paced && now < anchor + (simulation->currentStep() + 1 - anchorStep) * interval)
-                    break;
-            }
-        } catch (const std::exception &e) {
-            failed = true;
-            error = "step " + std::to_string(simulation->currentStep()) + ": " + e.what();
-        } catch (...) {
-            failed = true;
-            error = "step " + std::to_string(simulation->currentStep()) + ": unknown error";
-        }
+        const bool failed = !computeChunk(run, plan, budget, error);
 
         lock.lock();
         m_inFlight = false;
-        if (m_loaded || generation != m_generation)
+        if (m_loaded || run.generation != m_generation)
             continue; // the run was replaced while this chunk ran: it is stale, drop it
-        for (std::size_t i = 0; i < chunkCount; ++i) { // O(1) each: the spares go back to the chunk
-            if (m_pendingCount == m_pending.size())
-                m_pending.emplace_back();
-            std::swap(m_pending[m_pendingCount++], chunk[i]);
-        }
-        if (failed) {
-            m_failed = true;
-            m_error = error;
-        }
-        m_finished = simulation->finished();
+        publishChunk(run, failed, error);
     }
+}
+
+std::unique_ptr<Simulation> SimulationWorker::adoptLoadedRun(RunState &run)
+{
+    std::unique_ptr<Simulation> old = std::move(run.simulation);
+    run.simulation = std::move(m_next);
+    run.generation = m_generation;
+    m_loaded = false;
+    m_finished = run.simulation && run.simulation->finished();
+    return old;
+}
+
+std::optional<SimulationWorker::Clock::time_point>
+SimulationWorker::nextStepNotYetDue(RunState &run, Clock::duration interval, Clock::duration maxLag)
+{
+    const int next = run.simulation->currentStep() + 1;
+    const auto now = Clock::now();
+    if (m_reanchor || now - (run.anchor + (next - run.anchorStep) * interval) > maxLag) {
+        run.anchor = now; // the first step of a run is due at once
+        run.anchorStep = next;
+        m_reanchor = false;
+    }
+    const auto due = run.anchor + (next - run.anchorStep) * interval;
+    if (now < due)
+        return due;
+    return std::nullopt;
+}
+
+bool SimulationWorker::computeChunk(RunState &run, const ChunkPlan &plan, Clock::duration budget, std::string &error)
+{
+    // One chunk: at most kChunkBudgetMs of work, cut short by any command.
+    run.chunkCount = 0;
+    const auto started = Clock::now();
+    try {
+        for (;;) {
+            if (run.chunkCount == run.chunk.size())
+                run.chunk.emplace_back();
+            run.chunk[run.chunkCount++] = run.simulation->step(); // copy-assigned: reuses the spare's vectors
+            if (plan.stepping || run.simulation->finished() || run.chunkCount >= plan.room)
+                break;
+            if (m_serial.load(std::memory_order_acquire) != plan.serial)
+                break;
+            const auto now = Clock::now();
+            if (now - started >= budget)
+                break;
+            if (plan.paced && now < run.anchor + (run.simulation->currentStep() + 1 - run.anchorStep) * plan.interval)
+                break;
+        }
+    } catch (const std::exception &e) {
+        error = "step " + std::to_string(run.simulation->currentStep()) + ": " + e.what();
+        return false;
+    } catch (...) {
+        error = "step " + std::to_string(run.simulation->currentStep()) + ": unknown error";
+        return false;
+    }
+    return true;
+}
+
+void SimulationWorker::publishChunk(RunState &run, bool failed, const std::string &error)
+{
+    for (std::size_t i = 0; i < run.chunkCount; ++i) { // O(1) each: the spares go back to the chunk
+        if (m_pendingCount == m_pending.size())
+            m_pending.emplace_back();
+        std::swap(m_pending[m_pendingCount++], run.chunk[i]);
+    }
+    if (failed) {
+        m_failed = true;
+        m_error = error;
+    }
+    m_finished = run.simulation->finished();
 }
 
 } // namespace msts::ui

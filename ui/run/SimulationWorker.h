@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -71,7 +72,21 @@ public:
 
 private:
     using Clock = std::chrono::steady_clock;
+    struct RunState;  // the worker thread's own: the run, its chunk of records, its pacing
+    struct ChunkPlan; // one chunk as decided under the lock
     void threadMain();
+    // The parts of threadMain(). With the lock held: takes the loaded run (m_next) and returns the
+    // old one, for the caller to free outside the lock.
+    std::unique_ptr<Simulation> adoptLoadedRun(RunState &run);
+    // With the lock held: re-anchors the pacing if needed and returns when the next paced step is
+    // due, or nothing when it is due now.
+    std::optional<Clock::time_point> nextStepNotYetDue(RunState &run, Clock::duration interval, Clock::duration maxLag);
+    // Without the lock: steps the run into run.chunk as the plan allows; false with `error` when a
+    // step throws.
+    bool computeChunk(RunState &run, const ChunkPlan &plan, Clock::duration budget, std::string &error);
+    // With the lock held: appends the chunk's records to the pending batch and records whether the
+    // run failed or finished.
+    void publishChunk(RunState &run, bool failed, const std::string &error);
     void command(); // after a change of the commands: bump the serial, wake the worker
 
     std::mutex m_mutex;
