@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
+#include <functional>
 #include <vector>
 
 namespace {
@@ -128,13 +129,9 @@ double percentile(std::vector<qint64> values, double p)
     return static_cast<double>(values[k]);
 }
 
-} // namespace
-
-int main(int argc, char **argv)
+// The benchmark's options, added to `parser`.
+void addBenchOptions(QCommandLineParser &parser)
 {
-    BenchApplication app(argc, argv);
-    QApplication::setApplicationName(QStringLiteral("msts-studio-bench"));
-    QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Redraw rate, event-loop stalls and memory of msts-studio on a long run."));
     parser.addHelpOption();
     parser.addOption({QStringLiteral("steps"), QStringLiteral("Steps of the run (default 100000)."), QStringLiteral("N"),
@@ -147,6 +144,144 @@ int main(int argc, char **argv)
     parser.addOption({QStringLiteral("screenshot"), QStringLiteral("Saves the window at the end of the last run."),
                       QStringLiteral("PNG")});
     parser.addOption({QStringLiteral("check"), QStringLiteral("Exit 1 unless the targets hold.")});
+}
+
+// Shows the window, non-interactive, on the paper scenario lengthened to `steps`, at "as fast as
+// possible"; returns its controller.
+msts::ui::SimulationController *prepareWindow(msts::ui::MainWindow &window, int steps)
+{
+    window.setInteractive(false);
+    window.resize(1600, 1000);
+    window.show();
+    msts::Scenario scenario = window.document()->scenario();
+    scenario.time.durationS = steps * scenario.time.stepS;
+    window.document()->reset(scenario);
+    auto *controller = window.controller();
+    controller->setSpeed(0);
+    return controller;
+}
+
+// What the timers and the controller's signals record over the runs, read by the report.
+struct BenchState {
+    QElapsedTimer clock;
+    qint64 lastTick = 0;
+    double lastTickCpuMs = 0.0;
+    std::vector<qint64> gapsMs;
+    qint64 worstStallMs = 0;
+    double worstStallCpuMs = 0.0; // how much of it the GUI thread was working (the rest: waiting for a core)
+    double peakMiB = 0.0;
+    int run = 0;
+    int framesMeasured = 0;
+    int stepsDone = 0;
+    qint64 runStartMs = 0;
+    qint64 measuredMs = 0;
+    double startMiB = 0.0;
+};
+
+// A 1 ms ticker measures the event loop's responsiveness: its gaps are the stalls.
+void measureStalls(QTimer &ticker, BenchState &bench, const PaintCounter &paints)
+{
+    ticker.setInterval(1);
+    ticker.setTimerType(Qt::PreciseTimer);
+    QObject::connect(&ticker, &QTimer::timeout, [&bench, &paints] {
+        const qint64 now = bench.clock.elapsed();
+        const double cpu = threadCpuMs();
+        if (paints.counting) {
+            bench.gapsMs.push_back(now - bench.lastTick);
+            if (now - bench.lastTick > bench.worstStallMs) {
+                bench.worstStallMs = now - bench.lastTick;
+                bench.worstStallCpuMs = cpu - bench.lastTickCpuMs;
+            }
+        }
+        bench.lastTick = now;
+        bench.lastTickCpuMs = cpu;
+    });
+}
+
+// The peak resident set, sampled every 100 ms.
+void samplePeakMemory(QTimer &memory, BenchState &bench)
+{
+    memory.setInterval(100);
+    QObject::connect(&memory, &QTimer::timeout, [&bench] { bench.peakMiB = std::max(bench.peakMiB, residentMiB()); });
+}
+
+// Measuring starts when the warm-up ends and stops when a run finishes; then, after its last frame
+// has painted, the next run starts (`startRun`) or, after `repeat` runs, the application quits.
+void connectRunCycle(BenchApplication &app, msts::ui::SimulationController *controller, PaintCounter &paints,
+                     QTimer &warmup, BenchState &bench, int repeat, const std::function<void()> &startRun)
+{
+    QObject::connect(&warmup, &QTimer::timeout, [&app, &paints, &bench] {
+        paints.counting = true;
+        app.measuring = true;
+        bench.runStartMs = bench.clock.elapsed();
+        bench.lastTick = bench.runStartMs;
+        bench.lastTickCpuMs = threadCpuMs();
+    });
+    QObject::connect(controller, &msts::ui::SimulationController::progressed, [&paints, &bench] {
+        if (paints.counting)
+            ++bench.framesMeasured;
+    });
+    const auto onStateChanged = [&app, controller, &paints, &warmup, &bench, repeat, startRun](auto state) {
+        if (state != msts::ui::SimulationController::State::Finished)
+            return;
+        if (paints.counting)
+            bench.measuredMs += bench.clock.elapsed() - bench.runStartMs;
+        paints.counting = false;
+        app.measuring = false;
+        warmup.stop();
+        bench.stepsDone = controller->currentStep();
+        // Let the last frame paint, then go on.
+        QTimer::singleShot(100, &app, [&bench, repeat, startRun] {
+            if (++bench.run < repeat)
+                startRun();
+            else
+                QApplication::quit();
+        });
+    };
+    QObject::connect(controller, &msts::ui::SimulationController::stateChanged, &app, onStateChanged);
+}
+
+// The numbers, as printed; the targets are judged by the caller.
+void printReport(const BenchState &bench, const BenchApplication &app, int steps, qint64 warmupMs, int paints,
+                 double seconds, double redrawRate, double endMiB)
+{
+    const double p99StallMs = percentile(bench.gapsMs, 0.99);
+    std::printf("msts-studio-bench: %d run(s) of %d steps, %s\n", bench.run, steps,
+                bench.stepsDone == steps ? "all steps done" : "INCOMPLETE");
+    std::printf("measured %.2f s (each run after a %lld ms warm-up): %d map redraws (%.1f per second), %d frames\n",
+                seconds, static_cast<long long>(warmupMs), paints, redrawRate, bench.framesMeasured);
+    std::printf("event-loop stalls: longest %lld ms (the GUI thread computing %.0f ms of it), 99th percentile %.0f ms\n",
+                static_cast<long long>(bench.worstStallMs), bench.worstStallCpuMs, p99StallMs);
+    auto cost = [](const char *name, const EventCost &c) {
+        std::printf("  %-34s %5d x %6.2f ms mean (CPU %5.2f ms), %6.2f ms max\n", name, c.count, c.meanMs(),
+                    c.meanCpuMs(), c.maxMs);
+    };
+    std::printf("GUI thread per event:\n");
+    cost("frame timer (drain, map, charts)", app.frameTimer);
+    cost("window repaint (all widgets)", app.repaint);
+    cost("  map viewport paint", app.mapPaint);
+    cost("  other widget paints", app.otherPaint);
+    std::printf("resident memory: %.1f MiB at the start, %.1f MiB at the end, %.1f MiB peak\n", bench.startMiB, endMiB,
+                bench.peakMiB);
+}
+
+// --check: the targets of the desktop-app issue (every step done, >= 30 redraws/s, no stall over
+// 50 ms), judged and printed.
+bool targetsMet(const BenchState &bench, int steps, double redrawRate)
+{
+    const bool ok = bench.stepsDone == steps && redrawRate >= 30.0 && bench.worstStallMs <= 50;
+    std::printf("targets (all steps, >= 30 redraws/s, stalls <= 50 ms): %s\n", ok ? "met" : "NOT met");
+    return ok;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    BenchApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("msts-studio-bench"));
+    QCommandLineParser parser;
+    addBenchOptions(parser);
     parser.process(app);
     const int steps = parser.value(QStringLiteral("steps")).toInt();
     const int repeat = std::max(1, parser.value(QStringLiteral("repeat")).toInt());
@@ -157,128 +292,46 @@ int main(int argc, char **argv)
     }
 
     msts::ui::MainWindow window;
-    window.setInteractive(false);
-    window.resize(1600, 1000);
-    window.show();
-    msts::Scenario scenario = window.document()->scenario();
-    scenario.time.durationS = steps * scenario.time.stepS;
-    window.document()->reset(scenario);
-    auto *controller = window.controller();
-    controller->setSpeed(0);
+    auto *controller = prepareWindow(window, steps);
 
     PaintCounter paints;
     window.mapView()->viewport()->installEventFilter(&paints);
     app.mapViewport = window.mapView()->viewport();
 
-    // A 1 ms ticker measures the event loop's responsiveness: its gaps are the stalls.
-    QElapsedTimer clock;
-    clock.start();
-    qint64 lastTick = 0;
-    double lastTickCpuMs = 0.0;
-    std::vector<qint64> gapsMs;
-    qint64 worstStallMs = 0;
-    double worstStallCpuMs = 0.0; // how much of it the GUI thread was working (the rest: waiting for a core)
+    BenchState bench;
+    bench.clock.start();
     QTimer ticker;
-    ticker.setInterval(1);
-    ticker.setTimerType(Qt::PreciseTimer);
-    QObject::connect(&ticker, &QTimer::timeout, [&] {
-        const qint64 now = clock.elapsed();
-        const double cpu = threadCpuMs();
-        if (paints.counting) {
-            gapsMs.push_back(now - lastTick);
-            if (now - lastTick > worstStallMs) {
-                worstStallMs = now - lastTick;
-                worstStallCpuMs = cpu - lastTickCpuMs;
-            }
-        }
-        lastTick = now;
-        lastTickCpuMs = cpu;
-    });
-    double peakMiB = 0.0;
+    measureStalls(ticker, bench, paints);
     QTimer memory;
-    memory.setInterval(100);
-    QObject::connect(&memory, &QTimer::timeout, [&] { peakMiB = std::max(peakMiB, residentMiB()); });
+    samplePeakMemory(memory, bench);
     app.ignoredTimers = {&ticker, &memory};
 
     // Each run: start, let the warm-up pass, measure until Finished, then the next run (a reset).
-    int run = 0;
-    int framesMeasured = 0;
-    int stepsDone = 0;
-    qint64 runStartMs = 0;
-    qint64 measuredMs = 0;
-    double startMiB = 0.0;
     QTimer warmup;
     warmup.setSingleShot(true);
     app.ignoredTimers.push_back(&warmup);
-    QObject::connect(&warmup, &QTimer::timeout, [&] {
-        paints.counting = true;
-        app.measuring = true;
-        runStartMs = clock.elapsed();
-        lastTick = runStartMs;
-        lastTickCpuMs = threadCpuMs();
-    });
-    QObject::connect(controller, &msts::ui::SimulationController::progressed, [&] {
-        if (paints.counting)
-            ++framesMeasured;
-    });
-    auto startRun = [&] {
+    const std::function<void()> startRun = [&] {
         controller->reset();
-        if (run == 0)
-            startMiB = residentMiB();
+        if (bench.run == 0)
+            bench.startMiB = residentMiB();
         controller->run();
         warmup.start(static_cast<int>(warmupMs));
     };
-    QObject::connect(controller, &msts::ui::SimulationController::stateChanged, &app, [&](auto state) {
-        if (state != msts::ui::SimulationController::State::Finished)
-            return;
-        if (paints.counting)
-            measuredMs += clock.elapsed() - runStartMs;
-        paints.counting = false;
-        app.measuring = false;
-        warmup.stop();
-        stepsDone = controller->currentStep();
-        // Let the last frame paint, then go on.
-        QTimer::singleShot(100, &app, [&] {
-            if (++run < repeat)
-                startRun();
-            else
-                QApplication::quit();
-        });
-    });
+    connectRunCycle(app, controller, paints, warmup, bench, repeat, startRun);
     ticker.start();
     memory.start();
     QTimer::singleShot(200, &app, startRun); // after the initial fit and layout
     QTimer::singleShot(600000, &app, &QApplication::quit); // a hung run must not hang the benchmark
     app.exec();
     const double endMiB = residentMiB();
-    peakMiB = std::max({peakMiB, endMiB, startMiB});
+    bench.peakMiB = std::max({bench.peakMiB, endMiB, bench.startMiB});
     if (parser.isSet(QStringLiteral("screenshot")))
         window.grab().save(parser.value(QStringLiteral("screenshot")));
 
-    const double seconds = measuredMs / 1000.0;
+    const double seconds = bench.measuredMs / 1000.0;
     const double redrawRate = seconds > 0.0 ? paints.paints / seconds : 0.0;
-    const double p99StallMs = percentile(gapsMs, 0.99);
-    std::printf("msts-studio-bench: %d run(s) of %d steps, %s\n", run, steps,
-                stepsDone == steps ? "all steps done" : "INCOMPLETE");
-    std::printf("measured %.2f s (each run after a %lld ms warm-up): %d map redraws (%.1f per second), %d frames\n",
-                seconds, static_cast<long long>(warmupMs), paints.paints, redrawRate, framesMeasured);
-    std::printf("event-loop stalls: longest %lld ms (the GUI thread computing %.0f ms of it), 99th percentile %.0f ms\n",
-                static_cast<long long>(worstStallMs), worstStallCpuMs, p99StallMs);
-    auto cost = [](const char *name, const EventCost &c) {
-        std::printf("  %-34s %5d x %6.2f ms mean (CPU %5.2f ms), %6.2f ms max\n", name, c.count, c.meanMs(),
-                    c.meanCpuMs(), c.maxMs);
-    };
-    std::printf("GUI thread per event:\n");
-    cost("frame timer (drain, map, charts)", app.frameTimer);
-    cost("window repaint (all widgets)", app.repaint);
-    cost("  map viewport paint", app.mapPaint);
-    cost("  other widget paints", app.otherPaint);
-    std::printf("resident memory: %.1f MiB at the start, %.1f MiB at the end, %.1f MiB peak\n", startMiB, endMiB,
-                peakMiB);
-    if (parser.isSet(QStringLiteral("check"))) {
-        const bool ok = stepsDone == steps && redrawRate >= 30.0 && worstStallMs <= 50;
-        std::printf("targets (all steps, >= 30 redraws/s, stalls <= 50 ms): %s\n", ok ? "met" : "NOT met");
-        return ok ? 0 : 1;
-    }
+    printReport(bench, app, steps, warmupMs, paints.paints, seconds, redrawRate, endMiB);
+    if (parser.isSet(QStringLiteral("check")))
+        return targetsMet(bench, steps, redrawRate) ? 0 : 1;
     return 0;
 }
