@@ -111,10 +111,14 @@ EntityRef ScenarioDocument::addEntity(EntityKind kind, const Vec2 &positionM)
     return ref;
 }
 
-bool ScenarioDocument::removeEntities(const QList<EntityRef> &entities)
+bool ScenarioDocument::removeEntities(const QList<EntityRef> &requested)
 {
+    // A copy, and the undo text made first: callers pass selection(), which is cleared below.
+    const QList<EntityRef> entities = requested;
     if (entities.isEmpty())
         return false;
+    const QString text = entities.size() == 1 ? tr("Delete %1").arg(nameOf(entities.front()))
+                                              : tr("Delete %n items", "", int(entities.size()));
     Scenario s = m_scenario;
     auto removeFrom = [&entities](auto &list, EntityKind kind) {
         for (int i = static_cast<int>(list.size()) - 1; i >= 0; --i)
@@ -127,7 +131,7 @@ bool ScenarioDocument::removeEntities(const QList<EntityRef> &entities)
     if (s.transmitters.empty() || s.receivers.empty() || s.targets.empty())
         return false;
     m_selection.clear();
-    edit(s, entities.size() == 1 ? tr("Delete %1").arg(nameOf(entities.front())) : tr("Delete %n items", "", int(entities.size())));
+    edit(s, text);
     emit selectionChanged();
     return true;
 }

@@ -50,6 +50,7 @@ private slots:
     void fixedReceiverKeepsItsSpeed();
     void deleteKeyRemovesSelection();
     void deleteRefusesTheLastTransmitter();
+    void deletingASelectionNamesWhatWasDeleted();
     void selectionSyncsBothWays();
     void multiSelection();
     void contextMenuActions();
@@ -210,11 +211,24 @@ void TestUiMapEdit::deleteKeyRemovesSelection()
     QCOMPARE(f.item(EntityKind::Receiver, 0)->display().name, QStringLiteral("UAV 2"));
     QVERIFY(f.document.selection().isEmpty());
     QVERIFY(f.scene->selectedItems().isEmpty()); // the remaining item is not left selected
+    QCOMPARE(f.document.undoStack()->undoText(), QStringLiteral("Delete UAV 1"));
 
     f.document.undoStack()->undo();
     QCOMPARE(f.document.count(EntityKind::Receiver), 2);
     QCOMPARE(f.document.nameOf({EntityKind::Receiver, 0}), QStringLiteral("UAV 1"));
     QCOMPARE(f.item(EntityKind::Receiver, 0)->pos(), QPointF(10000.0, -20000.0));
+}
+
+// The undo text is made before the selection (which removeEntities is handed) is cleared: it once
+// read "Undo Delete 0 items".
+void TestUiMapEdit::deletingASelectionNamesWhatWasDeleted()
+{
+    MapFixture f;
+    f.document.addEntity(EntityKind::Target, Vec2(5000.0, 5000.0)); // a second target: one may go
+    f.document.setSelection({{EntityKind::Receiver, 0}, {EntityKind::Target, 0}});
+    QVERIFY(f.document.removeEntities(f.document.selection()));
+    QCOMPARE(f.document.undoStack()->undoText(), QStringLiteral("Delete 2 items"));
+    QVERIFY(f.document.selection().isEmpty());
 }
 
 void TestUiMapEdit::deleteRefusesTheLastTransmitter()
