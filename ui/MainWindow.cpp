@@ -81,6 +81,12 @@ MainWindow::MainWindow(QWidget *parent)
             [this] { m_deleteAction->setEnabled(!m_document->selection().isEmpty()); });
     connect(m_mapScene, &MapScene::statusMessage, this, [this](const QString &m) { showStatus(m, 4000); });
     connect(m_controller, &SimulationController::progressed, this, &MainWindow::onRunProgressed);
+    connect(m_controller, &SimulationController::stateChanged, this, [this] {
+        if (m_controller->state() == SimulationController::State::Finished) // the last step in view
+            m_mapTools->followRun(m_controller->history(), true);
+        else if (m_controller->state() == SimulationController::State::Idle) // reset: the scenario's view
+            QTimer::singleShot(0, m_mapView, &MapView::fitAll);
+    });
     connect(m_controller, &SimulationController::runFailed, this,
             [this](const QString &message) { showErrors(tr("Run failed"), message); });
 

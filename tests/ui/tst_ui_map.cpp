@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 using namespace msts;
 using namespace msts::ui;
@@ -83,6 +84,7 @@ private slots:
     void kmLabels();
     void itemsFollowTheDocument();
     void fitAllContainsEverything();
+    void fitAllReachesAnyExtent();
     void wheelZoomKeepsThePointUnderTheCursor();
     void arrowKeysAndMiddleDragPan();
     void runOverlays();
@@ -194,6 +196,36 @@ void TestUiMap::fitAllContainsEverything()
         QVERIFY(inner.contains(f.view->mapFromScene(toScene(p))));
     for (const Vec2 &p : history.trueTrack(0))
         QVERIFY(inner.contains(f.view->mapFromScene(toScene(p))));
+}
+
+// A lost track's estimate 81,000 km away (a 200000 s run) is still fitted: the zoom and the
+// scene were once capped at 5 km per pixel and 10,000 km; a non-finite estimate leaves the rest
+// fitted.
+void TestUiMap::fitAllReachesAnyExtent()
+{
+    MapFixture f;
+    RunHistory history;
+    history.reset(test::paperScenario());
+    const Vec2 far(8.18e7, -3.0e7);
+    for (int k = 0; k <= 10; ++k) {
+        StepRecord r = fabricatedStep(k);
+        if (k == 10)
+            r.tracks[0].estimate.head<2>() = far;
+        history.append(r);
+    }
+    f.scene->setRunHistory(&history);
+    f.view->fitAll();
+    const QRect inner = f.viewport()->rect().adjusted(10, 10, -10, -10);
+    QVERIFY2(inner.contains(f.view->mapFromScene(toScene(far))), qPrintable(QString::number(f.view->pixelsPerMetre())));
+    QVERIFY(inner.contains(f.view->mapFromScene(toScene(Vec2(0.0, 0.0)))));
+
+    StepRecord lost = fabricatedStep(11);
+    lost.tracks[0].estimate.head<2>() = Vec2(std::numeric_limits<double>::quiet_NaN(), 0.0);
+    history.append(lost);
+    f.scene->refreshRun();
+    f.view->fitAll();
+    QVERIFY(std::isfinite(f.view->pixelsPerMetre()) && f.view->pixelsPerMetre() > 0.0);
+    QVERIFY(inner.contains(f.view->mapFromScene(toScene(Vec2(10000.0, 20000.0))))); // UAV 1's start
 }
 
 void TestUiMap::wheelZoomKeepsThePointUnderTheCursor()

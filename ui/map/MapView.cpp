@@ -1,4 +1,6 @@
 #include "MapView.h"
+#include <QApplication>
+#include <QCursor>
 
 #include "MapCoordinates.h"
 #include "MapRenderer.h"
@@ -90,6 +92,8 @@ void MapView::fitAll()
 void MapView::fitAllWithHeadroom(double fraction)
 {
     QRectF r = m_scene->contentBounds();
+    if (!std::isfinite(r.left()) || !std::isfinite(r.top()) || !std::isfinite(r.width()) || !std::isfinite(r.height()))
+        r = QRectF(); // a non-finite estimate: fit the rest (the platforms)
     if (!r.isNull())
         r.adjust(-fraction * r.width(), -fraction * r.height(), fraction * r.width(), fraction * r.height());
     if (r.isNull())
@@ -100,8 +104,39 @@ void MapView::fitAllWithHeadroom(double fraction)
     const double availableW = std::max(40.0, viewport()->width() - 2 * kFitMarginPx - map::kRulerPx);
     const double availableH = std::max(40.0, viewport()->height() - 2 * kFitMarginPx - map::kRulerPx);
     setScale(std::min(availableW / w, availableH / h));
+    // The scene grows to hold what is fitted (a run can leave the initial +- 10,000 km).
+    const QRectF needed(centre.x() - w, centre.y() - h, 2 * w, 2 * h);
+    if (!sceneRect().contains(needed))
+        m_scene->setSceneRect(sceneRect().united(needed));
     // Centre in the part of the viewport the rulers leave free.
     centerOn(centre - QPointF(map::kRulerPx / 2, -map::kRulerPx / 2) / pixelsPerMetre());
+}
+
+void MapView::followRun(const RunHistory &h, bool last)
+{
+    constexpr double kFollowMarginPx = 40.0; // less than the fit's margin, or every refit would trigger the next
+    constexpr double kFollowHeadroom = 0.15; // of the content's size on every side: refits stay rare
+    if (h.isEmpty() || (!last && m_followClock.isValid() && m_followClock.elapsed() < 500))
+        return;
+    if (underMouse()) {
+        const QPoint cursor = viewport()->mapFromGlobal(QCursor::pos());
+        const QGraphicsItem *hovered = itemAt(cursor);
+        if (QApplication::mouseButtons() != Qt::NoButton ||
+            (hovered && (hovered->flags() & QGraphicsItem::ItemIsSelectable)))
+            return;
+    }
+    m_followClock.start();
+    const QRectF visible = mapToScene(viewport()->rect()).boundingRect();
+    // Far enough inside the edges that a platform's symbol, label and heading arrow stay visible.
+    const double margin = kFollowMarginPx / pixelsPerMetre();
+    const QRectF inner = visible.adjusted(margin, margin, -margin, -margin);
+    bool outside = false;
+    for (const PlatformRecord &p : h.latest().platforms)
+        outside = outside || !inner.contains(MapScene::scenePointFor(p.positionM));
+    for (const TrackRecord &t : h.latest().tracks)
+        outside = outside || !inner.contains(MapScene::scenePointFor(positionOf(t.truth)));
+    if (outside)
+        fitAllWithHeadroom(kFollowHeadroom);
 }
 
 void MapView::showEvent(QShowEvent *event)

@@ -4,10 +4,12 @@
 // in Select mode, the arrow keys), zoom around the cursor with the wheel, "fit all", and the
 // keyboard (Delete removes the selection, Esc returns to Select, +/- zoom). Rubber-band selection
 // is Shift+drag (Ctrl+drag adds to the selection) on empty space.
+#include <QElapsedTimer>
 #include <QGraphicsView>
 #include <QPointF>
 
 namespace msts::ui {
+class RunHistory;
 
 class MapScene;
 
@@ -24,6 +26,11 @@ public:
     // fitAll() with the content grown by `fraction` of its size on every side: a followed run
     // gets room to move into before the next refit.
     void fitAllWithHeadroom(double fraction);
+    // "Follow the Run": refits (with headroom) when a UAV or a target of the history's latest
+    // step is near an edge of the view or out of it. Twice a second at most, except for the run's
+    // `last` step, which must end in view; never while the user holds a mouse button over the map
+    // or hovers one of its items (the map would move under the cursor).
+    void followRun(const RunHistory &history, bool last = false);
     // Zooms by `factor` (> 1: in) around the view centre, or around a viewport point.
     void zoomBy(double factor);
     void zoomAt(const QPointF &viewportPos, double factor);
@@ -34,7 +41,8 @@ public:
     // image without margins, give the target the viewport's aspect ratio (e.g. its size times 2).
     void renderMap(QPainter *painter, const QRectF &target);
 
-    static constexpr double kMinPixelsPerMetre = 1.0 / 5000.0; // 5 km per pixel
+    // Fit All reaches any extent (a diverged estimate 1e5 km away); the wheel stops here too.
+    static constexpr double kMinPixelsPerMetre = 1e-8;         // 100,000 km per pixel
     static constexpr double kMaxPixelsPerMetre = 2.0;          // 0.5 m per pixel
 
 signals:
@@ -62,6 +70,7 @@ private:
     bool m_rubberBandGesture = false;
     QPointF m_lastPanPos;
     bool m_fittedOnce = false;
+    QElapsedTimer m_followClock;
     int m_legendCorner = 0; // kept unless another corner is clearly emptier: no jumping
 };
 

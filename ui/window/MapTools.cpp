@@ -11,12 +11,6 @@
 #include <QToolBar>
 
 namespace msts::ui::window {
-namespace {
-
-constexpr double kFollowMarginPx = 40.0; // less than the fit's margin, or every refit would trigger the next
-constexpr double kFollowHeadroom = 0.15; // of the content's size on every side: refits stay rare
-
-} // namespace
 
 MapTools::MapTools(MapScene *scene, MapView *view, QObject *parent)
     : QObject(parent)
@@ -76,25 +70,10 @@ void MapTools::addTo(QToolBar *bar)
     bar->addWidget(m_sigmaCombo);
 }
 
-void MapTools::followRun(const RunHistory &h)
+void MapTools::followRun(const RunHistory &h, bool last)
 {
-    // Checked twice a second at most: a refit is a jump, not an animation.
-    if (!m_followAction->isChecked() || (m_followClock.isValid() && m_followClock.elapsed() < 500))
-        return;
-    m_followClock.start();
-    if (h.isEmpty())
-        return;
-    const QRectF visible = m_view->mapToScene(m_view->viewport()->rect()).boundingRect();
-    // Far enough inside the edges that a platform's symbol, label and heading arrow stay visible.
-    const double margin = kFollowMarginPx / m_view->pixelsPerMetre();
-    const QRectF inner = visible.adjusted(margin, margin, -margin, -margin);
-    bool outside = false;
-    for (const PlatformRecord &p : h.latest().platforms)
-        outside = outside || !inner.contains(MapScene::scenePointFor(p.positionM));
-    for (const TrackRecord &t : h.latest().tracks)
-        outside = outside || !inner.contains(MapScene::scenePointFor(positionOf(t.truth)));
-    if (outside)
-        m_view->fitAllWithHeadroom(kFollowHeadroom);
+    if (m_followAction->isChecked())
+        m_view->followRun(h, last);
 }
 
 } // namespace msts::ui::window

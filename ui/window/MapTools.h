@@ -1,7 +1,6 @@
 #pragma once
 // The main window's map tools: the edit modes (select, place a transmitter, a UAV, a target), Fit
 // All, following the run, the range ellipses and the size of the covariance ellipse.
-#include <QElapsedTimer>
 #include <QList>
 #include <QObject>
 
@@ -30,9 +29,8 @@ public:
     // The tools, Fit All and the ellipse size.
     void addTo(QToolBar *bar);
 
-    // With "Follow the Run" on: refits the map when a UAV or a target of the latest step is near
-    // an edge of the view or out of it. Checked twice a second at most.
-    void followRun(const RunHistory &history);
+    // With "Follow the Run" on: MapView::followRun.
+    void followRun(const RunHistory &history, bool last = false);
 
 private:
     MapScene *m_scene;
@@ -45,7 +43,6 @@ private:
     QAction *m_followAction = nullptr;
     QAction *m_rangeEllipsesAction = nullptr;
     QComboBox *m_sigmaCombo = nullptr;
-    QElapsedTimer m_followClock;
 };
 
 } // namespace msts::ui::window
