@@ -54,6 +54,9 @@ set_tests_properties(readme_links_detects_broken PROPERTIES
 add_test(NAME studio_help_without_display
   COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM $<TARGET_FILE:msts-studio> --help)
 set_tests_properties(studio_help_without_display PROPERTIES PASS_REGULAR_EXPRESSION "Usage: .*msts-studio.*--run")
+add_test(NAME studio_bench_help_without_display
+  COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM $<TARGET_FILE:msts-studio-bench> --help)
+set_tests_properties(studio_bench_help_without_display PROPERTIES PASS_REGULAR_EXPRESSION "Usage: .*msts-studio-bench.*--steps")
 
 # Not Qt Tests: the fuzz targets' corpus replay (its sources are not named tst_*.cpp).
 add_subdirectory(fuzz)

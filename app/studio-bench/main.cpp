@@ -10,6 +10,7 @@
 // Memory is the resident set at the start of the first run, at the end of the last and at its
 // peak: with --repeat > 1 it shows that a long run's memory does not grow run after run.
 #include "MainWindow.h"
+#include "TextOnlyArguments.h"
 #include "scenario/ScenarioIo.h"
 #include "map/MapView.h"
 #include "run/SimulationController.h"
@@ -278,6 +279,14 @@ bool targetsMet(const BenchState &bench, int steps, double redrawRate)
 
 int main(int argc, char **argv)
 {
+    if (msts::ui::asksOnlyForText(argc, argv)) {
+        QCoreApplication core(argc, argv);
+        QCoreApplication::setApplicationName(QStringLiteral("msts-studio-bench"));
+        QCommandLineParser parser;
+        addBenchOptions(parser);
+        parser.process(core); // prints the text and exits
+        return 0;
+    }
     BenchApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("msts-studio-bench"));
     QCommandLineParser parser;

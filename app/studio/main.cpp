@@ -1,12 +1,11 @@
 // msts-studio: the desktop app. `msts-studio [SCENARIO]` opens a scenario file at start.
 #include "MainWindow.h"
+#include "TextOnlyArguments.h"
 #include "run/SimulationController.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
-
-#include <cstring>
 
 namespace {
 
@@ -30,22 +29,11 @@ QCommandLineOption addOptions(QCommandLineParser &parser)
     return runOption;
 }
 
-// --help and --version are answered without a display: a QApplication needs one, a
-// QCoreApplication does not (so they work over ssh and in scripts).
-bool onlyAsksForText(int argc, char **argv)
-{
-    for (int i = 1; i < argc; ++i)
-        for (const char *option : {"-h", "--help", "--help-all", "-?", "-v", "--version"})
-            if (std::strcmp(argv[i], option) == 0)
-                return true;
-    return false;
-}
-
 } // namespace
 
 int main(int argc, char **argv)
 {
-    if (onlyAsksForText(argc, argv)) {
+    if (msts::ui::asksOnlyForText(argc, argv)) {
         QCoreApplication core(argc, argv);
         describeApplication();
         QCommandLineParser parser;
