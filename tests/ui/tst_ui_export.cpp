@@ -8,7 +8,9 @@
 #include "run/RunDataExport.h"
 #include "run/SimulationController.h"
 #include "sim/Simulation.h"
+#include "window/RememberedFolders.h"
 
+#include <QAction>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -74,6 +76,29 @@ class TestUiExport : public QObject {
 
 private slots:
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); } // no user settings read or written
+
+    // Save As starts at the open file, else in the remembered folder with the scenario's name;
+    // Ctrl+Shift+S is one of its shortcuts.
+    void saveAsStartsWhereDesktopsDo()
+    {
+        using msts::ui::window::saveAsStartPath;
+        QCOMPARE(saveAsStartPath(QStringLiteral("/data/a/paper.msts.json"), QStringLiteral("/elsewhere"),
+                                 QStringLiteral("x")),
+                 QStringLiteral("/data/a/paper.msts.json"));
+        QCOMPARE(saveAsStartPath(QString(), QStringLiteral("/data/b"), QStringLiteral("two targets")),
+                 QStringLiteral("/data/b/two targets.msts.json"));
+        QCOMPARE(saveAsStartPath(QString(), QStringLiteral("/data/b"), QStringLiteral("a/b")),
+                 QStringLiteral("/data/b/a-b.msts.json"));
+        QCOMPARE(saveAsStartPath(QString(), QStringLiteral("/data/b"), QStringLiteral(" ")),
+                 QStringLiteral("/data/b/untitled.msts.json"));
+        MainWindow window;
+        QAction *saveAs = nullptr;
+        for (QAction *a : window.findChildren<QAction *>())
+            if (a->text() == QStringLiteral("Save &As..."))
+                saveAs = a;
+        QVERIFY(saveAs);
+        QVERIFY(saveAs->shortcuts().contains(QKeySequence(QStringLiteral("Ctrl+Shift+S"))));
+    }
 
     void exportRunsOffTheGuiThread()
     {

@@ -10,6 +10,7 @@
 
 #include <QAction>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QMenu>
 #include <QProgressDialog>
 
@@ -44,6 +45,13 @@ ExportActions::ExportActions(const Sources &sources, QWidget *dialogParent)
 
 ExportActions::~ExportActions() = default;
 
+QString ExportActions::exportFolder() const
+{
+    // Where the open scenario lives, until the user has exported somewhere.
+    const QString scenarioFile = m_sources.document ? m_sources.document->filePath() : QString();
+    return lastFolder(kFoldersKey, scenarioFile.isEmpty() ? QString() : QFileInfo(scenarioFile).absolutePath());
+}
+
 bool ExportActions::exportMap(const QString &path, QString *error)
 {
     MapView *view = m_sources.mapView;
@@ -52,7 +60,7 @@ bool ExportActions::exportMap(const QString &path, QString *error)
 
 void ExportActions::exportMapDialog()
 {
-    const QString path = QFileDialog::getSaveFileName(m_dialogParent, tr("Export Map"), lastFolder(kFoldersKey),
+    const QString path = QFileDialog::getSaveFileName(m_dialogParent, tr("Export Map"), exportFolder(),
                                                       tr("PNG image (*.png);;SVG drawing (*.svg)"));
     if (path.isEmpty())
         return;
@@ -65,7 +73,7 @@ void ExportActions::exportMapDialog()
 
 void ExportActions::exportChartDialog(RunChartView *chart)
 {
-    const QString path = QFileDialog::getSaveFileName(m_dialogParent, tr("Export Chart"), lastFolder(kFoldersKey),
+    const QString path = QFileDialog::getSaveFileName(m_dialogParent, tr("Export Chart"), exportFolder(),
                                                       tr("PNG image (*.png);;SVG drawing (*.svg)"));
     if (path.isEmpty())
         return;
@@ -108,8 +116,11 @@ void ExportActions::showProgress()
 
 void ExportActions::exportRunDataDialog()
 {
-    const QString folder = QFileDialog::getSaveFileName(m_dialogParent, tr("Export Run Data (a folder of CSV files)"),
-                                                        lastFolder(kFoldersKey));
+    // A folder chooser (it can make a new folder): an empty one, or an earlier run folder, is
+    // written; anything else is refused, untouched (RunDataExport says why).
+    const QString folder = QFileDialog::getExistingDirectory(
+        m_dialogParent, tr("Export Run Data: choose or make an empty folder for the CSV files"), exportFolder(),
+        QFileDialog::ShowDirsOnly);
     if (folder.isEmpty())
         return;
     if (!exportRunData(folder))

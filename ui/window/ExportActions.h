@@ -57,6 +57,7 @@ signals:
     void failed(const QString &title, const QString &text);
 
 private:
+    QString exportFolder() const; // where the export dialogs start
     void exportMapDialog();
     void exportChartDialog(RunChartView *chart);
     void exportRunDataDialog();

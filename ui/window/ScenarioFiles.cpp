@@ -41,7 +41,11 @@ ScenarioFiles::ScenarioFiles(ScenarioDocument *document, QWidget *dialogParent)
     connect(m_saveAction, &QAction::triggered, this, &ScenarioFiles::save);
 
     m_saveAsAction = new QAction(tr("Save &As..."), this);
-    m_saveAsAction->setShortcut(QKeySequence::SaveAs);
+    // The platform's Save As where it has one, and Ctrl+Shift+S everywhere (some have none).
+    QList<QKeySequence> saveAs = QKeySequence::keyBindings(QKeySequence::SaveAs);
+    if (!saveAs.contains(QKeySequence(QStringLiteral("Ctrl+Shift+S"))))
+        saveAs << QKeySequence(QStringLiteral("Ctrl+Shift+S"));
+    m_saveAsAction->setShortcuts(saveAs);
     connect(m_saveAsAction, &QAction::triggered, this, &ScenarioFiles::saveAsDialog);
 
     m_recentMenu = new QMenu(tr("Open &Recent"), dialogParent);
@@ -117,8 +121,9 @@ bool ScenarioFiles::save()
 
 bool ScenarioFiles::saveAsDialog()
 {
-    QString path =
-        QFileDialog::getSaveFileName(m_dialogParent, tr("Save Scenario"), lastFolder(kFoldersKey), tr(kScenarioFilter));
+    const QString start = saveAsStartPath(m_document->filePath(), lastFolder(kFoldersKey),
+                                          QString::fromStdString(m_document->scenario().name));
+    QString path = QFileDialog::getSaveFileName(m_dialogParent, tr("Save Scenario"), start, tr(kScenarioFilter));
     if (path.isEmpty())
         return false;
     if (!path.endsWith(QStringLiteral(".json")))
