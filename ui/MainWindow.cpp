@@ -11,6 +11,7 @@
 #include "panels/ScenarioTreePanel.h"
 #include "run/SimulationController.h"
 #include "window/ExportActions.h"
+#include "window/FieldUndo.h"
 #include "window/MapTools.h"
 #include "window/RunControls.h"
 #include "window/RunStatusBar.h"
@@ -127,6 +128,7 @@ void MainWindow::createActions()
     m_redoAction = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
     m_redoAction->setShortcut(QKeySequence::Redo);
     m_redoAction->setIcon(QIcon::fromTheme(QStringLiteral("edit-redo")));
+    new window::FieldUndo(this, m_document); // Ctrl+Z in a Properties field undoes the document too
 
     m_deleteAction = new QAction(QIcon::fromTheme(QStringLiteral("edit-delete")), tr("&Delete"), this);
     m_deleteAction->setShortcut(QKeySequence::Delete);

@@ -3,6 +3,7 @@
 // runToFolder writes for the step the view shows; a cancelled export leaves nothing behind.
 #include "MainWindow.h"
 #include "OutputFiles.h"
+#include "ScenarioDocument.h"
 #include "UiTestSupport.h"
 #include "output/RunToFolder.h"
 #include "run/RunDataExport.h"
@@ -12,6 +13,7 @@
 
 #include <QAction>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QJsonDocument>
@@ -24,6 +26,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QThread>
+#include <QUndoStack>
 
 using msts::Scenario;
 using msts::ui::MainWindow;
@@ -76,6 +79,41 @@ class TestUiExport : public QObject {
 
 private slots:
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); } // no user settings read or written
+
+    // Ctrl+Z while a field has the focus commits the field and undoes the document: the edit
+    // typed there is taken back, and the history steps as from anywhere else.
+    void undoFromAFocusedField()
+    {
+        MainWindow window;
+        window.setInteractive(false);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto *standoff = window.findChild<QDoubleSpinBox *>(QStringLiteral("policy.standoff_m"));
+        QVERIFY(standoff);
+        const double before = window.document()->scenario().policy.standoffM;
+        const int index = window.document()->undoStack()->index();
+        window.activateWindow();
+        standoff->setFocus();
+        QTRY_VERIFY(standoff->hasFocus());
+        standoff->selectAll();
+        QTest::keyClicks(standoff, QStringLiteral("2.5"));
+        QTest::keyClick(standoff, Qt::Key_Tab); // committed
+        QCOMPARE(window.document()->scenario().policy.standoffM, 2500.0);
+        standoff->setFocus();
+        QTRY_VERIFY(standoff->hasFocus());
+        QTest::keyClick(standoff, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(window.document()->scenario().policy.standoffM, before);
+        QCOMPARE(window.document()->undoStack()->index(), index);
+        QVERIFY(!standoff->hasFocus());
+        // Typed and not yet committed, then Ctrl+Z: the typing is taken back too.
+        standoff->setFocus();
+        QTRY_VERIFY(standoff->hasFocus());
+        standoff->selectAll();
+        QTest::keyClicks(standoff, QStringLiteral("3"));
+        QTest::keyClick(standoff, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(window.document()->scenario().policy.standoffM, before);
+        QCOMPARE(standoff->value(), before / 1000.0);
+    }
 
     // Save As starts at the open file, else in the remembered folder with the scenario's name;
     // Ctrl+Shift+S is one of its shortcuts.
