@@ -5,10 +5,13 @@
 #include "TestSupport.h"
 #include "panels/PolicyPanel.h"
 #include "panels/PropertyEditor.h"
+#include "panels/SchemaFields.h"
 #include "scenario/ScenarioSchema.h"
 
 #include <QAbstractSpinBox>
 #include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
 
@@ -69,6 +72,7 @@ class TestUiSchemaFields : public QObject {
     Q_OBJECT
 private slots:
     void boundsAndTooltipsAreTheSchemas();
+    void outOfRangeInputIsSaidAndRefused();
 };
 
 void TestUiSchemaFields::boundsAndTooltipsAreTheSchemas()
@@ -107,6 +111,54 @@ void TestUiSchemaFields::boundsAndTooltipsAreTheSchemas()
         }
     }
     QVERIFY2(checked >= 35, qPrintable(QString::number(checked))); // every number row of the panels
+}
+
+// Typing a value outside the field's range is allowed and said while typing ("-50" used to show
+// "-0", 999999999999 W was cut to 999999999); leaving the field refuses it in words and keeps the
+// value, and the valid values named are the schema's.
+void TestUiSchemaFields::outOfRangeInputIsSaidAndRefused()
+{
+    using panels::NumberSpinBox;
+    std::unique_ptr<NumberSpinBox> speed(
+        panels::makeNumber(scenariofile::schemaField(SchemaObject::Receiver, "speed_mps"), 1,
+                           panels::Shown{QStringLiteral("m/s"), 0, 1e4}));
+    speed->setValue(113.0);
+    QSignalSpy rejected(speed.get(), &NumberSpinBox::inputRejected);
+    speed->show();
+    QVERIFY(QTest::qWaitForWindowExposed(speed.get()));
+    speed->setFocus();
+    speed->selectAll();
+    QTest::keyClicks(speed.get(), QStringLiteral("-50"));
+    QVERIFY2(speed->text().startsWith(QStringLiteral("-50")), qPrintable(speed->text()));
+    QVERIFY(!speed->styleSheet().isEmpty()); // marked while typing
+    QTest::keyClick(speed.get(), Qt::Key_Return);
+    QCOMPARE(speed->value(), 113.0);
+    QCOMPARE(rejected.count(), 1);
+    QVERIFY2(speed->rejection().contains(QStringLiteral("(0, 1000] m/s")), qPrintable(speed->rejection()));
+    QVERIFY(speed->rejection().contains(QStringLiteral("stays 113")));
+
+    std::unique_ptr<NumberSpinBox> power(panels::makeNumber(
+        scenariofile::schemaField(SchemaObject::Transmitter, "avg_power_w"), 2, panels::Shown{QStringLiteral("W"), 0}));
+    power->setValue(15.0);
+    QSignalSpy refused(power.get(), &NumberSpinBox::inputRejected);
+    power->show();
+    QVERIFY(QTest::qWaitForWindowExposed(power.get()));
+    power->setFocus();
+    power->selectAll();
+    QTest::keyClicks(power.get(), QStringLiteral("999999999999"));
+    QVERIFY2(power->text().startsWith(QStringLiteral("999999999999")), qPrintable(power->text()));
+    power->clearFocus(); // clicking away: refused in words, not dropped
+    QCOMPARE(power->value(), 15.0);
+    QCOMPARE(refused.count(), 1);
+    QVERIFY2(power->rejection().contains(QStringLiteral("999999999999")), qPrintable(power->rejection()));
+
+    // In range: accepted, nothing said.
+    power->setFocus();
+    power->selectAll();
+    QTest::keyClicks(power.get(), QStringLiteral("20"));
+    QTest::keyClick(power.get(), Qt::Key_Return);
+    QCOMPARE(power->value(), 20.0);
+    QCOMPARE(refused.count(), 1);
 }
 
 QTEST_MAIN(TestUiSchemaFields)

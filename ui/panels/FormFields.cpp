@@ -1,6 +1,9 @@
 #include "FormFields.h"
 
+#include <QKeyEvent>
+#include <QLineEdit>
 #include <QRegularExpression>
+#include <QToolTip>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -12,6 +15,7 @@ NumberSpinBox::NumberSpinBox(QWidget *parent)
     : QDoubleSpinBox(parent)
 {
     setFocusPolicy(Qt::StrongFocus);
+    connect(lineEdit(), &QLineEdit::textEdited, this, &NumberSpinBox::hintWhileTyping);
     // A spin box's policy (Minimum) would keep it at its size hint, as wide as its range's
     // extreme: Preferred lets a narrow dock shrink it to minimumSizeHint.
     setSizePolicy(QSizePolicy::Preferred, sizePolicy().verticalPolicy());
@@ -56,9 +60,89 @@ double NumberSpinBox::valueFromText(const QString &text) const
     return ok ? value : QDoubleSpinBox::valueFromText(text);
 }
 
+std::optional<double> NumberSpinBox::typedNumber(const QString &text) const
+{
+    const QString core = stripped(text);
+    bool ok = false;
+    double value = locale().toDouble(core, &ok);
+    if (!ok)
+        value = QLocale::c().toDouble(core, &ok);
+    if (!ok || !std::isfinite(value))
+        return std::nullopt;
+    return value;
+}
+
+bool NumberSpinBox::outOfRange(const QString &text) const
+{
+    const std::optional<double> v = typedNumber(text);
+    return v && (*v < minimum() || *v > maximum());
+}
+
+QString NumberSpinBox::validText() const
+{
+    if (!m_validText.isEmpty())
+        return m_validText;
+    return QStringLiteral("[%1, %2]").arg(textFromValue(minimum()), textFromValue(maximum())) +
+           (suffix().trimmed().isEmpty() ? QString() : QLatin1Char(' ') + suffix().trimmed());
+}
+
+void NumberSpinBox::hintWhileTyping(const QString &text)
+{
+    if (outOfRange(text)) {
+        setStyleSheet(QStringLiteral("QDoubleSpinBox { border: 1px solid #c62828; }"));
+        QToolTip::showText(mapToGlobal(QPoint(0, height())), tr("Valid: %1").arg(validText()), this);
+    } else if (!styleSheet().isEmpty()) {
+        setStyleSheet(QString());
+        QToolTip::hideText();
+    }
+}
+
+void NumberSpinBox::refuseOutOfRange()
+{
+    const QString typed = lineEdit()->text();
+    if (!outOfRange(typed))
+        return;
+    // Back to the value before the typing began (the digits typed on the way, e.g. 999999999 of
+    // 999999999999, were in range and taken as typed): said, not silently.
+    if (value() != m_valueBeforeTyping)
+        setValue(m_valueBeforeTyping);
+    m_rejection = tr("%1 is outside the valid values %2: the value stays %3")
+                      .arg(stripped(typed), validText(), textFromValue(value()) + suffix());
+    setStyleSheet(QString());
+    lineEdit()->setText(textFromValue(value()) + suffix());
+    QToolTip::showText(mapToGlobal(QPoint(0, height())), m_rejection, this, QRect(), 6000);
+    emit inputRejected(m_rejection);
+}
+
+void NumberSpinBox::focusInEvent(QFocusEvent *event)
+{
+    m_valueBeforeTyping = value();
+    QDoubleSpinBox::focusInEvent(event);
+}
+
+void NumberSpinBox::focusOutEvent(QFocusEvent *event)
+{
+    refuseOutOfRange();
+    QDoubleSpinBox::focusOutEvent(event);
+}
+
+void NumberSpinBox::keyPressEvent(QKeyEvent *event)
+{
+    const bool enter = event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter;
+    if (enter)
+        refuseOutOfRange();
+    QDoubleSpinBox::keyPressEvent(event);
+    if (enter)
+        m_valueBeforeTyping = value(); // the next typing starts from here
+}
+
 QValidator::State NumberSpinBox::validate(QString &text, int &pos) const
 {
     const QValidator::State base = QDoubleSpinBox::validate(text, pos);
+    // A number outside the range may be typed (and is said to be outside, then refused):
+    // rejecting its keystrokes would cut "999999999999" to the range's digits without a word.
+    if (outOfRange(text))
+        return QValidator::Intermediate;
     const QString core = stripped(text);
     if (base != QValidator::Invalid || !core.contains(QLatin1Char('e'), Qt::CaseInsensitive))
         return base;

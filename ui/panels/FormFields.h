@@ -7,6 +7,8 @@
 #include <QSpinBox>
 #include <QString>
 
+#include <optional>
+
 class QWheelEvent;
 
 namespace msts::ui::panels {
@@ -27,11 +29,35 @@ public:
     // usual values are short. The layout still gives the field all the width there is.
     QSize minimumSizeHint() const override;
 
+    // The valid values in words ("(0, 1000] m/s"), said beside the field while the user types a
+    // number outside them, and when such a number is left: the field then keeps its value and
+    // says so (inputRejected), never cutting or dropping the input silently. Default: the range.
+    void setValidText(const QString &text) { m_validText = text; }
+    QString validText() const;
+    // The last refusal's words; empty until one.
+    QString rejection() const { return m_rejection; }
+
+signals:
+    void inputRejected(const QString &message);
+
 protected:
     void wheelEvent(QWheelEvent *event) override;
+    void focusInEvent(QFocusEvent *event) override;
+    void focusOutEvent(QFocusEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override;
 
 private:
     QString stripped(const QString &text) const;
+    // The number the text says, when it says one (in the locale's or the C form).
+    std::optional<double> typedNumber(const QString &text) const;
+    bool outOfRange(const QString &text) const;
+    void hintWhileTyping(const QString &text);
+    // When the text is a number outside the range: says so and leaves the value as it was.
+    void refuseOutOfRange();
+
+    QString m_validText;
+    double m_valueBeforeTyping = 0.0;
+    QString m_rejection;
 };
 
 class IntegerSpinBox : public QSpinBox {

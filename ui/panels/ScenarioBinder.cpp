@@ -76,6 +76,8 @@ void ScenarioBinder::bindNumber(NumberSpinBox *box, const QString &label,
         commit(s, label, box);
     });
     connect(box, &QAbstractSpinBox::editingFinished, this, [this] { m_document->finishEditBurst(); });
+    connect(box, &NumberSpinBox::inputRejected, this,
+            [this, label, box](const QString &message) { m_message->refuse(label, {message}, box); });
 }
 
 void ScenarioBinder::bindNumber(NumberSpinBox *box, const QString &label, std::function<double *(Scenario &)> field,

@@ -42,7 +42,9 @@ NumberSpinBox *makeNumber(const FieldSchema &field, int decimals, const Shown &s
 {
     const double lo = std::isfinite(field.range.lo) ? shownValue(field.range.lo, shown) : -shown.limit;
     const double hi = std::isfinite(field.range.hi) ? shownValue(field.range.hi, shown) : shown.limit;
-    return makeNumber(lo, hi, decimals, shown.unit, step);
+    NumberSpinBox *box = makeNumber(lo, hi, decimals, shown.unit, step);
+    box->setValidText(validText(field, shown));
+    return box;
 }
 
 IntegerSpinBox *makeInteger(const FieldSchema &field, const QString &suffix)
