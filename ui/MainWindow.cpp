@@ -16,6 +16,7 @@
 #include "window/RunControls.h"
 #include "window/RunStatusBar.h"
 #include "window/ScenarioFiles.h"
+#include "window/ShortcutSheet.h"
 
 #include <QAction>
 #include <QCloseEvent>
@@ -92,6 +93,7 @@ MainWindow::MainWindow(QWidget *parent)
             [this](const QString &message) { showErrors(tr("Run failed"), message); });
 
     m_document->reset(window::ScenarioFiles::defaultScenario());
+    m_defaultLayout = saveState(); // before the user's is restored: View > Reset Layout
     readSettings();
     m_status->refresh();
     QTimer::singleShot(0, m_mapView, &MapView::fitAll);
@@ -147,6 +149,12 @@ void MainWindow::createActions()
 
     m_aboutAction = new QAction(tr("&About MSTS Studio"), this);
     connect(m_aboutAction, &QAction::triggered, this, &MainWindow::about);
+    m_shortcutsAction = new QAction(tr("&Keyboard Shortcuts"), this);
+    m_shortcutsAction->setShortcut(QKeySequence::HelpContents);
+    connect(m_shortcutsAction, &QAction::triggered, this, [this] { window::showShortcutSheet(this); });
+    m_resetLayoutAction = new QAction(tr("Reset &Layout"), this);
+    m_resetLayoutAction->setToolTip(tr("Every dock and toolbar back where it starts, at its first size"));
+    connect(m_resetLayoutAction, &QAction::triggered, this, &MainWindow::resetLayout);
 }
 
 void MainWindow::createMenus()
@@ -177,12 +185,14 @@ void MainWindow::createMenus()
     m_viewMenu->addAction(m_mapTools->followAction());
     m_viewMenu->addAction(m_mapTools->rangeEllipsesAction());
     m_viewMenu->addAction(m_logScaleAction);
+    m_viewMenu->addAction(m_resetLayoutAction);
     m_viewMenu->addSeparator();
 
     QMenu *sim = menuBar()->addMenu(tr("&Simulation"));
     sim->addActions(m_runControls->actions());
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(m_shortcutsAction);
     help->addAction(m_aboutAction);
 }
 
@@ -192,7 +202,19 @@ void MainWindow::createToolBars()
     fileBar->setObjectName(QStringLiteral("fileToolBar"));
     fileBar->addActions({m_files->newAction(), m_files->openAction(), m_files->saveAction()});
     fileBar->addSeparator();
-    fileBar->addActions({m_undoAction, m_redoAction});
+    // On the toolbar Undo and Redo keep their short names (their tooltips say what they undo):
+    // the stack's actions rename themselves after every edit, which shifted the whole toolbar.
+    for (const auto &[action, name] : {std::pair{m_undoAction, tr("Undo")}, std::pair{m_redoAction, tr("Redo")}}) {
+        auto *steady = new QAction(action->icon(), name, this);
+        steady->setEnabled(action->isEnabled());
+        steady->setToolTip(action->text());
+        connect(steady, &QAction::triggered, action, &QAction::trigger);
+        connect(action, &QAction::changed, steady, [steady, action] {
+            steady->setEnabled(action->isEnabled());
+            steady->setToolTip(action->text());
+        });
+        fileBar->addAction(steady);
+    }
 
     QToolBar *editBar = addToolBar(tr("Map"));
     editBar->setObjectName(QStringLiteral("mapToolBar"));
@@ -290,6 +312,16 @@ void MainWindow::updateTitle()
     const QString shown = path.isEmpty() ? tr("untitled.msts.json") : QFileInfo(path).fileName();
     setWindowTitle(QStringLiteral("%1[*] — MSTS Studio").arg(shown));
     setWindowModified(m_document->isModified());
+}
+
+void MainWindow::resetLayout()
+{
+    restoreState(m_defaultLayout);
+    for (QDockWidget *dock : findChildren<QDockWidget *>()) {
+        dock->setFloating(false);
+        dock->show();
+    }
+    QTimer::singleShot(0, this, m_defaultDockSizes); // once the docks are back in place
 }
 
 void MainWindow::about()

@@ -6,6 +6,7 @@
 // the status bar; this class lays them out in menus, tool bars and docks.
 #include "ScenarioDocument.h"
 
+#include <QByteArray>
 #include <QMainWindow>
 #include <QString>
 
@@ -76,6 +77,7 @@ private:
     void writeSettings();
 
     void about();
+    void resetLayout();
     void updateTitle();
     void onScenarioChanged();
     void onRunProgressed();
@@ -103,6 +105,9 @@ private:
     QAction *m_deleteAction = nullptr;
     QAction *m_logScaleAction = nullptr;
     QAction *m_aboutAction = nullptr;
+    QAction *m_shortcutsAction = nullptr;
+    QAction *m_resetLayoutAction = nullptr;
+    QByteArray m_defaultLayout; // the docks and toolbars as built, for View > Reset Layout
     QMenu *m_viewMenu = nullptr;
     std::function<void()> m_defaultDockSizes;
     bool m_interactive = true;
