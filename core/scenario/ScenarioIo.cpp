@@ -11,6 +11,7 @@
 #include "scenario/ScenarioOverrides.h"
 #include "scenario/ScenarioReader.h"
 #include "scenario/ScenarioSchema.h"
+#include "scenario/ScenarioValidator.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -268,9 +269,9 @@ ScenarioLoadResult loadScenarioFile(const std::string &path, const PolicyNames &
 
 std::vector<ScenarioError> validateScenario(const Scenario &scenario, const PolicyNames &policies)
 {
-    // The reader's checks on the scenario's values as JSON, without writing text and scanning it:
-    // the same rules as a file's, so the same messages (with no line: there is no file).
-    const ReadScenario read = readScenario(scenarioToJson(scenario), scenario.name, policies);
+    // The model's values checked directly (ScenarioValidator): the same rules as a file's, so the
+    // same messages (with no line: there is no file).
+    const ScenarioIssues read = checkScenario(scenario, policies);
     std::vector<ScenarioError> errors;
     for (const Issue &issue : read.issues)
         errors.push_back({"scenario: " + issue.path + ": " + issue.message, issue.path, 0});

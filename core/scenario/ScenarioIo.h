@@ -49,7 +49,8 @@ ScenarioLoadResult loadScenarioFile(const std::string &path, const PolicyNames &
                                     const std::vector<std::string> &overrides = {});
 
 // The errors parseScenario would report for this scenario once saved (empty when it is valid),
-// found without writing it as text; for scenarios built in code or edited in the user interface.
+// checked on its values directly, without JSON or text (ScenarioValidator); for scenarios built
+// in code or edited in the user interface.
 // Messages start with "scenario: " and the key path, e.g.
 //   "scenario: receivers[1].speed_mps: must be in (0, 1000] (got -3)"
 std::vector<ScenarioError> validateScenario(const Scenario &scenario, const PolicyNames &policies);
