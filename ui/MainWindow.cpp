@@ -86,9 +86,11 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_controller, &SimulationController::stateChanged, this, [this] {
         if (m_controller->state() == SimulationController::State::Finished) // the last step in view
             m_mapTools->followRun(m_controller->history(), true);
-        else if (m_controller->state() == SimulationController::State::Idle) // reset: the scenario's view
-            QTimer::singleShot(0, m_mapView, &MapView::fitAll);
     });
+    // Reset restores the scenario's view. Not on every return to Idle: an edit after a run resets
+    // it too, and the map must not jump while the user drags an item.
+    connect(m_runControls->resetAction(), &QAction::triggered, this,
+            [this] { QTimer::singleShot(0, m_mapView, &MapView::fitAll); });
     connect(m_controller, &SimulationController::runFailed, this,
             [this](const QString &message) { showErrors(tr("Run failed"), message); });
 

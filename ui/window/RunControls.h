@@ -21,6 +21,7 @@ public:
     explicit RunControls(SimulationController *controller, QObject *parent = nullptr);
 
     QList<QAction *> actions() const { return {m_runAction, m_pauseAction, m_stepAction, m_resetAction}; }
+    QAction *resetAction() const { return m_resetAction; }
     // The actions, with their text, and the speed choice.
     void addTo(QToolBar *bar);
 
