@@ -108,8 +108,7 @@ void RunStatusBar::refresh()
         h.health().size() != h.latest().tracks.size()) {
         m_errorLabel->setText(QString());
         m_errorLabel->setToolTip(QString());
-        m_errorLabel->setStyleSheet(QString());
-        m_errorLabel->setProperty("trackState", QVariant());
+        showTrackState(TrackState::Tracking);
         return;
     }
     // The worst target's health, coloured when it is not tracking; every target's in the tooltip.
@@ -123,7 +122,7 @@ void RunStatusBar::refresh()
     const bool several = tracks.size() > 1;
     m_errorLabel->setText(trackHealthText(several ? nameOf(worst) : QString(), health[worst], tracks[worst]));
     QStringList lines;
-    for (std::size_t t = 0; t < tracks.size() && t < health.size(); ++t)
+    for (std::size_t t = 0; t < tracks.size(); ++t)
         lines << trackHealthText(nameOf(t), health[t], tracks[t]).toHtmlEscaped();
     lines << tr("Diverged: the position error exceeded %1 (metrics.divergence_m). Filter overconfident: the "
                 "mean NEES of the last %2 steps is above its 99% band [%3, %4].")
@@ -133,8 +132,16 @@ void RunStatusBar::refresh()
                  .arg(TrackHealth::neesBandHigh(), 0, 'f', 2)
                  .toHtmlEscaped();
     m_errorLabel->setToolTip(lines.join(QStringLiteral("<br>")));
-    const TrackState state = health[worst].state();
-    m_errorLabel->setProperty("trackState", trackStateName(state));
+    showTrackState(health[worst].state());
+}
+
+void RunStatusBar::showTrackState(TrackState state)
+{
+    // refresh() runs at every frame of a run: the style sheet (which restyles the label) is set
+    // only when the state it shows changes.
+    if (state == m_shownState)
+        return;
+    m_shownState = state;
     const QColor colour = state == TrackState::Diverged ? map::style::diverged() : map::style::overconfident();
     m_errorLabel->setStyleSheet(state == TrackState::Tracking
                                     ? QString()

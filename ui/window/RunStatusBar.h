@@ -2,6 +2,8 @@
 // The main window's status bar fields: the map cursor's position, and the run's error, policy
 // compute time, rate, time and progress. Brought up to date by refresh() (at each frame of a run
 // and after every edit) and on every state change of the controller.
+#include "sim/TrackHealth.h"
+
 #include <QObject>
 #include <QString>
 
@@ -14,11 +16,6 @@ class MapView;
 class ScenarioDocument;
 class SimulationController;
 } // namespace msts::ui
-
-namespace msts {
-class TrackHealth;
-struct TrackRecord;
-} // namespace msts
 
 namespace msts::ui::window {
 
@@ -40,6 +37,8 @@ public:
     void refresh();
 
 private:
+    void showTrackState(TrackState state);
+
     const ScenarioDocument *m_document;
     const SimulationController *m_controller;
     QProgressBar *m_progress = nullptr;
@@ -48,6 +47,7 @@ private:
     QLabel *m_computeLabel = nullptr;
     QLabel *m_errorLabel = nullptr;
     QLabel *m_cursorLabel = nullptr;
+    TrackState m_shownState = TrackState::Tracking;
 };
 
 } // namespace msts::ui::window
