@@ -15,13 +15,22 @@ inline QByteArray readAll(const QString &path)
     return f.readAll();
 }
 
-// The CSV without its last column (summary.csv's mean_compute_us, which measures the machine).
-inline QByteArray withoutLastColumn(const QByteArray &csv)
+// The CSV without its column `name` (summary.csv's mean_compute_us, which measures the machine).
+// The cells must not hold quoted commas (the tests' policy and target names have none).
+inline QByteArray withoutColumn(const QByteArray &csv, const QByteArray &name)
 {
     QByteArray out;
-    for (const QByteArray &line : csv.split('\n'))
-        if (!line.isEmpty())
-            out += line.left(line.lastIndexOf(',')) + '\n';
+    qsizetype column = -1;
+    for (const QByteArray &line : csv.split('\n')) {
+        if (line.isEmpty())
+            continue;
+        QList<QByteArray> cells = line.split(',');
+        if (column < 0)
+            column = cells.indexOf(name);
+        if (column >= 0 && column < cells.size())
+            cells.removeAt(column);
+        out += cells.join(',') + '\n';
+    }
     return out;
 }
 

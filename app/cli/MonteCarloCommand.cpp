@@ -123,16 +123,16 @@ int writeStudy(const Scenario &scenario, const MonteCarloOptions &options, bool 
 
 std::string monteCarloSummaryTable(const MonteCarloSummary &summary)
 {
-    std::string text = format("%-8s %-16s %6s %11s %23s %12s %10s %10s %8s %9s %17s %11s\n", "policy", "target", "runs",
-                              "RMSE (m)", "95% CI (m)", "RMSE (m/s)", "median (m)", "p95 (m)", "diverged",
-                              "mean NEES", "95% band", "compute us");
+    std::string text = format("%-8s %-16s %6s %11s %23s %12s %10s %10s %8s %9s %17s %13s %11s\n", "policy", "target",
+                              "runs", "RMSE (m)", "95% CI (m)", "RMSE (m/s)", "median (m)", "p95 (m)", "diverged",
+                              "mean NEES", "95% band", "steps in band", "compute us");
     for (const MonteCarloSummaryRow &r : summary.rows) {
         const std::string ci = r.hasInterval ? format("[%.2f, %.2f]", r.positionRmseLowM, r.positionRmseHighM) : "-";
         const std::string band = format("[%.3f, %.3f]", r.neesBandLow, r.neesBandHigh);
-        text += format("%-8s %-16s %6lld %11.2f %23s %12.3f %10.2f %10.2f %8lld %9.3f %17s %11.1f\n", r.policy.c_str(),
-                       r.target.c_str(), static_cast<long long>(r.runs), r.positionRmseM, ci.c_str(), r.velocityRmseMps,
-                       r.positionMedianM, r.positionP95M, static_cast<long long>(r.diverged), r.meanNees, band.c_str(),
-                       r.meanComputeUs);
+        text += format("%-8s %-16s %6lld %11.2f %23s %12.3f %10.2f %10.2f %8lld %9.3f %17s %12.1f%% %11.1f\n",
+                       r.policy.c_str(), r.target.c_str(), static_cast<long long>(r.runs), r.positionRmseM, ci.c_str(),
+                       r.velocityRmseMps, r.positionMedianM, r.positionP95M, static_cast<long long>(r.diverged),
+                       r.meanNees, band.c_str(), 100.0 * r.neesStepsInBand, r.meanComputeUs);
     }
     return text;
 }
@@ -146,17 +146,18 @@ std::string monteCarloHelp()
            "whatever the thread count (FORMATS.md \"Monte Carlo output\"). DIR receives\n"
            "summary.csv (per policy and target: RMSEs with 95% intervals, median and 95th\n"
            "percentile of the per-run RMSE, diverged runs, mean NEES with its 95% chi-square band,\n"
-           "policy compute time), per_step.csv (per step: RMSEs, mean NEES, PCRLB) and run.json.\n\n"
+           "policy compute time, the fraction of steps whose mean NEES is in its band),\n"
+           "per_step.csv (per step: RMSEs, mean NEES and its band, PCRLB) and run.json.\n\n"
            "With --shard I/N only the blocks of shard I run (block b belongs to shard b mod N) and\n"
            "DIR receives the shard's sums (blocks.csv, runs.csv, run.json); 'msts merge' combines\n"
            "the N shard folders into the same files an unsharded run gives.\n\n"
            "Progress goes to stderr (a bar on a terminal, else a line at every 10%). Ctrl-C stops\n"
            "within a second and leaves no output folder. The folder appears only when complete.\n"
            "An existing DIR is replaced only when it is empty or an earlier study or shard folder\n"
-           "holding nothing but its files; anything else is refused (exit 2) before the runs start.\n\n"
-        + optionsHelp(monteCarloOptions())
-        + "\nExit codes: 0 success, 1 runtime failure, 2 bad usage, invalid scenario or a DIR in the\n"
-          "way, 130 interrupted (Ctrl-C; 143 for SIGTERM).\n";
+           "holding nothing but its files; anything else is refused (exit 2) before the runs start.\n\n" +
+           optionsHelp(monteCarloOptions()) +
+           "\nExit codes: 0 success, 1 runtime failure, 2 bad usage, invalid scenario or a DIR in the\n"
+           "way, 130 interrupted (Ctrl-C; 143 for SIGTERM).\n";
 }
 
 int monteCarloCommand(const std::vector<std::string> &arguments)

@@ -25,8 +25,10 @@ const char *const MonteCarloFiles::kStudyFormat = "msts-montecarlo";
 const char *const MonteCarloFiles::kShardFormat = "msts-montecarlo-shard";
 const char *const MonteCarloFiles::kSummaryHeader =
     "policy,target,runs,pos_rmse_m,pos_rmse_ci_low_m,pos_rmse_ci_high_m,vel_rmse_mps,vel_rmse_ci_low_mps,"
-    "vel_rmse_ci_high_mps,pos_median_m,pos_p95_m,diverged,mean_nees,nees_band_low,nees_band_high,mean_compute_us\n";
-const char *const MonteCarloFiles::kPerStepHeader = "policy,target,step,time_s,pos_rmse_m,vel_rmse_mps,mean_nees,pcrlb_pos_m\n";
+    "vel_rmse_ci_high_mps,pos_median_m,pos_p95_m,diverged,mean_nees,nees_band_low,nees_band_high,mean_compute_us,nees_"
+    "steps_in_band\n";
+const char *const MonteCarloFiles::kPerStepHeader =
+    "policy,target,step,time_s,pos_rmse_m,vel_rmse_mps,mean_nees,pcrlb_pos_m,nees_band_low,nees_band_high\n";
 const char *const MonteCarloFiles::kBlocksHeader =
     "block,policy,target,step,sum_pos_err_sq_m2,sum_vel_err_sq_m2ps2,sum_nees,sum_pcrlb_pos_sq_m2\n";
 const char *const MonteCarloFiles::kRunsHeader =
@@ -150,7 +152,8 @@ std::string monteCarloSummaryCsv(const MonteCarloSummary &summary, std::vector<s
             .number(s.meanNees)
             .number(s.neesBandLow)
             .number(s.neesBandHigh)
-            .number(s.meanComputeUs);
+            .number(s.meanComputeUs)
+            .number(s.neesStepsInBand);
         row.end();
     }
     return out;
@@ -175,7 +178,9 @@ std::string monteCarloPerStepCsv(const MonteCarloData &data, const MonteCarloSum
                     .number(s.positionRmseM)
                     .number(s.velocityRmseMps)
                     .number(s.meanNees)
-                    .number(s.pcrlbPositionM);
+                    .number(s.pcrlbPositionM)
+                    .number(s.neesBandLow)
+                    .number(s.neesBandHigh);
                 row.end();
             }
     return out;

@@ -344,6 +344,10 @@ MonteCarloSummary summarizeMonteCarlo(const MonteCarloData &data)
     const std::int64_t N = data.runs;
     const double runs = static_cast<double>(N);
     const NeesBand band = neesBand95(N * K);
+    const NeesBand stepBand = neesBand95(N);
+    const std::size_t size = data.blockSize();
+    const std::vector<MonteCarloStepSums> &total = data.totals;
+    const auto stepMeanNees = [&](std::size_t i) { return i < total.size() ? total[i].nees / runs : std::nan(""); };
 
     summary.divergedRuns.assign(P, 0);
     for (int p = 0; p < P; ++p) {
@@ -382,20 +386,26 @@ MonteCarloSummary summarizeMonteCarlo(const MonteCarloData &data)
             row.neesBandLow = band.low;
             row.neesBandHigh = band.high;
             row.meanComputeUs = meanComputeUs;
+            int stepsInBand = 0;
+            for (int k = 1; k <= K; ++k) {
+                const double meanNees = stepMeanNees(data.sumIndex(p, t, k));
+                stepsInBand += meanNees >= stepBand.low && meanNees <= stepBand.high; // false for NaN
+            }
+            row.neesStepsInBand = K > 0 ? static_cast<double>(stepsInBand) / K : std::nan("");
             summary.rows.push_back(row);
         }
         summary.divergedRuns[p] = std::count(anyDiverged.begin(), anyDiverged.end(), 1);
     }
 
     // Per step: the totals, which addBlock() formed in block order.
-    const std::size_t size = data.blockSize();
-    const std::vector<MonteCarloStepSums> &total = data.totals;
     summary.steps.resize(size);
     for (std::size_t i = 0; i < size && i < total.size(); ++i) {
         summary.steps[i].positionRmseM = std::sqrt(total[i].positionSquared / runs);
         summary.steps[i].velocityRmseMps = std::sqrt(total[i].velocitySquared / runs);
         summary.steps[i].meanNees = total[i].nees / runs;
         summary.steps[i].pcrlbPositionM = std::sqrt(total[i].pcrlbSquared / runs);
+        summary.steps[i].neesBandLow = stepBand.low;
+        summary.steps[i].neesBandHigh = stepBand.high;
     }
     return summary;
 }

@@ -145,6 +145,9 @@ struct MonteCarloSummaryRow {
     std::int64_t diverged = 0;
     double meanNees = 0.0, neesBandLow = 0.0, neesBandHigh = 0.0;
     double meanComputeUs = 0.0;
+    // Bar-Shalom's test, which does not take a run's NEES values as independent: the fraction of
+    // the K steps whose mean NEES over the runs lies in that mean's 95% band (MonteCarloStepRow).
+    double neesStepsInBand = 0.0;
 };
 
 // One row of per_step.csv.
@@ -153,6 +156,9 @@ struct MonteCarloStepRow {
     double velocityRmseMps = 0.0;
     double meanNees = 0.0;
     double pcrlbPositionM = 0.0; // sqrt of the mean over runs of [J^-1]_00 + [J^-1]_11
+    // The 95% band of meanNees for a consistent filter: the N runs' NEES at one step are
+    // independent, so N * meanNees is chi-square with 4N degrees of freedom.
+    double neesBandLow = 0.0, neesBandHigh = 0.0;
 };
 
 struct MonteCarloSummary {

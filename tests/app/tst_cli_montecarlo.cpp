@@ -20,7 +20,7 @@
 namespace {
 
 using msts::test::readAll;
-using msts::test::withoutLastColumn;
+using msts::test::withoutColumn;
 
 using msts::test::CliResult;
 using msts::test::describe;
@@ -167,7 +167,8 @@ void TestCliMonteCarlo::shardsAndMerge()
     r = runMsts(QStringList{"merge"} + shardDirs + QStringList{"--out", merged});
     QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
     QCOMPARE(readAll(merged + "/per_step.csv"), readAll(whole + "/per_step.csv"));
-    QCOMPARE(withoutLastColumn(readAll(merged + "/summary.csv")), withoutLastColumn(readAll(whole + "/summary.csv")));
+    QCOMPARE(withoutColumn(readAll(merged + "/summary.csv"), "mean_compute_us"),
+             withoutColumn(readAll(whole + "/summary.csv"), "mean_compute_us"));
     QVERIFY(readAll(merged + "/summary.csv").startsWith("policy,target,runs,"));
 }
 

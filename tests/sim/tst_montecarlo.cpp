@@ -36,7 +36,7 @@ using msts::test::lines;
 using msts::test::readAll;
 using msts::test::shortScenario;
 using msts::test::study;
-using msts::test::withoutLastColumn;
+using msts::test::withoutColumn;
 using msts::test::writeStudy;
 
 // The per-step figures of runs simulated one by one, outside the study runner.
@@ -76,6 +76,7 @@ private slots:
     void runsArePairedAcrossPolicies();
     void figuresMatchIndependentRuns();
     void pcrlbAverageOverBlocks();
+    void neesStepsInBandIsBarShalomsTest();
     void filesFollowFormats();
     void singleRunHasNoInterval();
     void threadCountDoesNotChangeTheBytes();
@@ -216,6 +217,30 @@ void TestMonteCarlo::pcrlbAverageOverBlocks()
     }
 }
 
+void TestMonteCarlo::neesStepsInBandIsBarShalomsTest()
+{
+    // 5 runs, so each step's mean NEES is chi-square with 20 degrees of freedom over 5 for a
+    // consistent filter: the band is [9.59078, 34.1696] / 5 (chi-square tables, 0.025 and 0.975).
+    MonteCarloData data;
+    data.reset(5, 6, {"ecm"}, {"A", "B"});
+    const double low = 9.59078 / 5.0, high = 34.1696 / 5.0;
+    const double meansA[] = {low - 1e-3, low + 1e-3, 4.0, high - 1e-3, high + 1e-3, std::nan("")};
+    const double meansB[] = {4.0, 4.0, 4.0, 4.0, 4.0, 4.0};
+    for (int k = 1; k <= 6; ++k) {
+        data.totals[data.sumIndex(0, 0, k)].nees = 5.0 * meansA[k - 1];
+        data.totals[data.sumIndex(0, 1, k)].nees = 5.0 * meansB[k - 1];
+    }
+    const MonteCarloSummary summary = summarizeMonteCarlo(data);
+    QCOMPARE(summary.rows[0].neesStepsInBand, 3.0 / 6.0); // the NaN step is outside
+    QCOMPARE(summary.rows[1].neesStepsInBand, 1.0);
+    for (const MonteCarloStepRow &step : summary.steps) {
+        VERIFY_CLOSE(step.neesBandLow, low, 1e-5);
+        VERIFY_CLOSE(step.neesBandHigh, high, 1e-5);
+    }
+    // The old band, for the 30 NEES values of a target taken as independent, is much narrower.
+    QVERIFY(summary.rows[0].neesBandHigh - summary.rows[0].neesBandLow < 0.5 * (high - low));
+}
+
 void TestMonteCarlo::filesFollowFormats()
 {
     Scenario s = shortScenario(12.0);
@@ -233,12 +258,14 @@ void TestMonteCarlo::filesFollowFormats()
     QCOMPARE(summary[0],
              QByteArray("policy,target,runs,pos_rmse_m,pos_rmse_ci_low_m,pos_rmse_ci_high_m,vel_rmse_mps,"
                         "vel_rmse_ci_low_mps,vel_rmse_ci_high_mps,pos_median_m,pos_p95_m,diverged,mean_nees,"
-                        "nees_band_low,nees_band_high,mean_compute_us"));
+                        "nees_band_low,nees_band_high,mean_compute_us,nees_steps_in_band"));
     QVERIFY(summary[1].startsWith("mia,\"Target, \"\"A\"\"\",3,"));
     QVERIFY(summary[2].startsWith("random,\"Target, \"\"A\"\"\",3,"));
     const QList<QByteArray> perStep = lines(readAll(dir + "/per_step.csv"));
     QCOMPARE(perStep.size(), 1 + 2 * 12);
-    QCOMPARE(perStep[0], QByteArray("policy,target,step,time_s,pos_rmse_m,vel_rmse_mps,mean_nees,pcrlb_pos_m"));
+    QCOMPARE(perStep[0],
+             QByteArray("policy,target,step,time_s,pos_rmse_m,vel_rmse_mps,mean_nees,pcrlb_pos_m,nees_band_low,"
+                        "nees_band_high"));
     QVERIFY(perStep[1].startsWith("mia,\"Target, \"\"A\"\"\",1,1,"));
     QVERIFY(perStep[12].startsWith("mia,\"Target, \"\"A\"\"\",12,12,"));
     QVERIFY(perStep[13].startsWith("random,\"Target, \"\"A\"\"\",1,1,"));
@@ -273,7 +300,7 @@ void TestMonteCarlo::singleRunHasNoInterval()
     const QList<QByteArray> rows = lines(QByteArray::fromStdString(csv));
     QCOMPARE(rows.size(), 2);
     const QList<QByteArray> cells = rows[1].split(',');
-    QCOMPARE(cells.size(), 16);
+    QCOMPARE(cells.size(), 17);
     QVERIFY(!cells[3].isEmpty());
     QVERIFY(cells[4].isEmpty() && cells[5].isEmpty()); // no interval from one run
     QVERIFY(cells[7].isEmpty() && cells[8].isEmpty());
@@ -295,7 +322,7 @@ void TestMonteCarlo::threadCountDoesNotChangeTheBytes()
         QCOMPARE(outcome.threads, threads);
         const QString dir = parent.filePath(QStringLiteral("threads-%1").arg(threads));
         QVERIFY(writeStudy(s, outcome, dir));
-        const QByteArray summary = withoutLastColumn(readAll(dir + "/summary.csv"));
+        const QByteArray summary = withoutColumn(readAll(dir + "/summary.csv"), "mean_compute_us");
         const QByteArray perStep = readAll(dir + "/per_step.csv");
         QVERIFY(perStep.size() > 1000);
         if (threads == 1) {

@@ -29,7 +29,7 @@ using msts::test::provenanceOf;
 using msts::test::readAll;
 using msts::test::shortScenario;
 using msts::test::study;
-using msts::test::withoutLastColumn;
+using msts::test::withoutColumn;
 using msts::test::writeStudy;
 
 } // namespace
@@ -91,7 +91,8 @@ void TestMonteCarloMerge::shardsMergeToTheSameBytes()
              error.c_str());
 
     QCOMPARE(readAll(mergedDir + "/per_step.csv"), readAll(wholeDir + "/per_step.csv"));
-    QCOMPARE(withoutLastColumn(readAll(mergedDir + "/summary.csv")), withoutLastColumn(readAll(wholeDir + "/summary.csv")));
+    QCOMPARE(withoutColumn(readAll(mergedDir + "/summary.csv"), "mean_compute_us"),
+             withoutColumn(readAll(wholeDir + "/summary.csv"), "mean_compute_us"));
     QCOMPARE(lines(readAll(mergedDir + "/summary.csv")).size(), 4);
     QFile runFile(mergedDir + "/run.json");
     QVERIFY(runFile.open(QIODevice::ReadOnly));

@@ -55,8 +55,8 @@ void compareRunFolders(const QString &actual, const QString &expected)
         if (name == QLatin1String("run.json"))
             QCOMPARE(runJsonWithoutWallTime(actual), runJsonWithoutWallTime(expected));
         else if (name == QLatin1String("decisions.csv"))
-            QCOMPARE(msts::test::withoutLastColumn(msts::test::readAll(actual + QLatin1Char('/') + name)),
-                     msts::test::withoutLastColumn(msts::test::readAll(expected + QLatin1Char('/') + name)));
+            QCOMPARE(msts::test::withoutColumn(msts::test::readAll(actual + QLatin1Char('/') + name), "compute_us"),
+                     msts::test::withoutColumn(msts::test::readAll(expected + QLatin1Char('/') + name), "compute_us"));
         else
             QCOMPARE(msts::test::readAll(actual + QLatin1Char('/') + name),
                      msts::test::readAll(expected + QLatin1Char('/') + name));
