@@ -45,6 +45,7 @@ void RunHistory::reset(const Scenario &scenario)
     m_positionErrorM.assign(T, {});
     m_velocityErrorMps.assign(T, {});
     m_pcrlbM.assign(T, {});
+    m_pcrlbVelocityMps.assign(T, {});
     m_snrDb.assign(T * M * N, {});
     m_trueTrack.assign(T, {});
     m_estimatedTrack.assign(T, {});
@@ -107,6 +108,7 @@ void RunHistory::keep(const StepRecord &record)
         m_positionErrorM[t].push_back(track.positionErrorM);
         m_velocityErrorMps[t].push_back(track.velocityErrorMps);
         m_pcrlbM[t].push_back(track.pcrlbPositionM);
+        m_pcrlbVelocityMps[t].push_back(track.pcrlbVelocityMps);
         m_trueTrack[t].push_back(positionOf(track.truth));
         m_estimatedTrack[t].push_back(positionOf(track.estimate));
     }
@@ -125,6 +127,7 @@ void RunHistory::thin()
     dropEveryOther(m_positionErrorM);
     dropEveryOther(m_velocityErrorMps);
     dropEveryOther(m_pcrlbM);
+    dropEveryOther(m_pcrlbVelocityMps);
     dropEveryOther(m_snrDb);
     dropEveryOther(m_trueTrack);
     dropEveryOther(m_estimatedTrack);

@@ -45,6 +45,7 @@ public:
     const std::vector<double> &positionErrorM(int target) const { return m_positionErrorM[target]; }
     const std::vector<double> &velocityErrorMps(int target) const { return m_velocityErrorMps[target]; }
     const std::vector<double> &pcrlbPositionM(int target) const { return m_pcrlbM[target]; }
+    const std::vector<double> &pcrlbVelocityMps(int target) const { return m_pcrlbVelocityMps[target]; }
     // Per channel in measurements order ((t * M + j) * N + i); NaN where the channel was excluded.
     const std::vector<double> &snrDb(int channel) const { return m_snrDb[channel]; }
     const std::vector<double> &computeUs() const { return m_computeUs; }
@@ -84,6 +85,7 @@ private:
     std::vector<std::vector<double>> m_positionErrorM;
     std::vector<std::vector<double>> m_velocityErrorMps;
     std::vector<std::vector<double>> m_pcrlbM;
+    std::vector<std::vector<double>> m_pcrlbVelocityMps;
     std::vector<std::vector<double>> m_snrDb;
     std::vector<std::vector<Vec2>> m_trueTrack;
     std::vector<std::vector<Vec2>> m_estimatedTrack;

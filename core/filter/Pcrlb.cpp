@@ -27,4 +27,10 @@ double Pcrlb::positionBoundM() const
     return std::sqrt(b(state::X, state::X) + b(state::Y, state::Y));
 }
 
+double Pcrlb::velocityBoundMps() const
+{
+    const Mat4 b = bound();
+    return std::sqrt(b(state::Vx, state::Vx) + b(state::Vy, state::Vy));
+}
+
 } // namespace msts

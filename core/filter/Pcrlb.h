@@ -16,8 +16,10 @@ public:
     Mat4 bound() const; // J^-1
     // sqrt([J^-1]_00 + [J^-1]_11) (m).
     double positionBoundM() const;
+    // sqrt([J^-1]_22 + [J^-1]_33) (m/s).
+    double velocityBoundMps() const;
 
-private:
+  private:
     Mat4 m_J = Mat4::Identity();
 };
 

@@ -240,6 +240,7 @@ void Simulation::recordTracks(StepRecord &record)
         track.velocityErrorMps = e.tail<2>().norm();
         track.nees = m_filters[t].nees(track.truth);
         track.pcrlbPositionM = m_pcrlb[t].positionBoundM();
+        track.pcrlbVelocityMps = m_pcrlb[t].velocityBoundMps();
         if (trackLost(track.positionErrorM, m_scenario.divergenceM))
             m_counters.diverged[t] = 1;
         record.tracks.push_back(track);

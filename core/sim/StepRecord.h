@@ -16,6 +16,7 @@ struct TrackRecord {
     double velocityErrorMps = 0.0;
     double nees = 0.0;
     double pcrlbPositionM = 0.0;
+    double pcrlbVelocityMps = 0.0; // sqrt([J^-1]_22 + [J^-1]_33); not in tracks.csv
 };
 
 // The divergence test of MODEL.md sec. 9: a position error above the threshold, or one that is not

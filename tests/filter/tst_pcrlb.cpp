@@ -143,6 +143,7 @@ void TestPcrlb::startsFromInitialCovariance()
     MSTS_COMPARE_MATRIX_WITHIN(pcrlb.information(), expectedJ, scaledTolerance(expectedJ, 1e-12));
     MSTS_COMPARE_MATRIX_WITHIN(pcrlb.bound(), P0, scaledTolerance(P0, 1e-12));
     QVERIFY(std::abs(pcrlb.positionBoundM() - std::sqrt(180.0)) <= 1e-12 * std::sqrt(180.0));
+    QVERIFY(std::abs(pcrlb.velocityBoundMps() - std::sqrt(7.0)) <= 1e-12 * std::sqrt(7.0)); // 4 + 3
 }
 
 void TestPcrlb::equalsInverseKalmanCovariance_data()
@@ -185,6 +186,8 @@ void TestPcrlb::equalsInverseKalmanCovariance()
         mismatch = test::matrixMismatchWithin(pcrlb.information(), Pinv, scaledTolerance(Pinv, 1e-9));
         QVERIFY2(mismatch.isEmpty(), qPrintable(where + QStringLiteral("J against P^-1: ") + mismatch));
         QVERIFY(std::abs(pcrlb.positionBoundM() - std::sqrt(P(0, 0) + P(1, 1))) <= 1e-9 * std::sqrt(P(0, 0) + P(1, 1)));
+        QVERIFY(std::abs(pcrlb.velocityBoundMps() - std::sqrt(P(2, 2) + P(3, 3))) <=
+                1e-9 * std::sqrt(P(2, 2) + P(3, 3)));
     }
 }
 

@@ -35,74 +35,63 @@ void ErrorNormChart::setLogScale(bool log)
     refresh();
 }
 
-int ErrorNormChart::errorLine(int target) const
-{
-    const int perTarget = m_quantity == Quantity::Position ? 2 : 1;
-    return target >= 0 && target < m_targets ? target * perTarget : -1;
-}
+int ErrorNormChart::errorLine(int target) const { return target >= 0 && target < m_targets ? target * 2 : -1; }
 
-int ErrorNormChart::boundLine(int target) const
-{
-    return m_quantity == Quantity::Position && target >= 0 && target < m_targets ? target * 2 + 1 : -1;
-}
+int ErrorNormChart::boundLine(int target) const { return target >= 0 && target < m_targets ? target * 2 + 1 : -1; }
 
 const std::vector<double> &ErrorNormChart::values(const RunHistory &history, int target) const
 {
     return m_quantity == Quantity::Position ? history.positionErrorM(target) : history.velocityErrorMps(target);
 }
 
+const std::vector<double> &ErrorNormChart::bounds(const RunHistory &history, int target) const
+{
+    return m_quantity == Quantity::Position ? history.pcrlbPositionM(target) : history.pcrlbVelocityMps(target);
+}
+
 void ErrorNormChart::createLines(const RunHistory &history)
 {
     m_targets = history.targetCount();
     const bool several = m_targets > 1;
-    if (m_quantity == Quantity::Position)
+    const bool position = m_quantity == Quantity::Position;
+    if (position)
         setTitles(several ? tr("Position error (dashed: PCRLB)") : tr("Position error"), tr("position error (m)"));
+    else
+        setTitles(several ? tr("Velocity error (dashed: PCRLB)") : tr("Velocity error"), tr("velocity error (m/s)"));
+    const QString quantity = position ? tr("position error") : tr("velocity error");
+    const QString unit = position ? QStringLiteral("m") : QStringLiteral("m/s");
     for (int t = 0; t < m_targets; ++t) {
         LineStyle error;
         error.color = targetColor(t);
         error.width = 1.2; // a noisy line: thin, so that the bound beside it stays visible
-        error.decimals = 2;
-        if (m_quantity == Quantity::Position) {
-            error.name = several ? targetName(t) : tr("position error"); // the chart's title says which error
-            error.quantity = tr("position error");
-            error.unit = QStringLiteral("m");
-        } else {
-            error.name = several ? targetName(t) : tr("velocity error");
-            error.quantity = tr("velocity error");
-            error.unit = QStringLiteral("m/s");
-        }
+        error.decimals = position ? 2 : 3;
+        error.name = several ? targetName(t) : quantity; // the chart's title says which error
+        error.quantity = quantity;
+        error.unit = unit;
         addLine(error);
-        if (m_quantity == Quantity::Position) {
-            LineStyle bound;
-            bound.name = several ? tr("%1 PCRLB").arg(targetName(t)) : tr("PCRLB");
-            bound.color = referenceColor(targetColor(t));
-            bound.penStyle = Qt::DashLine;
-            bound.width = 1.4;
-            bound.quantity = tr("PCRLB");
-            bound.unit = QStringLiteral("m");
-            bound.decimals = 2;
-            bound.inLegend = !several; // the title says "dashed: PCRLB": the legend keeps room for the targets
-            addLine(bound);
-        }
+        LineStyle bound;
+        bound.name = several ? tr("%1 PCRLB").arg(targetName(t)) : tr("PCRLB");
+        bound.color = referenceColor(targetColor(t));
+        bound.penStyle = Qt::DashLine;
+        bound.width = 1.4;
+        bound.quantity = tr("PCRLB");
+        bound.unit = unit;
+        bound.decimals = error.decimals;
+        bound.inLegend = !several; // the title says "dashed: PCRLB": the legend keeps room for the targets
+        addLine(bound);
     }
-    if (m_quantity == Quantity::Position) // marks t: where target t's track was lost (TrackHealth)
+    if (position) // marks t: where target t's track was lost (TrackHealth)
         for (int t = 0; t < m_targets; ++t)
             addMarks(several ? tr("%1 diverged").arg(targetName(t)) : tr("diverged"), map::style::diverged());
-    // One line (the velocity error of one target): the chart's title says it all.
     chart()->legend()->setVisible(lineCount() > 1);
 }
 
 void ErrorNormChart::scanValues(const RunHistory &history, int from, int to, ValueExtent &extent) const
 {
     for (int t = 0; t < history.targetCount(); ++t) {
-        const std::vector<double> &v = values(history, t);
-        for (int k = from; k < to; ++k)
-            extent.include(v[k]);
-        if (m_quantity == Quantity::Position) {
-            const std::vector<double> &bound = history.pcrlbPositionM(t);
+        for (const std::vector<double> *line : {&values(history, t), &bounds(history, t)})
             for (int k = from; k < to; ++k)
-                extent.include(bound[k]);
-        }
+                extent.include((*line)[k]);
     }
 }
 
@@ -111,14 +100,10 @@ void ErrorNormChart::appendPoints(const RunHistory &history, int from, int to)
     const std::vector<double> &times = history.timesS();
     for (int t = 0; t < m_targets; ++t) {
         const std::vector<double> &v = values(history, t);
-        const int line = errorLine(t);
-        for (int k = from; k < to; ++k)
-            appendPoint(line, times[k], v[k]);
-        if (m_quantity == Quantity::Position) {
-            const std::vector<double> &bound = history.pcrlbPositionM(t);
-            const int boundIndex = boundLine(t);
-            for (int k = from; k < to; ++k)
-                appendPoint(boundIndex, times[k], bound[k]);
+        const std::vector<double> &bound = bounds(history, t);
+        for (int k = from; k < to; ++k) {
+            appendPoint(errorLine(t), times[k], v[k]);
+            appendPoint(boundLine(t), times[k], bound[k]);
         }
     }
     if (m_quantity != Quantity::Position)

@@ -23,7 +23,7 @@ public:
     // A logarithmic value axis; values <= 0 (the exact initial estimate) are drawn at its floor.
     void setLogScale(bool log);
     bool logScale() const { return isLogScale(); }
-    // Line indices of target t's error and (position chart only, else -1) its PCRLB.
+    // Line indices of target t's error and its PCRLB.
     int errorLine(int target) const;
     int boundLine(int target) const;
 
@@ -35,6 +35,8 @@ protected:
 
 private:
     const std::vector<double> &values(const RunHistory &history, int target) const;
+    // The PCRLB of the quantity (the position or the velocity bound).
+    const std::vector<double> &bounds(const RunHistory &history, int target) const;
 
     Quantity m_quantity;
     int m_targets = 0;
