@@ -216,19 +216,22 @@ private slots:
         ErrorNormChart *position = errors.positionChart();
         ErrorNormChart *velocity = errors.velocityChart();
         QCOMPARE(position->lineCount(), 2); // error, PCRLB
-        QCOMPARE(velocity->lineCount(), 1);
-        QList<QPointF> fromCore, boundFromCore, velocityFromCore;
+        QCOMPARE(velocity->lineCount(), 2); // error, PCRLB
+        QList<QPointF> fromCore, boundFromCore, velocityFromCore, velocityBoundFromCore;
         for (const StepRecord &r : run.records) {
             fromCore.append(QPointF(r.timeS, r.tracks[0].positionErrorM));
             boundFromCore.append(QPointF(r.timeS, r.tracks[0].pcrlbPositionM));
             velocityFromCore.append(QPointF(r.timeS, r.tracks[0].velocityErrorMps));
+            velocityBoundFromCore.append(QPointF(r.timeS, r.tracks[0].pcrlbVelocityMps));
         }
         QVERIFY(samePoints(position->linePoints(position->errorLine(0)), fromCore));
         QVERIFY(samePoints(position->linePoints(position->boundLine(0)), boundFromCore));
         QVERIFY(samePoints(velocity->linePoints(velocity->errorLine(0)), velocityFromCore));
         QVERIFY(samePoints(fromCore, historyPoints(run.history, run.history.positionErrorM(0))));
         QCOMPARE(position->lineSeries(position->boundLine(0)).front()->pen().style(), Qt::DashLine);
-        QCOMPARE(velocity->boundLine(0), -1);
+        QVERIFY(samePoints(velocity->linePoints(velocity->boundLine(0)), velocityBoundFromCore));
+        QCOMPARE(velocity->lineSeries(velocity->boundLine(0)).front()->pen().style(), Qt::DashLine);
+        QVERIFY(velocityBoundFromCore.back().y() > 0.0);
         // The value axis covers the data from zero.
         auto *axis = qobject_cast<QValueAxis *>(position->valueAxis());
         QVERIFY(axis);
@@ -449,6 +452,34 @@ private slots:
         for (const QPointF &p : points)
             maxShown = std::max(maxShown, p.y());
         QCOMPARE(maxShown, maxAll); // spikes survive
+    }
+
+    void longRunsAxesLabelWholeNumbers()
+    {
+        // A 2 000 000 s run with a 80 000 km error: ticks read "500000" and "80000000", never
+        // "%g"'s "5e+05"; fractions keep %g.
+        struct Axes : ChartView {
+            using ChartView::fitValueAxis;
+            using ChartView::setTimeRange;
+        } chart;
+        chart.setTimeRange(2e6);
+        const auto label = [](const QValueAxis *axis, double v) {
+            return QString::asprintf(axis->labelFormat().toLatin1().constData(), v);
+        };
+        QCOMPARE(label(chart.timeAxis(), chart.timeAxis()->tickInterval()), QStringLiteral("500000"));
+        QCOMPARE(label(chart.timeAxis(), chart.timeAxis()->max()), QStringLiteral("2000000"));
+        ValueExtent errors;
+        errors.include(0.0);
+        errors.include(8.2e7);
+        chart.fitValueAxis(errors, ValueFit::FromZero);
+        auto *value = qobject_cast<QValueAxis *>(chart.valueAxis());
+        QVERIFY(value);
+        QVERIFY2(!label(value, value->max()).contains(QLatin1Char('e')), qPrintable(label(value, value->max())));
+        ValueExtent small;
+        small.include(0.0);
+        small.include(0.3);
+        chart.fitValueAxis(small, ValueFit::FromZero);
+        QCOMPARE(label(value, 0.25), QStringLiteral("0.25"));
     }
 
     void toolTipShowsTheValue()

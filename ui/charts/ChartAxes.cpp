@@ -24,6 +24,16 @@ double niceStep(double rough)
     return nice * magnitude;
 }
 
+// Whole ticks in full ("1500000", not "%g"'s "1.5e+06", which reads as an error code on a time
+// axis); fractions as %g; only absurd magnitudes (a diverged track's 1e300 m) in exponent form.
+QString tickLabelFormat(double lo, double hi, double interval)
+{
+    const double largest = std::max(std::abs(lo), std::abs(hi));
+    if (interval >= 1.0 && largest < 1e12)
+        return QStringLiteral("%.0f");
+    return largest < 1e12 ? QStringLiteral("%g") : QStringLiteral("%.3g");
+}
+
 // Sets a dynamic-tick axis's range and tick interval in the order that never lays out more ticks
 // than before or after: a shown chart lays out every intermediate state at once, and [0, 1500] s
 // at the previous 0.2 s interval would be 7500 ticks and labels.
@@ -31,6 +41,7 @@ void setTicks(QValueAxis *axis, double lo, double hi, double interval)
 {
     if (axis->min() == lo && axis->max() == hi && axis->tickInterval() == interval && axis->tickAnchor() == lo)
         return;
+    axis->setLabelFormat(tickLabelFormat(lo, hi, interval));
     if (interval >= axis->tickInterval()) {
         axis->setTickInterval(interval);
         axis->setTickAnchor(lo);
