@@ -320,7 +320,7 @@ void TestUiPanels::editorShowsHintCountAndSelectedReceiver()
     QCOMPARE(field<QDoubleSpinBox>(&editor, "transmitter.carrier_hz")->value(), 10.0); // GHz
     QCOMPARE(field<QDoubleSpinBox>(&editor, "transmitter.carrier_hz")->text(), QStringLiteral("10 GHz"));
     QCOMPARE(field<QDoubleSpinBox>(&editor, "transmitter.ipp_s")->value(), 1.0); // ms
-    QCOMPARE(field<QSpinBox>(&editor, "transmitter.pulses")->value(), 31);
+    QCOMPARE(field<panels::IntegerSpinBox>(&editor, "transmitter.pulses")->value(), 31);
     QCOMPARE(field<QDoubleSpinBox>(&editor, "transmitter.pulse_alpha_per_s")->value(), 1e5);
 
     select({});
@@ -371,7 +371,7 @@ void TestUiPanels::editorWritesExactValuesInFileUnits()
     field<QDoubleSpinBox>(&editor, "transmitter.carrier_hz")->setValue(9.5); // GHz
     field<QDoubleSpinBox>(&editor, "transmitter.position_m.x")->setValue(12.346); // km
     field<QDoubleSpinBox>(&editor, "transmitter.ipp_s")->setValue(1.5); // ms
-    field<QSpinBox>(&editor, "transmitter.pulses")->setValue(64);
+    field<panels::IntegerSpinBox>(&editor, "transmitter.pulses")->setValue(64);
     const Transmitter &t = m_document->scenario().transmitters[0];
     QCOMPARE(t.carrierHz, 9.5e9);
     QCOMPARE(t.positionM.x(), 12346.0);
@@ -568,11 +568,11 @@ void TestUiPanels::policyPanelSetsPolicyAndEnablesWhatApplies()
     QCOMPARE(m_document->undoStack()->count(), 1);
     QCOMPARE(m_document->undoStack()->text(0), QStringLiteral("Set policy"));
     QCOMPARE(field<QComboBox>(&panel, "policy.solver")->isEnabled(), solver);
-    QCOMPARE(field<QSpinBox>(&panel, "policy.grid_points")->isEnabled(), solver);
+    QCOMPARE(field<panels::IntegerSpinBox>(&panel, "policy.grid_points")->isEnabled(), solver);
     QCOMPARE(field<QCheckBox>(&panel, "policy.mia_samples.auto")->isEnabled(), samples);
     QCOMPARE(field<QGroupBox>(&panel, "policy.ecm_weights")->isEnabled(), weights);
     QCOMPARE(field<QDoubleSpinBox>(&panel, "policy.standoff_m")->isEnabled(), standoff);
-    QVERIFY(!field<QSpinBox>(&panel, "policy.horizon_steps")->isEnabled()); // not implemented yet
+    QVERIFY(!field<panels::IntegerSpinBox>(&panel, "policy.horizon_steps")->isEnabled()); // not implemented yet
 
     m_document->undoStack()->undo();
     QCOMPARE(name->currentData().toString(), QString::fromStdString(m_document->scenario().policy.name));
@@ -587,7 +587,7 @@ void TestUiPanels::policyPanelEditsAndRefuses()
 
     // MIA samples: auto shows the resolved L; a number below 4M + 1 is refused.
     auto *automatic = field<QCheckBox>(&panel, "policy.mia_samples.auto");
-    auto *samples = field<QSpinBox>(&panel, "policy.mia_samples");
+    auto *samples = field<panels::IntegerSpinBox>(&panel, "policy.mia_samples");
     QVERIFY(automatic->isChecked());
     QVERIFY(!samples->isEnabled());
     QCOMPARE(samples->value(), 10);
@@ -653,7 +653,7 @@ void TestUiPanels::policyPanelEditsAndRefuses()
     QVERIFY(solver->itemText(0).contains(QStringLiteral("grid"))); // auto resolves to the grid here
     solver->setCurrentIndex(solver->findData(QStringLiteral("quasi-newton")));
     QCOMPARE(m_document->scenario().policy.solver, SolverKind::QuasiNewton);
-    QVERIFY(!field<QSpinBox>(&panel, "policy.grid_points")->isEnabled());
+    QVERIFY(!field<panels::IntegerSpinBox>(&panel, "policy.grid_points")->isEnabled());
 }
 
 // --- All panels together ---------------------------------------------------------------------
@@ -688,7 +688,7 @@ void TestUiPanels::documentResetRefreshesAllPanels()
     QVERIFY(!editor.entity());
     QCOMPARE(name->currentData().toString(), QStringLiteral("mia"));
     QCOMPARE(field<QLineEdit>(&policy, "name")->text(), QStringLiteral("four-uavs-two-transmitters"));
-    QCOMPARE(field<QSpinBox>(&policy, "policy.mia_samples")->value(), 10); // max(10, 4 * 2 + 2)
+    QCOMPARE(field<panels::IntegerSpinBox>(&policy, "policy.mia_samples")->value(), 10); // max(10, 4 * 2 + 2)
     auto *solver = field<QComboBox>(&policy, "policy.solver");
     QVERIFY2(solver->itemText(0).contains(QStringLiteral("quasi-Newton")), qPrintable(solver->itemText(0)));
 

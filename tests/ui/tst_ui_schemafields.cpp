@@ -12,7 +12,6 @@
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QSignalSpy>
-#include <QSpinBox>
 #include <QTest>
 
 #include <cmath>
@@ -73,6 +72,7 @@ class TestUiSchemaFields : public QObject {
 private slots:
     void boundsAndTooltipsAreTheSchemas();
     void outOfRangeInputIsSaidAndRefused();
+    void outOfRangeIntegerIsSaidAndRefused();
 };
 
 void TestUiSchemaFields::boundsAndTooltipsAreTheSchemas()
@@ -89,11 +89,8 @@ void TestUiSchemaFields::boundsAndTooltipsAreTheSchemas()
                 continue; // MIA's least count depends on M; an estimate's velocity is unbounded
             double lo = 0, hi = 0;
             QString suffix;
-            if (auto *d = qobject_cast<QDoubleSpinBox *>(box)) {
+            if (auto *d = qobject_cast<QDoubleSpinBox *>(box)) // integer fields too
                 lo = d->minimum(), hi = d->maximum(), suffix = d->suffix();
-            } else if (auto *i = qobject_cast<QSpinBox *>(box)) {
-                lo = i->minimum(), hi = i->maximum(), suffix = i->suffix();
-            }
             const std::optional<int> exponent = exponentOf(suffix, *f);
             QVERIFY2(exponent, qPrintable(box->objectName() + ": unexpected suffix " + suffix));
             const double scale = std::pow(10.0, *exponent);
@@ -159,6 +156,41 @@ void TestUiSchemaFields::outOfRangeInputIsSaidAndRefused()
     QTest::keyClick(power.get(), Qt::Key_Return);
     QCOMPARE(power->value(), 20.0);
     QCOMPARE(refused.count(), 1);
+}
+
+// Whole-number fields behave alike: 5000 grid points (range [2, 721]) is typed in full, marked
+// and refused in words; a fraction typed in scientific form is never rounded into the value.
+void TestUiSchemaFields::outOfRangeIntegerIsSaidAndRefused()
+{
+    using panels::IntegerSpinBox;
+    std::unique_ptr<IntegerSpinBox> grid(
+        panels::makeInteger(scenariofile::schemaField(SchemaObject::Policy, "grid_points")));
+    grid->setValue(41);
+    QSignalSpy rejected(grid.get(), &IntegerSpinBox::inputRejected);
+    grid->show();
+    QVERIFY(QTest::qWaitForWindowExposed(grid.get()));
+    grid->setFocus();
+    grid->selectAll();
+    QTest::keyClicks(grid.get(), QStringLiteral("5000"));
+    QVERIFY2(grid->text().startsWith(QStringLiteral("5000")), qPrintable(grid->text()));
+    QVERIFY(!grid->styleSheet().isEmpty());
+    QTest::keyClick(grid.get(), Qt::Key_Return);
+    QCOMPARE(grid->intValue(), 41);
+    QCOMPARE(rejected.count(), 1);
+    QVERIFY2(grid->rejection().contains(QStringLiteral("[2, 721]")), qPrintable(grid->rejection()));
+    QVERIFY2(grid->rejection().contains(QStringLiteral("stays 41")), qPrintable(grid->rejection()));
+
+    QString fraction = QStringLiteral("2.55e1");
+    int position = 0;
+    QVERIFY(grid->validate(fraction, position) != QValidator::Acceptable);
+    QString whole = QStringLiteral("2e1");
+    QCOMPARE(grid->validate(whole, position), QValidator::Acceptable);
+
+    grid->selectAll();
+    QTest::keyClicks(grid.get(), QStringLiteral("61"));
+    QTest::keyClick(grid.get(), Qt::Key_Return);
+    QCOMPARE(grid->intValue(), 61);
+    QCOMPARE(rejected.count(), 1);
 }
 
 QTEST_MAIN(TestUiSchemaFields)

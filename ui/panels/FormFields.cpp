@@ -172,20 +172,16 @@ void NumberSpinBox::wheelEvent(QWheelEvent *event)
     QDoubleSpinBox::wheelEvent(event);
 }
 
-IntegerSpinBox::IntegerSpinBox(QWidget *parent)
-    : QSpinBox(parent)
-{
-    setFocusPolicy(Qt::StrongFocus);
-    setAccelerated(true);
-}
+IntegerSpinBox::IntegerSpinBox(QWidget *parent) : NumberSpinBox(parent) { setDecimals(0); }
 
-void IntegerSpinBox::wheelEvent(QWheelEvent *event)
+QValidator::State IntegerSpinBox::validate(QString &text, int &pos) const
 {
-    if (!hasFocus()) {
-        event->ignore();
-        return;
-    }
-    QSpinBox::wheelEvent(event);
+    const QValidator::State state = NumberSpinBox::validate(text, pos);
+    // Scientific input ("1.5e0") passes the spin box's own check; a fraction stays unfinished.
+    const double typed = valueFromText(text);
+    if (state == QValidator::Acceptable && typed != std::round(typed))
+        return QValidator::Intermediate;
+    return state;
 }
 
 ChoiceBox::ChoiceBox(QWidget *parent)
@@ -220,6 +216,7 @@ IntegerSpinBox *makeInteger(int minimum, int maximum, const QString &suffix)
 {
     auto *box = new IntegerSpinBox;
     box->setRange(minimum, maximum);
+    box->setSingleStep(1.0);
     if (!suffix.isEmpty())
         box->setSuffix(QLatin1Char(' ') + suffix);
     return box;

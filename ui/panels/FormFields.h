@@ -4,9 +4,9 @@
 // they have focus.
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QSpinBox>
 #include <QString>
 
+#include <cmath>
 #include <optional>
 
 class QWheelEvent;
@@ -60,14 +60,16 @@ private:
     QString m_rejection;
 };
 
-class IntegerSpinBox : public QSpinBox {
+// A whole-number field with NumberSpinBox's ways: a number outside the range may be typed, is
+// marked, and is refused in words. A fraction is refused too (never rounded silently).
+class IntegerSpinBox : public NumberSpinBox {
     Q_OBJECT
 
 public:
     explicit IntegerSpinBox(QWidget *parent = nullptr);
 
-protected:
-    void wheelEvent(QWheelEvent *event) override;
+    int intValue() const { return static_cast<int>(std::lround(value())); }
+    QValidator::State validate(QString &text, int &pos) const override;
 };
 
 // A QComboBox that may shrink below its longest item (the panels are narrow docks) and ignores

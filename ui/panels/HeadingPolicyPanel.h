@@ -11,11 +11,11 @@ class QCheckBox;
 class QComboBox;
 class QGroupBox;
 class QLabel;
-class QSpinBox;
 
 namespace msts::ui::panels {
 
 class FormSection;
+class IntegerSpinBox;
 class NumberSpinBox;
 class ScenarioBinder;
 
@@ -37,9 +37,9 @@ private:
 
     QLabel *m_description = nullptr;
     QComboBox *m_solver = nullptr;
-    QSpinBox *m_grid = nullptr;
+    IntegerSpinBox *m_grid = nullptr;
     QCheckBox *m_samplesAuto = nullptr;
-    QSpinBox *m_samples = nullptr;
+    IntegerSpinBox *m_samples = nullptr;
     NumberSpinBox *m_standoff = nullptr;
     QGroupBox *m_weights = nullptr;
 };

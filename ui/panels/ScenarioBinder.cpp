@@ -7,7 +7,6 @@
 #include <QComboBox>
 #include <QLineEdit>
 #include <QScopedValueRollback>
-#include <QSpinBox>
 
 #include <algorithm>
 #include <cmath>
@@ -97,22 +96,24 @@ void ScenarioBinder::bindNumber(NumberSpinBox *box, const QString &label, std::f
         unitPower);
 }
 
-void ScenarioBinder::bindInteger(QSpinBox *box, const QString &label, std::function<int *(Scenario &)> field)
+void ScenarioBinder::bindInteger(IntegerSpinBox *box, const QString &label, std::function<int *(Scenario &)> field)
 {
     m_loaders.push_back([box, field](Scenario &s, bool) {
-        if (const int *p = field(s); p && box->value() != *p)
+        if (const int *p = field(s); p && box->intValue() != *p)
             box->setValue(*p);
     });
-    connect(box, &QSpinBox::valueChanged, this, [this, box, label, field](int value) {
+    connect(box, &QDoubleSpinBox::valueChanged, this, [this, box, label, field] {
         if (m_refreshing)
             return;
         Scenario s = scenarioCopy();
         if (int *p = field(s)) {
-            *p = value;
+            *p = box->intValue();
             commit(s, label, box);
         }
     });
     connect(box, &QAbstractSpinBox::editingFinished, this, [this] { m_document->finishEditBurst(); });
+    connect(box, &NumberSpinBox::inputRejected, this,
+            [this, label, box](const QString &message) { m_message->refuse(label, {message}, box); });
 }
 
 void ScenarioBinder::bindBool(QCheckBox *box, const QString &label, std::function<std::optional<bool>(Scenario &)> get,

@@ -16,10 +16,10 @@
 class QCheckBox;
 class QComboBox;
 class QLineEdit;
-class QSpinBox;
 
 namespace msts::ui::panels {
 
+class IntegerSpinBox;
 class NumberSpinBox;
 class ValidationMessage;
 
@@ -42,7 +42,7 @@ public:
                     std::function<void(Scenario &, double)> set, int unitPower = 0);
     void bindNumber(NumberSpinBox *box, const QString &label, std::function<double *(Scenario &)> field,
                     int unitPower = 0);
-    void bindInteger(QSpinBox *box, const QString &label, std::function<int *(Scenario &)> field);
+    void bindInteger(IntegerSpinBox *box, const QString &label, std::function<int *(Scenario &)> field);
     void bindBool(QCheckBox *box, const QString &label, std::function<std::optional<bool>(Scenario &)> get,
                   std::function<void(Scenario &, bool)> set);
     void bindBool(QCheckBox *box, const QString &label, std::function<bool *(Scenario &)> field);
