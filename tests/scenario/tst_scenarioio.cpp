@@ -46,6 +46,7 @@ private slots:
     void scenarioFilesLoad();
     void paperScenarioMatchesModel();
     void standoffScenarioDiffersOnlyInStandoff();
+    void floorsScenarioDiffersOnlyInFloors();
     void exampleIsValid();
     void defaultsAreFilledIn();
     void roundTrip_data();
@@ -163,6 +164,25 @@ void TestScenarioIo::standoffScenarioDiffersOnlyInStandoff()
     s.name = paper.scenario->name;
     s.description = paper.scenario->description;
     QCOMPARE(scenarioToJson(s), scenarioToJson(*paper.scenario));
+}
+
+void TestScenarioIo::floorsScenarioDiffersOnlyInFloors()
+{
+    const auto standoff =
+        loadScenarioFile((sourceDir() + "/scenarios/paper-2010-standoff.msts.json").toStdString(), policyNames());
+    const auto floors =
+        loadScenarioFile((sourceDir() + "/scenarios/paper-2010-floors.msts.json").toStdString(), policyNames());
+    QVERIFY2(standoff.ok() && floors.ok(), qPrintable(allMessages(standoff) + allMessages(floors)));
+    // 1 m of range sum is 1 / 299792458 s of delay; 1 cm/s of range-sum rate at 10 GHz
+    // (wavelength 0.0299792458 m) is 0.01 / 0.0299792458 Hz of Doppler.
+    QCOMPARE(floors.scenario->measurement.floorDelayS, 1.0 / 299792458.0);
+    QCOMPARE(floors.scenario->measurement.floorDopplerHz, 0.01 / 0.0299792458);
+    Scenario s = *floors.scenario;
+    s.measurement.floorDelayS = 0.0;
+    s.measurement.floorDopplerHz = 0.0;
+    s.name = standoff.scenario->name;
+    s.description = standoff.scenario->description;
+    QCOMPARE(scenarioToJson(s), scenarioToJson(*standoff.scenario));
 }
 
 void TestScenarioIo::exampleIsValid()

@@ -2,14 +2,15 @@
 // against runs simulated independently, the pairing of runs across policies, the files,
 // byte-identical files whatever the thread count, cancellation, and the folder a study replaces.
 // (The statistics: tst_montecarlostats; shards and merge: tst_montecarlomerge.)
-#include "sim/MonteCarlo.h"
-#include "sim/MonteCarloStatistics.h"
-#include "output/MonteCarloWriter.h"
 #include "MonteCarloTestSupport.h"
 #include "OutputFiles.h"
-#include "scenario/ScenarioIo.h"
-#include "sim/Simulation.h"
 #include "TestSupport.h"
+#include "output/MonteCarloWriter.h"
+#include "policy/PolicyRegistry.h"
+#include "scenario/ScenarioIo.h"
+#include "sim/MonteCarlo.h"
+#include "sim/MonteCarloStatistics.h"
+#include "sim/Simulation.h"
 
 #include <QDir>
 #include <QFile>
@@ -77,6 +78,7 @@ private slots:
     void figuresMatchIndependentRuns();
     void pcrlbAverageOverBlocks();
     void neesStepsInBandIsBarShalomsTest();
+    void floorsMakeTheFilterConsistent();
     void filesFollowFormats();
     void singleRunHasNoInterval();
     void threadCountDoesNotChangeTheBytes();
@@ -239,6 +241,31 @@ void TestMonteCarlo::neesStepsInBandIsBarShalomsTest()
     }
     // The old band, for the 30 NEES values of a target taken as independent, is much narrower.
     QVERIFY(summary.rows[0].neesBandHigh - summary.rows[0].neesBandLow < 0.5 * (high - low));
+}
+
+// README's claim for scenarios/paper-2010-floors: modest accuracy floors bring MIA's mean NEES
+// from the overconfident standoff scenario's (150 and more) to near 4 and pass Bar-Shalom's test on
+// most steps, at the same position RMSE.
+void TestMonteCarlo::floorsMakeTheFilterConsistent()
+{
+    const auto load = [](const char *name) {
+        const ScenarioLoadResult r = loadScenarioFile(std::string(MSTS_SOURCE_DIR "/scenarios/") + name, policyNames());
+        return r.ok() ? *r.scenario : Scenario{};
+    };
+    const Scenario standoff = load("paper-2010-standoff.msts.json");
+    const Scenario floors = load("paper-2010-floors.msts.json");
+    QVERIFY(floors.measurement.floorDelayS > 0.0 && standoff.receivers.size() == 2);
+    const MonteCarloOutcome withoutFloors = study(standoff, 16, {"mia"}, 2);
+    const MonteCarloOutcome withFloors = study(floors, 16, {"mia"}, 2);
+    QVERIFY(withoutFloors.ok && withFloors.ok);
+    const MonteCarloSummaryRow before = summarizeMonteCarlo(withoutFloors.data).rows.front();
+    const MonteCarloSummaryRow after = summarizeMonteCarlo(withFloors.data).rows.front();
+    QVERIFY2(before.meanNees > 20.0, qPrintable(QString::number(before.meanNees)));
+    QVERIFY2(after.meanNees > 3.0 && after.meanNees < 6.0, qPrintable(QString::number(after.meanNees)));
+    QVERIFY2(after.neesStepsInBand > 0.6 && after.neesStepsInBand > before.neesStepsInBand + 0.2,
+             qPrintable(QStringLiteral("%1 against %2").arg(after.neesStepsInBand).arg(before.neesStepsInBand)));
+    QVERIFY2(std::abs(after.positionRmseM - before.positionRmseM) < 0.1 * before.positionRmseM,
+             qPrintable(QStringLiteral("%1 m against %2 m").arg(after.positionRmseM).arg(before.positionRmseM)));
 }
 
 void TestMonteCarlo::filesFollowFormats()

@@ -618,6 +618,13 @@ void TestUiPanels::policyPanelEditsAndRefuses()
     QCOMPARE(m_document->scenario().policy.standoffM, 2000.0);
     field<QDoubleSpinBox>(&panel, "measurement.floor_delay_s")->setValue(2.5);
     QCOMPARE(m_document->scenario().measurement.floorDelayS, 2.5e-9);
+    // ... said in the radar engineer's units too: c * 2.5 ns = 0.7495 m; 0.5 Hz at 10 GHz (lambda
+    // = 0.0299792458 m) is 0.01499 m/s of range-sum rate.
+    QVERIFY2(field<QLabel>(&panel, "measurement.floor_range_readout")->text().contains(QStringLiteral("0.7495 m")),
+             qPrintable(field<QLabel>(&panel, "measurement.floor_range_readout")->text()));
+    field<QDoubleSpinBox>(&panel, "measurement.floor_doppler_hz")->setValue(0.5);
+    QVERIFY2(field<QLabel>(&panel, "measurement.floor_rate_readout")->text().contains(QStringLiteral("0.01499 m/s")),
+             qPrintable(field<QLabel>(&panel, "measurement.floor_rate_readout")->text()));
     auto *kind = field<QComboBox>(&panel, "measurement.kind");
     kind->setCurrentIndex(kind->findData(QStringLiteral("tdoa")));
     QCOMPARE(m_document->scenario().measurement.kind, MeasurementKind::Tdoa);

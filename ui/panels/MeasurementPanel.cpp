@@ -6,9 +6,41 @@
 #include <QCheckBox>
 #include <QGroupBox>
 #include <QLabel>
+#include <QStringList>
 #include <QVBoxLayout>
 
 namespace msts::ui::panels {
+
+namespace {
+
+// The floors in the units a radar engineer reads them: a delay is a bistatic range sum
+// (c * delay), a Doppler a range-sum rate (lambda * Doppler, per transmitter's carrier).
+void addFloorReadouts(FormSection &section, ScenarioBinder *binder)
+{
+    auto *range = new QLabel;
+    auto *rate = new QLabel;
+    for (QLabel *label : {range, rate}) {
+        label->setWordWrap(true);
+        label->setEnabled(false); // the muted colour of derived text
+    }
+    range->setObjectName(QStringLiteral("measurement.floor_range_readout"));
+    rate->setObjectName(QStringLiteral("measurement.floor_rate_readout"));
+    // Called after the Doppler floor's row: each readout goes under its field.
+    section.form()->insertRow(section.form()->rowCount() - 1, QString(), range);
+    section.form()->addRow(QString(), rate);
+    binder->onRefresh([range, rate](Scenario &s) {
+        range->setText(
+            MeasurementPanel::tr("= %1 m of range sum").arg(s.measurement.floorDelayS * kSpeedOfLightMps, 0, 'g', 4));
+        QStringList rates;
+        for (const Transmitter &t : s.transmitters)
+            rates << MeasurementPanel::tr("%1 m/s (%2)")
+                         .arg(s.measurement.floorDopplerHz * t.wavelengthM(), 0, 'g', 4)
+                         .arg(QString::fromStdString(t.name));
+        rate->setText(MeasurementPanel::tr("= range-sum rate %1").arg(rates.join(QStringLiteral(", "))));
+    });
+}
+
+} // namespace
 
 MeasurementPanel::MeasurementPanel(ScenarioBinder *b, QList<QLabel *> *alignedLabels, QWidget *parent)
     : QWidget(parent)
@@ -63,6 +95,7 @@ MeasurementPanel::MeasurementPanel(ScenarioBinder *b, QList<QLabel *> *alignedLa
                      validText(field(SchemaObject::Measurement, "floor_doppler_hz"), Shown{tr("Hz"), 0, 1e6}),
                      paperText(field(SchemaObject::Measurement, "floor_doppler_hz"))));
     b->bindNumber(floorDoppler, tr("Doppler floor"), [](Scenario &s) { return &s.measurement.floorDopplerHz; });
+    addFloorReadouts(measurement, b);
     auto *temperature = measurement.row(
         QStringLiteral("environment.noise_temperature_k"), tr("Noise temp."),
         makeNumber(field(SchemaObject::Environment, "noise_temperature_k"), 2, Shown{tr("K"), 0, 1e4}, 10.0),
