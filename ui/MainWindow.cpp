@@ -9,10 +9,12 @@
 #include "panels/PolicyPanel.h"
 #include "panels/PropertyEditor.h"
 #include "panels/ScenarioTreePanel.h"
+#include "panels/StepInspector.h"
 #include "run/SimulationController.h"
 #include "window/ExportActions.h"
 #include "window/FieldUndo.h"
 #include "window/MapTools.h"
+#include "window/ReplayControls.h"
 #include "window/RunControls.h"
 #include "window/RunStatusBar.h"
 #include "window/ScenarioFiles.h"
@@ -33,6 +35,7 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <QVBoxLayout>
 
 namespace msts::ui {
 
@@ -48,7 +51,14 @@ MainWindow::MainWindow(QWidget *parent)
     m_mapScene = new MapScene(m_document, this);
     m_mapScene->setRunHistory(&m_controller->history());
     m_mapView = new MapView(m_mapScene, this);
-    setCentralWidget(m_mapView);
+    m_replay = new window::ReplayControls(m_controller, this);
+    auto *centre = new QWidget;
+    auto *centreLayout = new QVBoxLayout(centre);
+    centreLayout->setContentsMargins(0, 0, 0, 0);
+    centreLayout->setSpacing(0);
+    centreLayout->addWidget(m_mapView, 1);
+    centreLayout->addWidget(m_replay->bar());
+    setCentralWidget(centre);
     m_headingChart = new HeadingChart;
     m_headingChart->setHistory(&m_controller->history());
     m_errorChart = new ErrorChart;
@@ -56,6 +66,15 @@ MainWindow::MainWindow(QWidget *parent)
     m_errorChart->setLogScale(true);
     m_snrChart = new SnrChart;
     m_snrChart->setHistory(&m_controller->history());
+    for (ChartView *chart : {static_cast<ChartView *>(m_errorChart->positionChart()),
+                             static_cast<ChartView *>(m_errorChart->velocityChart()),
+                             static_cast<ChartView *>(m_headingChart), static_cast<ChartView *>(m_snrChart)})
+        m_replay->addChart(chart);
+    m_stepInspector = new panels::StepInspector;
+    connect(m_replay, &window::ReplayControls::shownChanged, this, [this] {
+        m_mapScene->refreshRun();
+        m_stepInspector->showStep(m_controller->history().shown());
+    });
 
     m_files = new window::ScenarioFiles(m_document, this);
     m_exports = new window::ExportActions(
@@ -255,6 +274,13 @@ void MainWindow::createDocks()
     QDockWidget *snr = dock(m_snrChart, tr("SNR"), QStringLiteral("snrDock"), Qt::BottomDockWidgetArea);
     splitDockWidget(errors, headings, Qt::Horizontal);
     tabifyDockWidget(headings, snr);
+    QDockWidget *measurements =
+        dock(m_stepInspector, tr("Measurements"), QStringLiteral("measurementsDock"), Qt::BottomDockWidgetArea);
+    tabifyDockWidget(snr, measurements);
+    connect(measurements, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible)
+            m_stepInspector->showStep(m_controller->history().shown());
+    });
     headings->raise();
 
     m_comparePanel = new ComparePanel;
@@ -265,7 +291,7 @@ void MainWindow::createDocks()
     compareScroll->setWidgetResizable(true);
     compareScroll->setFrameShape(QFrame::NoFrame);
     QDockWidget *compare = dock(compareScroll, tr("Compare Policies"), QStringLiteral("compareDock"), Qt::BottomDockWidgetArea);
-    tabifyDockWidget(snr, compare);
+    tabifyDockWidget(measurements, compare);
     headings->raise();
     m_defaultDockSizes = [this, errors, headings, treeDock, propertyDock] {
         // The map is the main view: the charts get a third of the height, split evenly. The
@@ -286,6 +312,8 @@ void MainWindow::onRunProgressed()
     m_errorChart->refresh();
     m_snrChart->refresh();
     m_status->refresh();
+    if (m_stepInspector->isVisible())
+        m_stepInspector->showStep(m_controller->history().shown());
 }
 
 void MainWindow::onScenarioChanged()
@@ -298,6 +326,7 @@ void MainWindow::onScenarioChanged()
     m_headingChart->setScenario(m_document->scenario());
     m_errorChart->setScenario(m_document->scenario());
     m_snrChart->setScenario(m_document->scenario());
+    m_stepInspector->setScenario(m_document->scenario());
     if (wasRunning)
         showStatus(tr("Scenario edited: the run was reset"), 4000);
     m_headingChart->refresh();

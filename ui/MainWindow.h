@@ -25,10 +25,16 @@ class ErrorChart;
 class RunDataExport;
 class SnrChart;
 class ComparePanel;
+class ChartView;
+
+namespace panels {
+class StepInspector;
+}
 
 namespace window {
 class ExportActions;
 class MapTools;
+class ReplayControls;
 class RunControls;
 class RunStatusBar;
 class ScenarioFiles;
@@ -52,6 +58,8 @@ public:
     HeadingChart *headingChart() { return m_headingChart; }
     ErrorChart *errorChart() { return m_errorChart; }
     SnrChart *snrChart() { return m_snrChart; }
+    window::ReplayControls *replayControls() { return m_replay; }
+    panels::StepInspector *stepInspector() { return m_stepInspector; }
 
     // Non-interactive exports (used by the menus after asking for a path, and by tests).
     bool exportMap(const QString &path, QString *error);
@@ -92,12 +100,14 @@ private:
     ErrorChart *m_errorChart = nullptr;
     SnrChart *m_snrChart = nullptr;
     ComparePanel *m_comparePanel = nullptr;
+    panels::StepInspector *m_stepInspector = nullptr;
 
     window::ScenarioFiles *m_files = nullptr;
     window::ExportActions *m_exports = nullptr;
     window::RunControls *m_runControls = nullptr;
     window::MapTools *m_mapTools = nullptr;
     window::RunStatusBar *m_status = nullptr;
+    window::ReplayControls *m_replay = nullptr;
 
     QAction *m_quitAction = nullptr;
     QAction *m_undoAction = nullptr;

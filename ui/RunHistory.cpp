@@ -39,6 +39,9 @@ void RunHistory::reset(const Scenario &scenario)
     m_receivers = N;
     m_latest = StepRecord{};
     m_health.assign(T, TrackHealth(scenario.divergenceM));
+    m_records.clear();
+    m_states.clear();
+    m_replayPoint.reset();
     m_timeS.clear();
     m_computeUs.clear();
     m_headingDeg.assign(N, {});
@@ -71,6 +74,7 @@ bool RunHistory::append(const StepRecord &record)
     }
     m_latest = record;
     m_hasLatest = true;
+    m_replayPoint.reset(); // a run that goes on shows its latest step
     if (record.step > 0)
         for (std::size_t t = 0; t < m_health.size(); ++t)
             m_health[t].add(record.timeS, record.tracks[t]);
@@ -92,6 +96,11 @@ bool RunHistory::append(const StepRecord &record)
 
 void RunHistory::keep(const StepRecord &record)
 {
+    m_records.push_back(record);
+    std::vector<TrackState> states;
+    for (const TrackHealth &h : m_health)
+        states.push_back(h.state());
+    m_states.push_back(std::move(states));
     const std::size_t M = m_transmitterTrack.size();
     const double none = std::numeric_limits<double>::quiet_NaN();
     m_timeS.push_back(record.timeS);
@@ -133,8 +142,55 @@ void RunHistory::thin()
     dropEveryOther(m_estimatedTrack);
     dropEveryOther(m_receiverTrack);
     dropEveryOther(m_transmitterTrack);
+    dropEveryOther(m_records);
+    dropEveryOther(m_states);
+    m_replayPoint.reset();
     m_stride *= 2;
     ++m_generation;
+}
+
+int RunHistory::replayPointCount() const
+{
+    if (!m_hasLatest)
+        return 0;
+    const bool latestKept = !m_records.empty() && m_records.back().step == m_latest.step;
+    return pointCount() + (latestKept ? 0 : 1);
+}
+
+const StepRecord &RunHistory::recordAt(int point) const
+{
+    return point >= 0 && point < static_cast<int>(m_records.size()) ? m_records[point] : m_latest;
+}
+
+TrackState RunHistory::stateAt(int point, int target) const
+{
+    if (point >= 0 && point < static_cast<int>(m_states.size()))
+        return target >= 0 && target < static_cast<int>(m_states[point].size()) ? m_states[point][target]
+                                                                                : TrackState::Tracking;
+    return target >= 0 && target < static_cast<int>(m_health.size()) ? m_health[target].state() : TrackState::Tracking;
+}
+
+TrackState RunHistory::shownState(int target) const
+{
+    return stateAt(m_replayPoint.value_or(replayPointCount() - 1), target);
+}
+
+int RunHistory::replayPointNear(double timeS) const
+{
+    const int count = replayPointCount();
+    int best = 0;
+    for (int i = 1; i < count; ++i) // kept points are few (<= kMaxPoints): a scan is fast enough
+        if (std::abs(recordAt(i).timeS - timeS) < std::abs(recordAt(best).timeS - timeS))
+            best = i;
+    return best;
+}
+
+void RunHistory::setReplayPoint(std::optional<int> point)
+{
+    const int count = replayPointCount();
+    if (point && (*point < 0 || *point >= count - 1))
+        point.reset(); // the last point is the latest step: live
+    m_replayPoint = point;
 }
 
 } // namespace msts::ui

@@ -7,6 +7,7 @@
 #include "sim/StepRecord.h"
 #include "sim/TrackHealth.h"
 
+#include <optional>
 #include <vector>
 
 namespace msts::ui {
@@ -60,6 +61,22 @@ public:
     const std::vector<Vec2> &receiverMarkers(int receiver) const { return m_receiverMarkers[receiver]; }
     const std::vector<Vec2> &targetMarkers(int target) const { return m_targetMarkers[target]; }
 
+    // --- Replay: a paused or finished run scrubbed through. ---
+    // The points a replay can show: every kept step (its whole record is kept, thinned with the
+    // series), then the latest step when it was not kept. Point i < pointCount() is timesS()[i].
+    int replayPointCount() const;
+    const StepRecord &recordAt(int point) const;
+    // Target t's state after the step of `point` (TrackHealth as it was then).
+    TrackState stateAt(int point, int target) const;
+    // The point nearest `timeS`; 0 for an empty history.
+    int replayPointNear(double timeS) const;
+    // The point shown (the map, its ellipses, the step inspector); empty: the latest step. Reset,
+    // thinning and every appended step return to the latest.
+    void setReplayPoint(std::optional<int> point);
+    std::optional<int> replayPoint() const { return m_replayPoint; }
+    const StepRecord &shown() const { return m_replayPoint ? recordAt(*m_replayPoint) : m_latest; }
+    TrackState shownState(int target) const;
+
     int receiverCount() const { return static_cast<int>(m_headingDeg.size()); }
     int targetCount() const { return static_cast<int>(m_positionErrorM.size()); }
     int transmitterCount() const { return static_cast<int>(m_transmitterTrack.size()); }
@@ -78,6 +95,9 @@ private:
     std::size_t m_targets = 0, m_transmitters = 0, m_receivers = 0; // the shape of the last reset
     StepRecord m_latest;
     std::vector<TrackHealth> m_health;
+    std::vector<StepRecord> m_records;             // per kept point
+    std::vector<std::vector<TrackState>> m_states; // per kept point, per target
+    std::optional<int> m_replayPoint;
 
     std::vector<double> m_timeS;
     std::vector<double> m_computeUs;

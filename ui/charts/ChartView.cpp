@@ -65,6 +65,10 @@ ChartView::ChartView(QWidget *parent)
     m_valueAxis = value;
     styleAxis(m_valueAxis, {});
 
+    // The replay cursor follows the plot area and the time axis.
+    connect(c, &QChart::plotAreaChanged, this, &ChartView::placeCursor);
+    connect(m_timeAxis, &QValueAxis::rangeChanged, this, &ChartView::placeCursor);
+
     setRenderHint(QPainter::Antialiasing);
     setRubberBand(QChartView::NoRubberBand);
     setMinimumSize(240, 160);
@@ -425,6 +429,8 @@ void ChartView::renderTo(QPainter &painter, QSize size, double plotLeft)
     QChart *c = chart();
     const QSizeF oldSize = c->size();
     const QMargins oldMargins = c->margins();
+    m_rendering = true;
+    placeCursor();
     c->resize(QSizeF(size)); // lays the chart out at once for the new size
     if (c->layout())
         c->layout()->activate();
@@ -444,6 +450,8 @@ void ChartView::renderTo(QPainter &painter, QSize size, double plotLeft)
     c->resize(oldSize);
     if (c->layout())
         c->layout()->activate();
+    m_rendering = false;
+    placeCursor();
 }
 
 QRectF ChartView::plotAreaAt(QSize size)

@@ -28,10 +28,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 class QAbstractAxis;
 class QGraphicsItem;
+class QGraphicsLineItem;
+class QMouseEvent;
 class QLineSeries;
 class QValueAxis;
 
@@ -110,7 +113,20 @@ public:
     // How often the lines were rebuilt from scratch (appending does not count).
     int rebuildCount() const { return m_rebuilds; }
 
-protected:
+    // The replay cursor: a vertical line at `timeS` over the plot; empty: none. Never exported.
+    void setCursorTime(std::optional<double> timeS);
+    std::optional<double> cursorTime() const { return m_cursorTimeS; }
+    bool isCursorShown() const;
+    // The time under a point of the view inside the plot area; empty outside it.
+    std::optional<double> timeAt(const QPoint &viewPoint) const;
+
+  signals:
+    // A left click on the plot area, at this time: a replay may show it.
+    void timeClicked(double timeS);
+
+  protected:
+    void mousePressEvent(QMouseEvent *event) override;
+
     struct LineStyle {
         QString name;
         QColor color;
@@ -173,6 +189,7 @@ private:
     void showHover(const QLineSeries *series, const QPointF &point, bool state);
     // Caches every piece's drawing (on screen), or not (exports).
     void setPieceCaching(bool cached);
+    void placeCursor();
 
     QValueAxis *m_timeAxis = nullptr;
     QAbstractAxis *m_valueAxis = nullptr;
@@ -194,6 +211,9 @@ private:
     // Guarded: Qt Charts owns the items and may replace them.
     QHash<const QLineSeries *, QPointer<QGraphicsObject>> m_itemOfSeries;
     int m_rebuilds = 0;
+    std::optional<double> m_cursorTimeS;
+    QGraphicsLineItem *m_cursor = nullptr; // owned by the chart; created at the first cursor
+    bool m_rendering = false;              // in renderTo(): the cursor stays hidden
 };
 
 } // namespace msts::ui

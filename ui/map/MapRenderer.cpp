@@ -260,7 +260,8 @@ std::vector<LegendEntry> legendEntries(const LegendInfo &info)
 
 QString legendTitle(const LegendInfo &info)
 {
-    return QObject::tr("t = %1 s").arg(info.timeS, 0, 'f', info.timeS == std::floor(info.timeS) ? 0 : 1);
+    const QString time = QString::number(info.timeS, 'f', info.timeS == std::floor(info.timeS) ? 0 : 1);
+    return info.replay ? QObject::tr("t = %1 s (replay)").arg(time) : QObject::tr("t = %1 s").arg(time);
 }
 
 QFont legendTitleFont()

@@ -34,6 +34,7 @@ void drawNorthArrow(QPainter *painter, const QRectF &viewport);
 
 struct LegendInfo {
     double timeS = 0.0;
+    bool replay = false; // the time is a replay's, not the run's latest
     double sigma = 2.0;
     bool rangeEllipses = false;
     QColor targetColor;

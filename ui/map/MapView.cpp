@@ -168,7 +168,8 @@ void MapView::drawForeground(QPainter *painter, const QRectF &)
     map::drawNorthArrow(painter, vp);
     if (m_scene->isShowingRun()) {
         map::LegendInfo info;
-        info.timeS = m_scene->runHistory()->lastTimeS();
+        info.timeS = m_scene->runHistory()->shown().timeS;
+        info.replay = m_scene->runHistory()->replayPoint().has_value();
         info.sigma = m_scene->covarianceSigma();
         info.rangeEllipses = m_scene->showRangeEllipses();
         info.targetColor = map::style::targetColor(0);

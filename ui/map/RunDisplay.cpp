@@ -9,13 +9,13 @@
 namespace msts::ui::map {
 namespace {
 
-// The k-th platform of the run's latest step (transmitters first, then receivers), if any.
+// The k-th platform of the run's step shown (transmitters first, then receivers), if any.
 const PlatformRecord *platformAt(const RunHistory *run, int k)
 {
     if (!run)
         return nullptr;
-    const StepRecord &latest = run->latest();
-    return k >= 0 && k < static_cast<int>(latest.platforms.size()) ? &latest.platforms[k] : nullptr;
+    const StepRecord &shown = run->shown();
+    return k >= 0 && k < static_cast<int>(shown.platforms.size()) ? &shown.platforms[k] : nullptr;
 }
 
 } // namespace
@@ -64,7 +64,7 @@ std::vector<PlatformDisplay> receiverDisplays(const Scenario &s, const RunHistor
 
 std::vector<PlatformDisplay> targetDisplays(const Scenario &s, const RunHistory *run)
 {
-    const StepRecord *latest = run ? &run->latest() : nullptr;
+    const StepRecord *latest = run ? &run->shown() : nullptr;
     std::vector<PlatformDisplay> displays;
     for (std::size_t t = 0; t < s.targets.size(); ++t) {
         const Target &target = s.targets[t];
@@ -83,7 +83,7 @@ std::vector<PlatformDisplay> targetDisplays(const Scenario &s, const RunHistory 
                 d.headingDeg = headingDegOf(v);
         }
         if (run && t < run->health().size()) {
-            const TrackState state = run->health()[t].state();
+            const TrackState state = run->shownState(static_cast<int>(t));
             if (state != TrackState::Tracking) {
                 d.status = QObject::tr(trackStateName(state));
                 d.statusColor = state == TrackState::Diverged ? style::diverged() : style::overconfident();
@@ -98,8 +98,8 @@ std::vector<RangeChannel> rangeChannels(const Scenario &s, const RunHistory *run
 {
     std::vector<RangeChannel> channels;
     if (run) {
-        // Channels as the run has them, through the current estimate.
-        const StepRecord &latest = run->latest();
+        // Channels as the run has them at the step shown, through its estimate.
+        const StepRecord &latest = run->shown();
         const int M = run->transmitterCount();
         const int N = run->receiverCount();
         const int T = std::min<int>(run->targetCount(), static_cast<int>(latest.tracks.size()));

@@ -1,7 +1,7 @@
 #pragma once
 // What the map shows of each platform and channel: the scenario as edited, or, while a run is
-// shown, where the latest step of the run has them. Pure functions of the scenario and the
-// history, so that the MapScene only hands the results to its items and overlays.
+// shown, where the run's step shown (the latest, or the replay point) has them. Pure functions of
+// the scenario and the history, so that the MapScene only hands the results to its items and overlays.
 #include "EllipseItems.h"
 #include "PlatformItem.h"
 
@@ -16,7 +16,7 @@ class RunHistory;
 namespace msts::ui::map {
 
 // One display per transmitter, receiver, target of `scenario`, in order. `run`: the history of a
-// run being shown (its latest step), or nullptr for the scenario's own positions and courses.
+// run being shown (its step shown), or nullptr for the scenario's own positions and courses.
 std::vector<PlatformDisplay> transmitterDisplays(const Scenario &scenario, const RunHistory *run);
 std::vector<PlatformDisplay> receiverDisplays(const Scenario &scenario, const RunHistory *run);
 std::vector<PlatformDisplay> targetDisplays(const Scenario &scenario, const RunHistory *run);

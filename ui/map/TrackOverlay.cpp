@@ -188,7 +188,7 @@ void TrackOverlay::updateMarkers(const RunHistory &history)
 
 void TrackOverlay::updateCovariance(const RunHistory &history, double sigma)
 {
-    const StepRecord &latest = history.latest();
+    const StepRecord &latest = history.shown();
     for (std::size_t t = 0; t < m_covariances.size(); ++t) {
         if (t >= latest.tracks.size()) {
             m_covariances[t]->setVisible(false);

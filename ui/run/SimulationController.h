@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace msts::ui {
@@ -69,6 +70,8 @@ public:
 
     // GUI-thread data, appended from the worker's batches at each frame.
     const RunHistory &history() const { return m_history; }
+    // The step a replay shows (RunHistory::setReplayPoint); any new step returns to the latest.
+    void setReplayPoint(std::optional<int> point) { m_history.setReplayPoint(point); }
 
     // Steps per second over the last second of running (kept when paused or finished, 0 after a
     // reset) and the policy's mean compute time per step over the last kComputeWindow steps.
