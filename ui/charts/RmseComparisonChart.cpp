@@ -60,6 +60,20 @@ void RmseComparisonChart::setStudy(const MonteCarloData &data, const MonteCarloS
     rebuild();
 }
 
+void RmseComparisonChart::clearStudy()
+{
+    m_timesS.clear();
+    m_policies.clear();
+    m_policyLabels.clear();
+    m_targets.clear();
+    m_rmseM.clear();
+    m_boundM.clear();
+    m_boundPolicy.clear();
+    m_durationS = 1.0;
+    chart()->setTitle(tr("Position RMSE by policy"));
+    rebuild();
+}
+
 void RmseComparisonChart::setLogScale(bool log)
 {
     if (log == isLogScale())

@@ -27,6 +27,8 @@ public:
     // data.policies whose PCRLB is drawn, -1 for none. The values are copied.
     void setStudy(const MonteCarloData &data, const MonteCarloSummary &summary, const Scenario &scenario,
                   int boundPolicy);
+    // No study: no lines (the compare panel before a study, or after its scenario changed).
+    void clearStudy();
     // A logarithmic value axis (errors that differ by decades between policies).
     void setLogScale(bool log);
     bool logScale() const { return isLogScale(); }
