@@ -1,17 +1,15 @@
-// The run charts and the compare panel: the series hold exactly the values the core produced
+// The run charts: the series hold exactly the values the core produced
 // (chart points = RunHistory values = a direct Simulation's records), incremental refresh, heading
-// wraps broken at +-180 deg, gaps, the log scale, tooltips, PNG/SVG export, parallel comparison.
+// wraps broken at +-180 deg, gaps, the log scale, tooltips, PNG/SVG export.
 #include "RunHistory.h"
 #include "sim/Simulation.h"
 #include "UiTestSupport.h"
-#include "charts/ComparePanel.h"
 #include "charts/ErrorChart.h"
 #include "charts/HeadingChart.h"
 #include "charts/Palette.h"
 #include "charts/SnrChart.h"
 
 #include <QChart>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QGraphicsObject>
@@ -21,9 +19,7 @@
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QLogValueAxis>
-#include <QSignalSpy>
 #include <QSvgRenderer>
-#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QValueAxis>
@@ -38,8 +34,6 @@ using msts::StepRecord;
 using namespace msts::ui;
 
 namespace {
-
-using msts::test::kResponseMs;
 
 using msts::test::shortPaperScenario;
 
@@ -628,83 +622,6 @@ private slots:
         QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
         QCOMPARE(images, 0);
         QCOMPARE(cached(), lineItems().size());
-    }
-
-    void compareRunsTwoPoliciesLikeTheCore()
-    {
-        const Scenario s = shortPaperScenario(200, "mia");
-        ComparePanel panel;
-        panel.setScenario(s);
-        panel.chart()->setLogScale(false); // values as they are (a log axis draws 0 at its floor)
-        panel.setSelectedPolicies({QStringLiteral("mia"), QStringLiteral("fixed")});
-        QCOMPARE(panel.selectedPolicies(), QStringList({QStringLiteral("mia"), QStringLiteral("fixed")}));
-        QSignalSpy finished(&panel, &ComparePanel::finished);
-        panel.run();
-        QVERIFY(panel.isRunning());
-        QVERIFY(finished.wait(60000));
-        QVERIFY(!panel.isRunning());
-        QCOMPARE(panel.results().size(), std::size_t(2));
-
-        CompareChart *chart = panel.chart();
-        QCOMPARE(chart->lineCount(), 3); // two policies and the PCRLB along one of them
-        QCOMPARE(chart->boundRun(), 0);  // the scenario's own policy
-        const char *policies[] = {"mia", "fixed"};
-        for (int r = 0; r < 2; ++r) {
-            const HeadlessRunResult &result = panel.results()[r];
-            QCOMPARE(result.policyName, std::string(policies[r]));
-            QVERIFY(result.ok());
-            QCOMPARE(result.steps, 200);
-            const DirectRun direct = runDirect(s, policies[r]);
-            QList<QPointF> fromCore;
-            double sum2 = 0.0;
-            for (const StepRecord &rec : direct.records) {
-                fromCore.append(QPointF(rec.timeS, rec.tracks[0].positionErrorM));
-                if (rec.step > 0)
-                    sum2 += rec.tracks[0].positionErrorM * rec.tracks[0].positionErrorM;
-            }
-            QCOMPARE(chart->lineName(chart->errorLine(r, 0)), QString::fromLatin1(policies[r]));
-            QVERIFY(samePoints(chart->linePoints(chart->errorLine(r, 0)), fromCore));
-            QCOMPARE(result.rmsPositionM, std::sqrt(sum2 / 200.0));
-            QCOMPARE(panel.table()->item(r, 1)->text(), QString::number(std::sqrt(sum2 / 200.0), 'f', 2));
-            if (r == 0) {
-                QList<QPointF> bound;
-                for (const StepRecord &rec : direct.records)
-                    bound.append(QPointF(rec.timeS, rec.tracks[0].pcrlbPositionM));
-                QVERIFY(samePoints(chart->linePoints(chart->boundLine(0)), bound));
-            }
-        }
-        // The same seed: the two policies saw the same truth (same initial state and noise streams).
-        QCOMPARE(panel.results()[0].history.trueTrack(0), panel.results()[1].history.trueTrack(0));
-        // The log scale keeps the data.
-        const int n = chart->linePoints(0).size();
-        chart->setLogScale(!chart->logScale());
-        QCOMPARE(chart->linePoints(0).size(), n);
-    }
-
-    void compareCancelsOnScenarioChange()
-    {
-        ComparePanel panel;
-        panel.setScenario(shortPaperScenario(1e6, "mia"));
-        panel.setSelectedPolicies({QStringLiteral("mia"), QStringLiteral("ecm")});
-        QSignalSpy finished(&panel, &ComparePanel::finished);
-        panel.run();
-        QTest::qWait(100);
-        QElapsedTimer clock;
-        clock.start();
-        panel.setScenario(shortPaperScenario(100, "mia"));
-        QVERIFY2(clock.elapsed() < kResponseMs, qPrintable(QString::number(clock.elapsed())));
-        QVERIFY(!panel.isRunning());
-        QVERIFY(panel.results().empty());
-        QTest::qWait(100);
-        QCOMPARE(finished.count(), 0);
-        // And destruction mid-run returns at once too.
-        auto *other = new ComparePanel;
-        other->setScenario(shortPaperScenario(1e6, "mia"));
-        other->run();
-        QTest::qWait(50);
-        clock.restart();
-        delete other;
-        QVERIFY2(clock.elapsed() < kResponseMs, qPrintable(QString::number(clock.elapsed())));
     }
 };
 

@@ -1,138 +1,66 @@
 #include "ComparePanel.h"
 
-#include "Palette.h"
+#include "RmseComparisonChart.h"
+#include "StudyTable.h"
+#include "output/MonteCarloWriter.h"
+#include "panels/FormFields.h"
 #include "policy/PolicyRegistry.h"
+#include "window/RememberedFolders.h"
 
 #include <QCheckBox>
+#include <QDir>
+#include <QFileDialog>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
+#include <QMenu>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QTableWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentMap>
 
 #include <algorithm>
 
 namespace msts::ui {
+namespace {
 
-// --- CompareChart ------------------------------------------------------------------------------
+const QString kFoldersKey = QStringLiteral("exports"); // shared with File > Export
+const QSize kChartExportSize(1200, 700);               // as File > Export Chart
 
-CompareChart::CompareChart(QWidget *parent)
-    : ChartView(parent)
+QString readyText() { return ComparePanel::tr("Check the policies, set the runs and press Run."); }
+
+// A file or folder name from the scenario's name: characters a name cannot hold become "-".
+QString nameFor(const Scenario &scenario)
 {
-    setTitles(tr("Position error by policy (same seed)"), tr("position error (m)"));
+    QString name = QString::fromStdString(scenario.name).trimmed();
+    for (QChar &c : name)
+        if (c == QLatin1Char('/') || c == QLatin1Char('\\') || c == QChar(0))
+            c = QLatin1Char('-');
+    return name.isEmpty() || name == QLatin1String(".") || name == QLatin1String("..") ? QStringLiteral("untitled")
+                                                                                       : name;
 }
 
-void CompareChart::setRuns(const std::vector<HeadlessRunResult> *runs, int boundRun, double durationS,
-                           const QStringList &targetNames)
+// Where a study exported "into" the chosen folder goes: the folder itself when it is empty or an
+// earlier study (the writer may replace it), else a new "<scenario>-study" folder inside it (the
+// user picked the folder to hold it, e.g. the scenario's own folder).
+QString studyFolderIn(const QString &chosen, const Scenario &scenario)
 {
-    m_runs = runs;
-    m_boundRun = boundRun;
-    m_durationS = durationS;
-    m_targetNames = targetNames;
-    rebuild();
+    std::string ignored;
+    if (checkMonteCarloTarget(chosen.toStdString(), ignored))
+        return chosen;
+    return QDir(chosen).filePath(nameFor(scenario) + QStringLiteral("-study"));
 }
 
-void CompareChart::setLogScale(bool log)
+// An earlier study the export would replace (a folder in the way is refused by the writer).
+bool holdsEarlierStudy(const QString &path)
 {
-    if (log == isLogScale())
-        return;
-    setValueAxisLog(log);
-    rebuild();
+    const QDir dir(path);
+    std::string ignored;
+    return dir.exists() && !dir.isEmpty(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden | QDir::System) &&
+           checkMonteCarloTarget(path.toStdString(), ignored);
 }
 
-int CompareChart::errorLine(int run, int target) const
-{
-    if (run < 0 || run >= static_cast<int>(m_errorLines.size()))
-        return -1;
-    const auto &lines = m_errorLines[run];
-    return target >= 0 && target < static_cast<int>(lines.size()) ? lines[target] : -1;
-}
-
-int CompareChart::boundLine(int target) const
-{
-    return target >= 0 && target < static_cast<int>(m_boundLines.size()) ? m_boundLines[target] : -1;
-}
-
-void CompareChart::rebuild()
-{
-    removeAllLines();
-    m_errorLines.clear();
-    m_boundLines.clear();
-    noteRebuild();
-    setTimeRange(m_durationS);
-    if (!m_runs)
-        return;
-    const std::vector<HeadlessRunResult> &runs = *m_runs;
-    const bool boundDrawn = m_boundRun >= 0 && m_boundRun < static_cast<int>(runs.size()) && runs[m_boundRun].steps > 0;
-
-    ValueExtent extent;
-    for (int r = 0; r < static_cast<int>(runs.size()); ++r) {
-        const RunHistory &h = runs[r].history;
-        for (int t = 0; t < h.targetCount(); ++t) {
-            for (double v : h.positionErrorM(t))
-                extent.include(v);
-            if (boundDrawn && r == m_boundRun)
-                for (double v : h.pcrlbPositionM(t))
-                    extent.include(v);
-        }
-    }
-    fitValueAxis(extent, ValueFit::FromZero);
-
-    const auto targetLabel = [this](int t) {
-        return t < m_targetNames.size() ? m_targetNames[t] : tr("Target %1").arg(t + 1);
-    };
-    for (int r = 0; r < static_cast<int>(runs.size()); ++r) {
-        const HeadlessRunResult &run = runs[r];
-        const RunHistory &h = run.history;
-        const bool several = h.targetCount() > 1;
-        m_errorLines.emplace_back();
-        if (run.steps == 0)
-            continue; // not finished yet, or failed at once
-        const QString policy = QString::fromStdString(run.policyName);
-        for (int t = 0; t < h.targetCount(); ++t) {
-            LineStyle style;
-            style.name = several ? QStringLiteral("%1 \u00B7 %2").arg(policy, targetLabel(t)) : policy;
-            style.color = policyColor(run.policyName);
-            style.penStyle = targetPenStyle(t);
-            style.quantity = tr("position error");
-            style.unit = QStringLiteral("m");
-            style.decimals = 2;
-            const int line = addLine(style);
-            m_errorLines.back().push_back(line);
-            const std::vector<double> &times = h.timesS();
-            const std::vector<double> &error = h.positionErrorM(t);
-            for (std::size_t k = 0; k < times.size(); ++k)
-                appendPoint(line, times[k], error[k]);
-        }
-    }
-    if (boundDrawn) {
-        const HeadlessRunResult &run = runs[m_boundRun];
-        const RunHistory &h = run.history;
-        for (int t = 0; t < h.targetCount(); ++t) {
-            LineStyle style;
-            const QString of = QString::fromStdString(run.policyName);
-            style.name = h.targetCount() > 1 ? tr("PCRLB along %1 (%2)").arg(of, targetLabel(t)) : tr("PCRLB along %1").arg(of);
-            style.color = referenceColor(targetColor(t)); // a neutral grey: the bound is no policy's line
-            style.penStyle = Qt::DashLine;
-            style.width = 1.4;
-            style.quantity = tr("PCRLB");
-            style.unit = QStringLiteral("m");
-            style.decimals = 2;
-            const int line = addLine(style);
-            m_boundLines.push_back(line);
-            const std::vector<double> &times = h.timesS();
-            const std::vector<double> &bound = h.pcrlbPositionM(t);
-            for (std::size_t k = 0; k < times.size(); ++k)
-                appendPoint(line, times[k], bound[k]);
-        }
-    }
-    flushLines();
-}
-
-// --- ComparePanel ------------------------------------------------------------------------------
+} // namespace
 
 ComparePanel::ComparePanel(QWidget *parent)
     : QWidget(parent)
@@ -145,72 +73,83 @@ ComparePanel::ComparePanel(QWidget *parent)
     for (const std::string &name : policyNames()) {
         auto *box = new QCheckBox(QString::fromStdString(name), this);
         box->setChecked(name == "ecm" || name == "mii" || name == "mia");
-        box->setToolTip(tr("Include the %1 policy in the comparison").arg(box->text()));
+        box->setToolTip(tr("Include the %1 policy in the study").arg(box->text()));
         m_policyBoxes << box;
         controls->addWidget(box);
     }
+    controls->addSpacing(12);
+    auto *runsLabel = new QLabel(tr("Runs:"), this);
+    controls->addWidget(runsLabel);
+    m_runsField = panels::makeInteger(1, kMaxRuns);
+    m_runsField->setParent(this);
+    m_runsField->setValue(kDefaultRuns);
+    m_runsField->setToolTip(tr("Paired runs per policy (1 to %1): run r of every policy sees the same truth and "
+                               "the same noise, from the scenario's seed")
+                                .arg(kMaxRuns));
+    runsLabel->setBuddy(m_runsField);
+    runsLabel->setToolTip(m_runsField->toolTip());
+    controls->addWidget(m_runsField);
     controls->addStretch(1);
     m_logBox = new QCheckBox(tr("Log scale"), this);
     m_logBox->setChecked(true);
+    m_logBox->setToolTip(tr("A logarithmic error axis: errors that differ by decades between policies"));
     controls->addWidget(m_logBox);
     m_runButton = new QPushButton(tr("Run"), this);
-    m_runButton->setToolTip(tr("Run every checked policy on the current scenario, same seed, in parallel"));
+    m_runButton->setToolTip(tr("Run the study: the runs of every checked policy on the current scenario, on every "
+                               "core"));
     controls->addWidget(m_runButton);
+    m_exportButton = new QToolButton(this);
+    m_exportButton->setText(tr("Export"));
+    m_exportButton->setToolTip(tr("Save the chart as an image, or the study as `msts montecarlo` writes it"));
+    m_exportButton->setPopupMode(QToolButton::InstantPopup);
+    auto *exportMenu = new QMenu(m_exportButton);
+    exportMenu->addAction(tr("Chart as PNG or SVG..."), this, &ComparePanel::exportChartDialog);
+    exportMenu->addAction(tr("Study Data (summary.csv, per_step.csv, run.json)..."), this,
+                          &ComparePanel::exportDataDialog);
+    m_exportButton->setMenu(exportMenu);
+    controls->addWidget(m_exportButton);
     layout->addLayout(controls);
 
     auto *progressRow = new QHBoxLayout;
+    m_status = new QLabel(readyText(), this);
+    m_status->setWordWrap(true);
+    m_status->setTextInteractionFlags(Qt::TextSelectableByMouse); // a folder or an error can be copied
     m_progress = new QProgressBar(this);
+    m_progress->setFormat(tr("%v / %m runs"));
     m_progress->setTextVisible(true);
-    m_progress->setVisible(false);
-    m_status = new QLabel(tr("Check the policies to compare and press Run."), this);
+    m_cancelButton = new QPushButton(tr("Cancel"), this);
+    m_cancelButton->setToolTip(tr("Stop the study; nothing of it is kept"));
     progressRow->addWidget(m_status, 1);
     progressRow->addWidget(m_progress, 1);
+    progressRow->addWidget(m_cancelButton);
     layout->addLayout(progressRow);
 
-    m_chart = new CompareChart(this);
+    m_chart = new RmseComparisonChart(this);
     m_chart->setLogScale(true);
-    m_chart->setMinimumHeight(220);
+    m_chart->setMinimumHeight(240);
     layout->addWidget(m_chart, 1);
-    m_table = new QTableWidget(0, 5, this);
-    m_table->setHorizontalHeaderLabels({tr("Policy"), tr("RMS position error (m)"), tr("RMS velocity error (m/s)"),
-                                        tr("Compute per step (\u00B5s)"), tr("Steps")});
-    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_table->horizontalHeader()->setStretchLastSection(false);
-    m_table->verticalHeader()->setVisible(false);
-    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_table->setSelectionMode(QAbstractItemView::NoSelection);
-    m_table->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
-    m_table->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    m_table = new StudyTable(this);
     layout->addWidget(m_table);
 
     m_progressTimer.setInterval(100);
     connect(&m_progressTimer, &QTimer::timeout, this, &ComparePanel::updateProgress);
-    connect(m_runButton, &QPushButton::clicked, this, [this] {
-        if (isRunning())
-            cancel();
-        else
-            run();
-    });
-    connect(m_logBox, &QCheckBox::toggled, m_chart, &CompareChart::setLogScale);
+    connect(m_runButton, &QPushButton::clicked, this, &ComparePanel::run);
+    connect(m_cancelButton, &QPushButton::clicked, this, &ComparePanel::cancel);
+    connect(m_logBox, &QCheckBox::toggled, m_chart, &RmseComparisonChart::setLogScale);
+    connect(m_runsField, &panels::NumberSpinBox::inputRejected, m_status, &QLabel::setText);
+    connect(&m_runner, &StudyRunner::finished, this, &ComparePanel::onStudyFinished);
     setRunningUi(false);
-    updateTable();
 }
 
-ComparePanel::~ComparePanel()
-{
-    cancel();
-}
+ComparePanel::~ComparePanel() { m_runner.cancel(); }
 
 void ComparePanel::setScenario(const Scenario &scenario)
 {
     cancel();
     m_scenario = scenario;
     m_hasScenario = true;
-    m_results.clear();
-    m_done.clear();
-    updateChart();
-    updateTable();
-    m_status->setText(tr("Check the policies to compare and press Run."));
+    clearStudy();
+    m_status->setText(readyText());
 }
 
 QStringList ComparePanel::selectedPolicies() const
@@ -228,173 +167,180 @@ void ComparePanel::setSelectedPolicies(const QStringList &policies)
         box->setChecked(policies.contains(box->text()));
 }
 
+int ComparePanel::runs() const { return m_runsField->intValue(); }
+
+void ComparePanel::setRuns(int runs) { m_runsField->setValue(std::clamp(runs, 1, kMaxRuns)); }
+
+bool ComparePanel::isRunning() const { return m_runner.isRunning(); }
+
+QString ComparePanel::statusText() const { return m_status->text(); }
+
 void ComparePanel::run()
 {
     cancel();
+    clearStudy();
     const QStringList policies = selectedPolicies();
     if (!m_hasScenario || policies.isEmpty()) {
         m_status->setText(m_hasScenario ? tr("Check at least one policy.") : tr("No scenario to run."));
         return;
     }
-    m_results.assign(policies.size(), {});
-    m_done.assign(policies.size(), 0);
-    for (int i = 0; i < policies.size(); ++i) {
-        m_results[i].policyName = policies[i].toStdString();
-        m_results[i].stepCount = m_scenario.time.steps();
-    }
-    m_job = std::make_shared<Job>();
-    // Each task keeps the job (the cancel flag) and its own copy of the scenario alive.
-    const std::shared_ptr<Job> job = m_job;
-    const Scenario scenario = m_scenario;
     std::vector<std::string> names;
     for (const QString &p : policies)
         names.push_back(p.toStdString());
-    QFuture<HeadlessRunResult> future = QtConcurrent::mapped(std::move(names), [job, scenario](const std::string &policy) {
-        return runHeadless(scenario, policy, job->cancel, &job->stepsDone);
-    });
-
-    auto *watcher = new QFutureWatcher<HeadlessRunResult>(this);
-    m_watcher = watcher;
-    connect(watcher, &QFutureWatcherBase::resultReadyAt, this, [this, watcher](int index) {
-        if (watcher == m_watcher)
-            resultReady(index);
-    });
-    connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher] {
-        if (watcher == m_watcher)
-            allFinished();
-    });
-    watcher->setFuture(future);
-
-    m_progress->setRange(0, std::max(1, static_cast<int>(std::min<std::int64_t>(
-                                            static_cast<std::int64_t>(m_scenario.time.steps()) * policies.size(), 1 << 30))));
+    const int runCount = runs();
+    m_runner.start(m_scenario, names, runCount);
+    m_progress->setRange(0, runCount * static_cast<int>(names.size()));
     m_progress->setValue(0);
     m_progressTimer.start();
-    m_status->setText(tr("Running %1 on the same seed\u2026").arg(policies.join(QStringLiteral(", "))));
+    m_status->setText(
+        tr("Running %n paired run(s) of %1\u2026", nullptr, runCount).arg(policies.join(QStringLiteral(", "))));
     setRunningUi(true);
-    updateChart();
-    updateTable();
 }
 
 void ComparePanel::cancel()
 {
-    if (!m_watcher)
+    if (!m_runner.isRunning())
         return;
-    QFutureWatcher<HeadlessRunResult> *watcher = m_watcher;
-    m_watcher = nullptr; // from now on its signals are ignored
-    m_job->cancel.store(true);
-    QFuture<HeadlessRunResult> future = watcher->future();
-    future.cancel();
-    future.waitForFinished(); // every run stops before its next step
-    watcher->deleteLater();
+    m_runner.cancel();
     m_progressTimer.stop();
     setRunningUi(false);
-    m_status->setText(tr("Comparison cancelled."));
-}
-
-void ComparePanel::resultReady(int index)
-{
-    if (index < 0 || index >= static_cast<int>(m_results.size()))
-        return;
-    m_results[index] = m_watcher->resultAt(index);
-    m_done[index] = 1;
-    updateChart();
-    updateTable();
-}
-
-void ComparePanel::allFinished()
-{
-    QFutureWatcher<HeadlessRunResult> *watcher = m_watcher;
-    // Results not announced yet (resultReadyAt and finished can arrive together).
-    const QFuture<HeadlessRunResult> future = watcher->future();
-    for (int i = 0; i < static_cast<int>(m_results.size()); ++i)
-        if (!m_done[i] && future.isResultReadyAt(i)) {
-            m_results[i] = future.resultAt(i);
-            m_done[i] = 1;
-        }
-    m_watcher = nullptr;
-    watcher->deleteLater();
-    m_progressTimer.stop();
-    setRunningUi(false);
-    QStringList failed;
-    for (const HeadlessRunResult &r : m_results)
-        if (!r.error.empty())
-            failed << QStringLiteral("%1: %2").arg(QString::fromStdString(r.policyName), QString::fromStdString(r.error));
-    m_status->setText(failed.isEmpty() ? tr("Done: %n policies on the same seed.", nullptr, static_cast<int>(m_results.size()))
-                                       : tr("Failed: %1").arg(failed.join(QStringLiteral("; "))));
-    updateChart();
-    updateTable();
-    emit finished();
+    m_status->setText(tr("Study cancelled: nothing was kept."));
 }
 
 void ComparePanel::updateProgress()
 {
-    if (m_job)
-        m_progress->setValue(static_cast<int>(std::min<std::int64_t>(m_job->stepsDone.load(), m_progress->maximum())));
+    m_progress->setValue(static_cast<int>(std::min<std::int64_t>(m_runner.runsDone(), m_progress->maximum())));
 }
 
-void ComparePanel::updateChart()
+void ComparePanel::onStudyFinished()
 {
-    // The PCRLB along the scenario's own policy if it ran, else along the first run.
-    int bound = -1;
-    for (int i = 0; i < static_cast<int>(m_results.size()); ++i) {
-        if (m_results[i].steps == 0)
-            continue;
-        if (m_results[i].policyName == m_scenario.policy.name) {
-            bound = i;
-            break;
-        }
-        if (bound < 0)
-            bound = i;
+    m_progressTimer.stop();
+    setRunningUi(false);
+    StudyResult study = m_runner.takeStudy();
+    const MonteCarloOutcome &outcome = study.outcome;
+    if (!outcome.ok) {
+        m_status->setText(tr("The study failed: %1").arg(QString::fromStdString(outcome.error)));
+        return;
     }
-    QStringList targets;
-    for (const Target &t : m_scenario.targets)
-        targets << QString::fromStdString(t.name);
-    m_chart->setRuns(&m_results, bound, m_scenario.time.steps() * m_scenario.time.stepS, targets);
+    const MonteCarloData &data = outcome.data;
+    m_chart->setStudy(data, study.summary, study.scenario, comparisonBoundPolicy(data.policies, study.scenario));
+    m_table->setSummary(study.summary, data.targetCount());
+    QStringList policies;
+    for (const std::string &p : data.policies)
+        policies << QString::fromStdString(p);
+    m_status->setText(
+        tr("%n paired run(s) of %1, %2 steps each, in %3 s on %4 threads.", nullptr, static_cast<int>(data.runs))
+            .arg(policies.join(QStringLiteral(", ")))
+            .arg(data.steps)
+            .arg(outcome.wallTimeS, 0, 'f', 1)
+            .arg(outcome.threads));
+    m_study = std::move(study);
+    m_exportButton->setEnabled(true);
+    emit finished();
 }
 
-void ComparePanel::updateTable()
+void ComparePanel::clearStudy()
 {
-    m_table->setRowCount(static_cast<int>(m_results.size()));
-    // As tall as its rows (at least three, at most eight): the chart takes the rest.
-    const int rows = std::clamp(m_table->rowCount(), 3, 8);
-    const int rowHeight = m_table->verticalHeader()->defaultSectionSize();
-    m_table->setFixedHeight(m_table->horizontalHeader()->sizeHint().height() + rows * rowHeight + 2 * m_table->frameWidth());
-    for (int i = 0; i < static_cast<int>(m_results.size()); ++i) {
-        const HeadlessRunResult &r = m_results[i];
-        const bool done = i < static_cast<int>(m_done.size()) && m_done[i];
-        auto cell = [this, i](int column, const QString &text, bool number) {
-            auto *item = new QTableWidgetItem(text);
-            item->setTextAlignment(number ? (Qt::AlignRight | Qt::AlignVCenter) : (Qt::AlignLeft | Qt::AlignVCenter));
-            m_table->setItem(i, column, item);
-        };
-        auto *name = new QTableWidgetItem(QString::fromStdString(r.policyName));
-        name->setForeground(policyColor(r.policyName));
-        m_table->setItem(i, 0, name);
-        const QString dash = QStringLiteral("\u2013");
-        if (!done) {
-            for (int c = 1; c < 4; ++c)
-                cell(c, dash, true);
-            cell(4, tr("running"), true);
-        } else if (!r.error.empty()) {
-            for (int c = 1; c < 4; ++c)
-                cell(c, dash, true);
-            cell(4, tr("failed"), true);
-            m_table->item(i, 4)->setToolTip(QString::fromStdString(r.error));
-        } else {
-            cell(1, QString::number(r.rmsPositionM, 'f', 2), true);
-            cell(2, QString::number(r.rmsVelocityMps, 'f', 3), true);
-            cell(3, QString::number(r.meanComputeUs, 'f', 1), true);
-            cell(4, QStringLiteral("%1 / %2").arg(r.steps).arg(r.stepCount), true);
-        }
-    }
+    m_study.reset();
+    m_chart->clearStudy();
+    m_table->clearSummary();
+    m_exportButton->setEnabled(false);
 }
 
 void ComparePanel::setRunningUi(bool running)
 {
-    m_runButton->setText(running ? tr("Cancel") : tr("Run"));
+    m_runButton->setEnabled(!running);
     m_progress->setVisible(running);
+    m_cancelButton->setVisible(running);
+    m_runsField->setEnabled(!running);
     for (QCheckBox *box : m_policyBoxes)
         box->setEnabled(!running);
+}
+
+// --- Exports -----------------------------------------------------------------------------------
+
+bool ComparePanel::exportChart(const QString &path, QString *error)
+{
+    if (!m_study) {
+        if (error)
+            *error = tr("There is no study to export: run one first.");
+        return false;
+    }
+    return path.endsWith(QStringLiteral(".svg"), Qt::CaseInsensitive)
+               ? m_chart->exportSvg(path, kChartExportSize, error)
+               : m_chart->exportPng(path, kChartExportSize, error);
+}
+
+bool ComparePanel::exportData(const QString &folder, QString *error)
+{
+    if (!m_study) {
+        if (error)
+            *error = tr("There is no study to export: run one first.");
+        return false;
+    }
+    // run.json as `msts montecarlo` fills it (app/cli/MonteCarloCommand.cpp).
+    const MonteCarloOutcome &outcome = m_study->outcome;
+    MonteCarloProvenance provenance;
+    provenance.scenario = m_study->scenario;
+    provenance.policies = outcome.data.policies;
+    provenance.runs = outcome.data.runs;
+    provenance.threads = outcome.threads;
+    provenance.wallTimeS = outcome.wallTimeS;
+    std::string message;
+    std::string target;
+    std::string warning;
+    if (!writeMonteCarloStudy(QDir::cleanPath(folder).toStdString(), outcome.data, m_study->summary, provenance,
+                              message, &target, nullptr, &warning)) {
+        if (error)
+            *error = QString::fromStdString(message);
+        return false;
+    }
+    QString text = tr("Wrote %1 (summary.csv, per_step.csv, run.json).")
+                       .arg(QDir::toNativeSeparators(QString::fromStdString(target)));
+    if (!warning.empty())
+        text += QLatin1Char(' ') + tr("Warning: %1").arg(QString::fromStdString(warning));
+    m_status->setText(text);
+    return true;
+}
+
+void ComparePanel::exportChartDialog()
+{
+    const QString start =
+        QDir(window::lastFolder(kFoldersKey)).filePath(nameFor(m_scenario) + QStringLiteral("-rmse.png"));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export Study Chart"), start,
+                                                      tr("PNG image (*.png);;SVG drawing (*.svg)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!exportChart(path, &error)) {
+        QMessageBox::warning(this, tr("Export failed"), error);
+        return;
+    }
+    window::rememberFolder(kFoldersKey, path);
+    m_status->setText(tr("Wrote %1.").arg(QDir::toNativeSeparators(path)));
+}
+
+void ComparePanel::exportDataDialog()
+{
+    const QString chosen = QFileDialog::getExistingDirectory(
+        this,
+        tr("Export Study Data: choose an empty folder, or one to hold a new \"%1-study\" folder")
+            .arg(nameFor(m_scenario)),
+        window::lastFolder(kFoldersKey), QFileDialog::ShowDirsOnly);
+    if (chosen.isEmpty())
+        return;
+    const QString folder = studyFolderIn(chosen, m_scenario);
+    if (holdsEarlierStudy(folder) &&
+        QMessageBox::question(this, tr("Export Study Data"),
+                              tr("%1 holds an earlier study. Replace it?").arg(QDir::toNativeSeparators(folder))) !=
+            QMessageBox::Yes)
+        return;
+    QString error;
+    if (!exportData(folder, &error)) {
+        QMessageBox::warning(this, tr("Export failed"), error);
+        return;
+    }
+    window::rememberFolder(kFoldersKey, folder); // its parent: the next export starts beside it
 }
 
 } // namespace msts::ui

@@ -1,116 +1,102 @@
 #pragma once
-// "Run several policies on the same seed and overlay their errors": each checked policy runs
-// headless on the current scenario (Simulation(scenario, run 0, policy), full duration), in
-// parallel on the global thread pool (QtConcurrent), and the position error norm of each is drawn
-// on one chart, with the PCRLB along one of them (the scenario's own policy if it ran, else the
-// first) dashed, and a table of RMS errors. Same seed and run index: the truth and the noise are
-// the same for every policy (paired comparison). A comparison in progress is cancelled (within
-// one step) by a scenario change, by cancel() and by destruction.
-#include "ChartView.h"
-#include "run/HeadlessRun.h"
+// "Which policy tracks best, and is its filter consistent?": a Monte Carlo study of the checked
+// policies on the current scenario, N paired runs each (core/sim/MonteCarlo.h: run r of every
+// policy sees the same truth and the same noise), as `msts montecarlo` runs it. The study runs on
+// worker threads (StudyRunner) with a progress bar and a Cancel button; then the position RMSE per
+// step is drawn with the PCRLB along one policy (RmseComparisonChart) above the summary table
+// (StudyTable). The chart exports as PNG or SVG, the study as `msts montecarlo` writes it
+// (summary.csv, per_step.csv, run.json). A study in progress is cancelled (within one step) by
+// Cancel, a scenario change and destruction, and leaves nothing behind.
 #include "model/Scenario.h"
+#include "run/StudyRunner.h"
 
-#include <QFutureWatcher>
 #include <QStringList>
 #include <QTimer>
 #include <QWidget>
 
-#include <atomic>
-#include <cstdint>
-#include <memory>
-#include <vector>
+#include <optional>
 
 class QCheckBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
-class QTableWidget;
+class QToolButton;
 
 namespace msts::ui {
 
-// The overlay: one line per (policy, target), coloured by policy (policyColor of its index in
-// policyNames()); the reference run's PCRLB dashed.
-class CompareChart : public ChartView {
-    Q_OBJECT
-
-public:
-    explicit CompareChart(QWidget *parent = nullptr);
-
-    // Draws `runs` (not owned: must stay valid until the next call) over [0, durationS].
-    void setRuns(const std::vector<HeadlessRunResult> *runs, int boundRun, double durationS,
-                 const QStringList &targetNames);
-    void setLogScale(bool log);
-    bool logScale() const { return isLogScale(); }
-    // Line indices: -1 when absent.
-    int errorLine(int run, int target) const;
-    int boundLine(int target) const;
-    int boundRun() const { return m_boundRun; }
-
-private:
-    void rebuild();
-
-    const std::vector<HeadlessRunResult> *m_runs = nullptr;
-    int m_boundRun = -1;
-    double m_durationS = 1.0;
-    QStringList m_targetNames;
-    std::vector<std::vector<int>> m_errorLines; // [run][target]
-    std::vector<int> m_boundLines;              // [target]
-};
+class RmseComparisonChart;
+class StudyTable;
+namespace panels {
+class IntegerSpinBox;
+}
 
 class ComparePanel : public QWidget {
     Q_OBJECT
 
 public:
-    explicit ComparePanel(QWidget *parent = nullptr);
-    ~ComparePanel() override; // cancels a comparison in progress and waits for it (one step)
+  static constexpr int kDefaultRuns = 20;
+  static constexpr int kMaxRuns = 1000; // `msts montecarlo` is the tool for larger studies
 
-    // Cancels a comparison in progress and clears the results (they belonged to the old scenario).
-    void setScenario(const Scenario &scenario);
+  explicit ComparePanel(QWidget *parent = nullptr);
+  ~ComparePanel() override; // cancels a study in progress and waits for it (one step)
 
-    QStringList selectedPolicies() const;
-    void setSelectedPolicies(const QStringList &policies);
+  // Cancels a study in progress and clears the results (they belonged to the old scenario).
+  void setScenario(const Scenario &scenario);
 
-    // Starts a comparison of the selected policies (a running one is cancelled first).
-    void run();
-    void cancel();
-    bool isRunning() const { return m_watcher != nullptr; }
+  QStringList selectedPolicies() const;
+  void setSelectedPolicies(const QStringList &policies);
+  int runs() const;
+  void setRuns(int runs);
 
-    // One per policy of the last run(), in the order of selectedPolicies() then; a policy still
-    // running has steps == 0 and an empty history.
-    const std::vector<HeadlessRunResult> &results() const { return m_results; }
-    CompareChart *chart() const { return m_chart; }
-    QTableWidget *table() const { return m_table; }
+  // Starts a study of the selected policies (a running one is cancelled first).
+  void run();
+  // Stops the study in progress within one step; nothing is shown of it.
+  void cancel();
+  bool isRunning() const;
+
+  // The study shown, if any: it succeeded and belongs to the current scenario.
+  const StudyResult *study() const { return m_study ? &*m_study : nullptr; }
+
+  // The exports the Export menu offers, after its dialog (tests call them directly). False with
+  // the reason in `error` when there is no study or the file or folder cannot be written.
+  // The chart as PNG, or SVG when the path ends in .svg.
+  bool exportChart(const QString &path, QString *error);
+  // The study as `msts montecarlo --out folder` writes it; an unrelated folder is never replaced.
+  bool exportData(const QString &folder, QString *error);
+
+  RmseComparisonChart *chart() const { return m_chart; }
+  StudyTable *table() const { return m_table; }
+  QProgressBar *progressBar() const { return m_progress; }
+  panels::IntegerSpinBox *runsField() const { return m_runsField; }
+  QString statusText() const;
 
 signals:
-    void finished(); // every policy of a run() has finished (not emitted when cancelled)
+  void finished(); // a study has finished and is shown (not emitted when cancelled or failed)
 
 private:
-    struct Job {
-        std::atomic<bool> cancel{false};
-        std::atomic<std::int64_t> stepsDone{0};
-    };
-    void resultReady(int index);
-    void allFinished();
-    void updateProgress();
-    void updateTable();
-    void updateChart();
-    void setRunningUi(bool running);
+  void onStudyFinished();
+  void updateProgress();
+  void setRunningUi(bool running);
+  void clearStudy();
+  void exportChartDialog();
+  void exportDataDialog();
 
-    Scenario m_scenario;
-    bool m_hasScenario = false;
-    QList<QCheckBox *> m_policyBoxes;
-    QCheckBox *m_logBox = nullptr;
-    QPushButton *m_runButton = nullptr;
-    QProgressBar *m_progress = nullptr;
-    QLabel *m_status = nullptr;
-    CompareChart *m_chart = nullptr;
-    QTableWidget *m_table = nullptr;
-    QTimer m_progressTimer;
+  Scenario m_scenario;
+  bool m_hasScenario = false;
+  QList<QCheckBox *> m_policyBoxes;
+  panels::IntegerSpinBox *m_runsField = nullptr;
+  QCheckBox *m_logBox = nullptr;
+  QPushButton *m_runButton = nullptr;
+  QToolButton *m_exportButton = nullptr;
+  QPushButton *m_cancelButton = nullptr;
+  QProgressBar *m_progress = nullptr;
+  QLabel *m_status = nullptr;
+  RmseComparisonChart *m_chart = nullptr;
+  StudyTable *m_table = nullptr;
+  QTimer m_progressTimer;
 
-    std::shared_ptr<Job> m_job;
-    QFutureWatcher<HeadlessRunResult> *m_watcher = nullptr; // the comparison in progress
-    std::vector<HeadlessRunResult> m_results;
-    std::vector<char> m_done;
+  StudyRunner m_runner;
+  std::optional<StudyResult> m_study;
 };
 
 } // namespace msts::ui
