@@ -116,7 +116,7 @@ bool runStudy(ComparePanel &panel, const QStringList &policies, int runs)
 class TestUiCompare : public QObject {
     Q_OBJECT
 
-  private slots:
+private slots:
     void tableAndChartHoldTheFiguresOfIndependentRuns()
     {
         const Scenario s = shortPaperScenario(30, "mia");

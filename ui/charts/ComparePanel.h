@@ -34,69 +34,69 @@ class ComparePanel : public QWidget {
     Q_OBJECT
 
 public:
-  static constexpr int kDefaultRuns = 20;
-  static constexpr int kMaxRuns = 1000; // `msts montecarlo` is the tool for larger studies
+    static constexpr int kDefaultRuns = 20;
+    static constexpr int kMaxRuns = 1000; // `msts montecarlo` is the tool for larger studies
 
-  explicit ComparePanel(QWidget *parent = nullptr);
-  ~ComparePanel() override; // cancels a study in progress and waits for it (one step)
+    explicit ComparePanel(QWidget *parent = nullptr);
+    ~ComparePanel() override; // cancels a study in progress and waits for it (one step)
 
-  // Cancels a study in progress and clears the results (they belonged to the old scenario).
-  void setScenario(const Scenario &scenario);
+    // Cancels a study in progress and clears the results (they belonged to the old scenario).
+    void setScenario(const Scenario &scenario);
 
-  QStringList selectedPolicies() const;
-  void setSelectedPolicies(const QStringList &policies);
-  int runs() const;
-  void setRuns(int runs);
+    QStringList selectedPolicies() const;
+    void setSelectedPolicies(const QStringList &policies);
+    int runs() const;
+    void setRuns(int runs);
 
-  // Starts a study of the selected policies (a running one is cancelled first).
-  void run();
-  // Stops the study in progress within one step; nothing is shown of it.
-  void cancel();
-  bool isRunning() const;
+    // Starts a study of the selected policies (a running one is cancelled first).
+    void run();
+    // Stops the study in progress within one step; nothing is shown of it.
+    void cancel();
+    bool isRunning() const;
 
-  // The study shown, if any: it succeeded and belongs to the current scenario.
-  const StudyResult *study() const { return m_study ? &*m_study : nullptr; }
+    // The study shown, if any: it succeeded and belongs to the current scenario.
+    const StudyResult *study() const { return m_study ? &*m_study : nullptr; }
 
-  // The exports the Export menu offers, after its dialog (tests call them directly). False with
-  // the reason in `error` when there is no study or the file or folder cannot be written.
-  // The chart as PNG, or SVG when the path ends in .svg.
-  bool exportChart(const QString &path, QString *error);
-  // The study as `msts montecarlo --out folder` writes it; an unrelated folder is never replaced.
-  bool exportData(const QString &folder, QString *error);
+    // The exports the Export menu offers, after its dialog (tests call them directly). False with
+    // the reason in `error` when there is no study or the file or folder cannot be written.
+    // The chart as PNG, or SVG when the path ends in .svg.
+    bool exportChart(const QString &path, QString *error);
+    // The study as `msts montecarlo --out folder` writes it; an unrelated folder is never replaced.
+    bool exportData(const QString &folder, QString *error);
 
-  RmseComparisonChart *chart() const { return m_chart; }
-  StudyTable *table() const { return m_table; }
-  QProgressBar *progressBar() const { return m_progress; }
-  panels::IntegerSpinBox *runsField() const { return m_runsField; }
-  QString statusText() const;
+    RmseComparisonChart *chart() const { return m_chart; }
+    StudyTable *table() const { return m_table; }
+    QProgressBar *progressBar() const { return m_progress; }
+    panels::IntegerSpinBox *runsField() const { return m_runsField; }
+    QString statusText() const;
 
 signals:
-  void finished(); // a study has finished and is shown (not emitted when cancelled or failed)
+    void finished(); // a study has finished and is shown (not emitted when cancelled or failed)
 
 private:
-  void onStudyFinished();
-  void updateProgress();
-  void setRunningUi(bool running);
-  void clearStudy();
-  void exportChartDialog();
-  void exportDataDialog();
+    void onStudyFinished();
+    void updateProgress();
+    void setRunningUi(bool running);
+    void clearStudy();
+    void exportChartDialog();
+    void exportDataDialog();
 
-  Scenario m_scenario;
-  bool m_hasScenario = false;
-  QList<QCheckBox *> m_policyBoxes;
-  panels::IntegerSpinBox *m_runsField = nullptr;
-  QCheckBox *m_logBox = nullptr;
-  QPushButton *m_runButton = nullptr;
-  QToolButton *m_exportButton = nullptr;
-  QPushButton *m_cancelButton = nullptr;
-  QProgressBar *m_progress = nullptr;
-  QLabel *m_status = nullptr;
-  RmseComparisonChart *m_chart = nullptr;
-  StudyTable *m_table = nullptr;
-  QTimer m_progressTimer;
+    Scenario m_scenario;
+    bool m_hasScenario = false;
+    QList<QCheckBox *> m_policyBoxes;
+    panels::IntegerSpinBox *m_runsField = nullptr;
+    QCheckBox *m_logBox = nullptr;
+    QPushButton *m_runButton = nullptr;
+    QToolButton *m_exportButton = nullptr;
+    QPushButton *m_cancelButton = nullptr;
+    QProgressBar *m_progress = nullptr;
+    QLabel *m_status = nullptr;
+    RmseComparisonChart *m_chart = nullptr;
+    StudyTable *m_table = nullptr;
+    QTimer m_progressTimer;
 
-  StudyRunner m_runner;
-  std::optional<StudyResult> m_study;
+    StudyRunner m_runner;
+    std::optional<StudyResult> m_study;
 };
 
 } // namespace msts::ui

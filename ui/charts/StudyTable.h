@@ -11,7 +11,7 @@ namespace msts::ui {
 class StudyTable : public QTableWidget {
     Q_OBJECT
 
-  public:
+public:
     enum Column {
         PolicyColumn,
         TargetColumn,

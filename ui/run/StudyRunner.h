@@ -34,7 +34,7 @@ struct StudyResult {
 class StudyRunner : public QObject {
     Q_OBJECT
 
-  public:
+public:
     explicit StudyRunner(QObject *parent = nullptr);
     ~StudyRunner() override; // cancels a study in progress and waits (one step)
 
@@ -52,10 +52,10 @@ class StudyRunner : public QObject {
     // The study finished last (moved out); its outcome says whether it succeeded (ok) or why not.
     StudyResult takeStudy() { return std::move(m_study); }
 
-  signals:
+signals:
     void finished();
 
-  private:
+private:
     struct Job {
         std::atomic<bool> cancel{false};
         std::atomic<std::int64_t> runsDone{0};
