@@ -43,6 +43,10 @@ using msts::test::shortPaperScenario;
 using msts::test::withoutColumn;
 
 constexpr int kStudyTimeoutMs = 120000;
+// A study that takes far longer than a test (a run of MIA here is ~10 s), cancelled mid-run. Not
+// 1e6 s: the core zeroes a run's K per-step sums before its first step, 32 MB at K = 1e6, and a
+// cancel waits for that on a loaded machine.
+constexpr double kLongS = 1e5;
 
 // A study's figures for one policy, from runs simulated one by one outside the panel and the core's
 // study runner (steps 1..K, as the study counts them).
@@ -145,6 +149,7 @@ private slots:
             QCOMPARE(cellText(panel, p, StudyTable::PolicyColumn), policies[p]);
             QCOMPARE(cellText(panel, p, StudyTable::PositionRmseColumn), QString::number(ind.positionRmseM, 'f', 2));
             QCOMPARE(cellText(panel, p, StudyTable::VelocityRmseColumn), QString::number(ind.velocityRmseMps, 'f', 3));
+            QVERIFY(ind.meanNees < 1e6); // shown with two decimals (tableShowsHugeAndMissingFiguresShortly)
             QCOMPARE(cellText(panel, p, StudyTable::MeanNeesColumn), QString::number(ind.meanNees, 'f', 2));
             QCOMPARE(cellText(panel, p, StudyTable::DivergedColumn), QStringLiteral("%1 / 3").arg(ind.diverged));
             QCOMPARE(cellText(panel, p, StudyTable::NeesInBandColumn),
@@ -196,6 +201,30 @@ private slots:
         QCOMPARE(panel.chart()->lineCount(), 2); // fixed and the PCRLB along it
     }
 
+    void tableShowsHugeAndMissingFiguresShortly()
+    {
+        // An overconfident filter's mean NEES reaches 1e11 (mii on paper-2010): three significant
+        // digits, not a 15-character column; a figure that is not finite is "-".
+        MonteCarloSummary summary;
+        MonteCarloSummaryRow row;
+        row.policy = "mii";
+        row.target = "Target";
+        row.runs = 10;
+        row.positionRmseM = 44.654;
+        row.meanNees = 142178603821.11;
+        row.velocityRmseMps = std::nan("");
+        row.neesStepsInBand = 0.475;
+        summary.rows.push_back(row);
+        StudyTable table;
+        table.setSummary(summary, 1);
+        QCOMPARE(table.item(0, StudyTable::MeanNeesColumn)->text(), QStringLiteral("1.42e+11"));
+        QCOMPARE(table.item(0, StudyTable::VelocityRmseColumn)->text(), QStringLiteral("-"));
+        QCOMPARE(table.item(0, StudyTable::PositionRmseColumn)->text(), QStringLiteral("44.65"));
+        QCOMPARE(table.item(0, StudyTable::PositionIntervalColumn)->text(), QStringLiteral("-")); // no interval
+        QCOMPARE(table.item(0, StudyTable::NeesInBandColumn)->text(), QStringLiteral("47.5%"));
+        QCOMPARE(table.item(0, StudyTable::DivergedColumn)->text(), QStringLiteral("0 / 10"));
+    }
+
     void runsFieldDefaultsAndRefusesOutOfRange()
     {
         ComparePanel panel;
@@ -218,7 +247,7 @@ private slots:
     void cancelStopsPromptlyAndKeepsNothing()
     {
         ComparePanel panel;
-        panel.setScenario(shortPaperScenario(1e6, "mia"));
+        panel.setScenario(shortPaperScenario(kLongS, "mia"));
         panel.setSelectedPolicies({QStringLiteral("mia"), QStringLiteral("ecm")});
         panel.setRuns(20);
         QSignalSpy finished(&panel, &ComparePanel::finished);
@@ -252,7 +281,7 @@ private slots:
     void scenarioChangeCancelsAndDestructionWaits()
     {
         ComparePanel panel;
-        panel.setScenario(shortPaperScenario(1e6, "mia"));
+        panel.setScenario(shortPaperScenario(kLongS, "mia"));
         panel.setSelectedPolicies({QStringLiteral("mia"), QStringLiteral("ecm")});
         QSignalSpy finished(&panel, &ComparePanel::finished);
         panel.run();
@@ -276,7 +305,7 @@ private slots:
 
         // Destruction mid-run returns at once too.
         auto *other = new ComparePanel;
-        other->setScenario(shortPaperScenario(1e6, "mia"));
+        other->setScenario(shortPaperScenario(kLongS, "mia"));
         other->run();
         QTest::qWait(50);
         clock.restart();

@@ -16,7 +16,7 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QToolButton>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -28,6 +28,12 @@ const QString kFoldersKey = QStringLiteral("exports"); // shared with File > Exp
 const QSize kChartExportSize(1200, 700);               // as File > Export Chart
 
 QString readyText() { return ComparePanel::tr("Check the policies, set the runs and press Run."); }
+
+// "1 run", "20 paired runs" (no translations are loaded, so %n would read "20 run(s)").
+QString runsText(std::int64_t runs)
+{
+    return runs == 1 ? ComparePanel::tr("1 run") : ComparePanel::tr("%1 paired runs").arg(runs);
+}
 
 // A file or folder name from the scenario's name: characters a name cannot hold become "-".
 QString nameFor(const Scenario &scenario)
@@ -98,10 +104,8 @@ ComparePanel::ComparePanel(QWidget *parent)
     m_runButton->setToolTip(tr("Run the study: the runs of every checked policy on the current scenario, on every "
                                "core"));
     controls->addWidget(m_runButton);
-    m_exportButton = new QToolButton(this);
-    m_exportButton->setText(tr("Export"));
+    m_exportButton = new QPushButton(tr("Export"), this);
     m_exportButton->setToolTip(tr("Save the chart as an image, or the study as `msts montecarlo` writes it"));
-    m_exportButton->setPopupMode(QToolButton::InstantPopup);
     auto *exportMenu = new QMenu(m_exportButton);
     exportMenu->addAction(tr("Chart as PNG or SVG..."), this, &ComparePanel::exportChartDialog);
     exportMenu->addAction(tr("Study Data (summary.csv, per_step.csv, run.json)..."), this,
@@ -111,8 +115,11 @@ ComparePanel::ComparePanel(QWidget *parent)
     layout->addLayout(controls);
 
     auto *progressRow = new QHBoxLayout;
-    m_status = new QLabel(readyText(), this);
-    m_status->setWordWrap(true);
+    m_status = new QLabel(this);
+    // One line that may be cut short (its tooltip holds all of it): a wrapped label would make
+    // the panel's height depend on its width, and the dock's scroll area would then give the panel
+    // its preferred height instead of the dock's.
+    m_status->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse); // a folder or an error can be copied
     m_progress = new QProgressBar(this);
     m_progress->setFormat(tr("%v / %m runs"));
@@ -124,21 +131,30 @@ ComparePanel::ComparePanel(QWidget *parent)
     progressRow->addWidget(m_cancelButton);
     layout->addLayout(progressRow);
 
-    m_chart = new RmseComparisonChart(this);
+    // The table and the chart as tabs: the dock has a third of the window's height, too little
+    // for a readable chart above a table of a row per policy.
+    m_views = new QTabWidget(this);
+    m_views->setDocumentMode(true);
+    m_table = new StudyTable(m_views);
+    m_chart = new RmseComparisonChart(m_views);
     m_chart->setLogScale(true);
-    m_chart->setMinimumHeight(240);
-    layout->addWidget(m_chart, 1);
-    m_table = new StudyTable(this);
-    layout->addWidget(m_table);
+    m_chart->setMinimumHeight(140); // the dock may be short: the panel scrolls below this
+    m_views->addTab(m_table, tr("Summary"));
+    m_views->setTabToolTip(0, tr("Per policy and target: the errors over all runs and steps, and the filter's "
+                                 "consistency"));
+    m_views->addTab(m_chart, tr("RMSE per step"));
+    m_views->setTabToolTip(1, tr("The position RMSE over the runs at every step, with the PCRLB"));
+    layout->addWidget(m_views, 1);
 
     m_progressTimer.setInterval(100);
     connect(&m_progressTimer, &QTimer::timeout, this, &ComparePanel::updateProgress);
     connect(m_runButton, &QPushButton::clicked, this, &ComparePanel::run);
     connect(m_cancelButton, &QPushButton::clicked, this, &ComparePanel::cancel);
     connect(m_logBox, &QCheckBox::toggled, m_chart, &RmseComparisonChart::setLogScale);
-    connect(m_runsField, &panels::NumberSpinBox::inputRejected, m_status, &QLabel::setText);
+    connect(m_runsField, &panels::NumberSpinBox::inputRejected, this, &ComparePanel::showStatus);
     connect(&m_runner, &StudyRunner::finished, this, &ComparePanel::onStudyFinished);
     setRunningUi(false);
+    showStatus(readyText());
 }
 
 ComparePanel::~ComparePanel() { m_runner.cancel(); }
@@ -149,7 +165,7 @@ void ComparePanel::setScenario(const Scenario &scenario)
     m_scenario = scenario;
     m_hasScenario = true;
     clearStudy();
-    m_status->setText(readyText());
+    showStatus(readyText());
 }
 
 QStringList ComparePanel::selectedPolicies() const
@@ -173,6 +189,12 @@ void ComparePanel::setRuns(int runs) { m_runsField->setValue(std::clamp(runs, 1,
 
 bool ComparePanel::isRunning() const { return m_runner.isRunning(); }
 
+void ComparePanel::showStatus(const QString &text)
+{
+    m_status->setText(text);
+    m_status->setToolTip(text);
+}
+
 QString ComparePanel::statusText() const { return m_status->text(); }
 
 void ComparePanel::run()
@@ -181,7 +203,7 @@ void ComparePanel::run()
     clearStudy();
     const QStringList policies = selectedPolicies();
     if (!m_hasScenario || policies.isEmpty()) {
-        m_status->setText(m_hasScenario ? tr("Check at least one policy.") : tr("No scenario to run."));
+        showStatus(m_hasScenario ? tr("Check at least one policy.") : tr("No scenario to run."));
         return;
     }
     std::vector<std::string> names;
@@ -192,8 +214,7 @@ void ComparePanel::run()
     m_progress->setRange(0, runCount * static_cast<int>(names.size()));
     m_progress->setValue(0);
     m_progressTimer.start();
-    m_status->setText(
-        tr("Running %n paired run(s) of %1\u2026", nullptr, runCount).arg(policies.join(QStringLiteral(", "))));
+    showStatus(tr("Running %1 of %2\u2026").arg(runsText(runCount), policies.join(QStringLiteral(", "))));
     setRunningUi(true);
 }
 
@@ -204,7 +225,7 @@ void ComparePanel::cancel()
     m_runner.cancel();
     m_progressTimer.stop();
     setRunningUi(false);
-    m_status->setText(tr("Study cancelled: nothing was kept."));
+    showStatus(tr("Study cancelled: nothing was kept."));
 }
 
 void ComparePanel::updateProgress()
@@ -219,7 +240,7 @@ void ComparePanel::onStudyFinished()
     StudyResult study = m_runner.takeStudy();
     const MonteCarloOutcome &outcome = study.outcome;
     if (!outcome.ok) {
-        m_status->setText(tr("The study failed: %1").arg(QString::fromStdString(outcome.error)));
+        showStatus(tr("The study failed: %1").arg(QString::fromStdString(outcome.error)));
         return;
     }
     const MonteCarloData &data = outcome.data;
@@ -228,12 +249,11 @@ void ComparePanel::onStudyFinished()
     QStringList policies;
     for (const std::string &p : data.policies)
         policies << QString::fromStdString(p);
-    m_status->setText(
-        tr("%n paired run(s) of %1, %2 steps each, in %3 s on %4 threads.", nullptr, static_cast<int>(data.runs))
-            .arg(policies.join(QStringLiteral(", ")))
-            .arg(data.steps)
-            .arg(outcome.wallTimeS, 0, 'f', 1)
-            .arg(outcome.threads));
+    showStatus(tr("%1 of %2, %3 steps each, in %4 s on %5 threads.")
+                   .arg(runsText(data.runs), policies.join(QStringLiteral(", ")))
+                   .arg(data.steps)
+                   .arg(outcome.wallTimeS, 0, 'f', 1)
+                   .arg(outcome.threads));
     m_study = std::move(study);
     m_exportButton->setEnabled(true);
     emit finished();
@@ -299,7 +319,7 @@ bool ComparePanel::exportData(const QString &folder, QString *error)
                        .arg(QDir::toNativeSeparators(QString::fromStdString(target)));
     if (!warning.empty())
         text += QLatin1Char(' ') + tr("Warning: %1").arg(QString::fromStdString(warning));
-    m_status->setText(text);
+    showStatus(text);
     return true;
 }
 
@@ -317,7 +337,7 @@ void ComparePanel::exportChartDialog()
         return;
     }
     window::rememberFolder(kFoldersKey, path);
-    m_status->setText(tr("Wrote %1.").arg(QDir::toNativeSeparators(path)));
+    showStatus(tr("Wrote %1.").arg(QDir::toNativeSeparators(path)));
 }
 
 void ComparePanel::exportDataDialog()

@@ -3,8 +3,8 @@
 // policies on the current scenario, N paired runs each (core/sim/MonteCarlo.h: run r of every
 // policy sees the same truth and the same noise), as `msts montecarlo` runs it. The study runs on
 // worker threads (StudyRunner) with a progress bar and a Cancel button; then the position RMSE per
-// step is drawn with the PCRLB along one policy (RmseComparisonChart) above the summary table
-// (StudyTable). The chart exports as PNG or SVG, the study as `msts montecarlo` writes it
+// step is drawn with the PCRLB along one policy (RmseComparisonChart) in a tab beside the summary
+// table (StudyTable). The chart exports as PNG or SVG, the study as `msts montecarlo` writes it
 // (summary.csv, per_step.csv, run.json). A study in progress is cancelled (within one step) by
 // Cancel, a scenario change and destruction, and leaves nothing behind.
 #include "model/Scenario.h"
@@ -20,7 +20,7 @@ class QCheckBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
-class QToolButton;
+class QTabWidget;
 
 namespace msts::ui {
 
@@ -65,6 +65,7 @@ public:
     bool exportData(const QString &folder, QString *error);
 
     RmseComparisonChart *chart() const { return m_chart; }
+    QTabWidget *views() const { return m_views; }
     StudyTable *table() const { return m_table; }
     QProgressBar *progressBar() const { return m_progress; }
     panels::IntegerSpinBox *runsField() const { return m_runsField; }
@@ -74,6 +75,7 @@ signals:
     void finished(); // a study has finished and is shown (not emitted when cancelled or failed)
 
 private:
+    void showStatus(const QString &text);
     void onStudyFinished();
     void updateProgress();
     void setRunningUi(bool running);
@@ -87,10 +89,11 @@ private:
     panels::IntegerSpinBox *m_runsField = nullptr;
     QCheckBox *m_logBox = nullptr;
     QPushButton *m_runButton = nullptr;
-    QToolButton *m_exportButton = nullptr;
+    QPushButton *m_exportButton = nullptr;
     QPushButton *m_cancelButton = nullptr;
     QProgressBar *m_progress = nullptr;
     QLabel *m_status = nullptr;
+    QTabWidget *m_views = nullptr; // the table and the chart
     RmseComparisonChart *m_chart = nullptr;
     StudyTable *m_table = nullptr;
     QTimer m_progressTimer;

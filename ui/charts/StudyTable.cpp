@@ -5,15 +5,20 @@
 #include <QHeaderView>
 #include <QScrollBar>
 
+#include <algorithm>
 #include <cmath>
 
 namespace msts::ui {
 namespace {
 
-// A figure as shown: "-" for one that is not finite (a diverged filter's NEES can overflow).
+// A figure as shown: with `decimals` decimals, in three significant digits from a million up (an
+// overconfident filter's mean NEES can reach 1e11, which would widen its column across the
+// dock), "-" when not finite.
 QString number(double value, int decimals)
 {
-    return std::isfinite(value) ? QString::number(value, 'f', decimals) : QStringLiteral("-");
+    if (!std::isfinite(value))
+        return QStringLiteral("-");
+    return std::abs(value) >= 1e6 ? QString::number(value, 'g', 3) : QString::number(value, 'f', decimals);
 }
 
 } // namespace
@@ -50,8 +55,6 @@ StudyTable::StudyTable(QWidget *parent) : QTableWidget(0, ColumnCount, parent)
     setEditTriggers(QAbstractItemView::NoEditTriggers);
     setSelectionMode(QAbstractItemView::NoSelection);
     setFocusPolicy(Qt::NoFocus);
-    setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     setColumnHidden(TargetColumn, true);
 }
 
@@ -101,7 +104,8 @@ QSize StudyTable::sizeHint() const
     // Room for one empty row before a study, so that the headers never stand alone in a sliver.
     if (rowCount() == 0)
         height += verticalHeader()->defaultSectionSize();
-    return {QTableWidget::sizeHint().width(), height};
+    const int width = horizontalHeader()->length() + 2 * frameWidth();
+    return {std::max(width, 200), height};
 }
 
 } // namespace msts::ui

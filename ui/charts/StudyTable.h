@@ -30,9 +30,8 @@ public:
     void setSummary(const MonteCarloSummary &summary, int targetCount);
     void clearSummary();
 
-    // Tall enough for every row, no taller: the panel scrolls, not the table.
+    // As wide as the columns and tall enough for every row.
     QSize sizeHint() const override;
-    QSize minimumSizeHint() const override { return sizeHint(); }
 };
 
 } // namespace msts::ui
