@@ -13,6 +13,7 @@
 #include "run/SimulationController.h"
 #include "window/ExportActions.h"
 #include "window/FieldUndo.h"
+#include "window/InformationActions.h"
 #include "window/MapTools.h"
 #include "window/ReplayControls.h"
 #include "window/RunControls.h"
@@ -83,6 +84,7 @@ MainWindow::MainWindow(QWidget *parent)
         this);
     m_runControls = new window::RunControls(m_controller, this);
     m_mapTools = new window::MapTools(m_mapScene, m_mapView, this);
+    m_information = new window::InformationActions(m_document, m_controller, m_mapScene, m_mapView, m_replay, this);
     connect(m_files, &window::ScenarioFiles::opened, m_mapView, &MapView::fitAll);
     connect(m_files, &window::ScenarioFiles::statusMessage, this, &MainWindow::showStatus);
     connect(m_files, &window::ScenarioFiles::failed, this, &MainWindow::showErrors);
@@ -205,6 +207,8 @@ void MainWindow::createMenus()
     m_viewMenu->addAction(m_mapTools->fitAction());
     m_viewMenu->addAction(m_mapTools->followAction());
     m_viewMenu->addAction(m_mapTools->rangeEllipsesAction());
+    m_viewMenu->addAction(m_information->heatMapAction());
+    m_viewMenu->addAction(m_information->geometryAction());
     m_viewMenu->addAction(m_logScaleAction);
     m_viewMenu->addAction(m_resetLayoutAction);
     m_viewMenu->addSeparator();

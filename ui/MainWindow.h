@@ -33,6 +33,7 @@ class StepInspector;
 
 namespace window {
 class ExportActions;
+class InformationActions;
 class MapTools;
 class ReplayControls;
 class RunControls;
@@ -59,6 +60,7 @@ public:
     ErrorChart *errorChart() { return m_errorChart; }
     SnrChart *snrChart() { return m_snrChart; }
     window::ReplayControls *replayControls() { return m_replay; }
+    window::InformationActions *informationActions() { return m_information; }
     panels::StepInspector *stepInspector() { return m_stepInspector; }
 
     // Non-interactive exports (used by the menus after asking for a path, and by tests).
@@ -108,6 +110,7 @@ private:
     window::MapTools *m_mapTools = nullptr;
     window::RunStatusBar *m_status = nullptr;
     window::ReplayControls *m_replay = nullptr;
+    window::InformationActions *m_information = nullptr;
 
     QAction *m_quitAction = nullptr;
     QAction *m_undoAction = nullptr;

@@ -2,6 +2,7 @@
 #include <QApplication>
 #include <QCursor>
 
+#include "InformationOverlay.h"
 #include "MapCoordinates.h"
 #include "MapRenderer.h"
 #include "MapScene.h"
@@ -156,6 +157,14 @@ void MapView::drawBackground(QPainter *painter, const QRectF &rect)
     map::drawGrid(painter, rect, pixelsPerMetre(), m_scene->pixelScale());
 }
 
+void MapView::setInformationOverlay(const map::InformationOverlay *overlay)
+{
+    m_information = overlay;
+    if (overlay)
+        connect(overlay, &map::InformationOverlay::heatMapChanged, viewport(), qOverload<>(&QWidget::update));
+    viewport()->update();
+}
+
 void MapView::drawForeground(QPainter *painter, const QRectF &)
 {
     painter->save();
@@ -177,6 +186,8 @@ void MapView::drawForeground(QPainter *painter, const QRectF &)
         info.receiverColor = map::style::receiverColor(0);
         map::drawLegend(painter, legendPosition(map::legendSize(info)), info);
     }
+    if (m_information && m_information->heatMapShown())
+        map::drawHeatMapBar(painter, vp, m_information->heatMap(), m_information->receiverName());
     painter->restore();
 }
 

@@ -8,6 +8,10 @@
 #include <QGraphicsView>
 #include <QPointF>
 
+namespace msts::ui::map {
+class InformationOverlay;
+}
+
 namespace msts::ui {
 class RunHistory;
 
@@ -41,6 +45,9 @@ public:
     // image without margins, give the target the viewport's aspect ratio (e.g. its size times 2).
     void renderMap(QPainter *painter, const QRectF &target);
 
+    // The overlays whose colour bar the view draws (not owned; nullptr: none).
+    void setInformationOverlay(const map::InformationOverlay *overlay);
+
     // Fit All reaches any extent (a diverged estimate 1e5 km away); the wheel stops here too.
     static constexpr double kMinPixelsPerMetre = 1e-8;         // 100,000 km per pixel
     static constexpr double kMaxPixelsPerMetre = 2.0;          // 0.5 m per pixel
@@ -66,6 +73,7 @@ private:
     QPointF legendPosition(const QSizeF &size);
 
     MapScene *m_scene;
+    const map::InformationOverlay *m_information = nullptr;
     bool m_middlePanning = false;
     bool m_rubberBandGesture = false;
     QPointF m_lastPanPos;
