@@ -2,7 +2,7 @@
 // possible" and measures what a user feels: redraws per second, event-loop stalls, where the GUI
 // thread's time goes per frame, and the memory of a long run. A benchmark, not a test: it prints
 // numbers and judges nothing except, with --check, the targets of the desktop-app issue.
-//   QT_QPA_PLATFORM=offscreen msts-studio-bench [--steps 100000] [--repeat 5] [--check]
+//   QT_QPA_PLATFORM=offscreen msts-studio-bench [--steps 100000] [--repeat 5] [--heat-map] [--check]
 //
 // Redraws are repaints of the map's viewport while the run is live, counted from the end of a
 // warm-up (the first frames fill the caches and the layout settles) to the end of the run. Stalls
@@ -11,10 +11,13 @@
 // peak: with --repeat > 1 it shows that a long run's memory does not grow run after run.
 #include "MainWindow.h"
 #include "TextOnlyArguments.h"
-#include "scenario/ScenarioIo.h"
+#include "map/InformationOverlay.h"
 #include "map/MapView.h"
 #include "run/SimulationController.h"
+#include "scenario/ScenarioIo.h"
+#include "window/InformationActions.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
@@ -144,6 +147,9 @@ void addBenchOptions(QCommandLineParser &parser)
                       QStringLiteral("MS"), QStringLiteral("200")});
     parser.addOption({QStringLiteral("screenshot"), QStringLiteral("Saves the window at the end of the last run."),
                       QStringLiteral("PNG")});
+    parser.addOption(
+        {QStringLiteral("heat-map"),
+         QStringLiteral("With View > Information Heat Map on (it computes on a worker, at most 4 a second).")});
     parser.addOption({QStringLiteral("check"), QStringLiteral("Exit 1 unless the targets hold.")});
 }
 
@@ -302,6 +308,8 @@ int main(int argc, char **argv)
 
     msts::ui::MainWindow window;
     auto *controller = prepareWindow(window, steps);
+    const bool heatMap = parser.isSet(QStringLiteral("heat-map"));
+    window.informationActions()->heatMapAction()->setChecked(heatMap);
 
     PaintCounter paints;
     window.mapView()->viewport()->installEventFilter(&paints);
@@ -340,6 +348,10 @@ int main(int argc, char **argv)
     const double seconds = bench.measuredMs / 1000.0;
     const double redrawRate = seconds > 0.0 ? paints.paints / seconds : 0.0;
     printReport(bench, app, steps, warmupMs, paints.paints, seconds, redrawRate, endMiB);
+    if (heatMap)
+        std::printf("information heat map on: %d maps computed (%.1f per second of the whole benchmark)\n",
+                    window.informationActions()->overlay()->heatMapsComputed(),
+                    window.informationActions()->overlay()->heatMapsComputed() / (bench.clock.elapsed() / 1000.0));
     if (parser.isSet(QStringLiteral("check")))
         return targetsMet(bench, steps, redrawRate) ? 0 : 1;
     return 0;
