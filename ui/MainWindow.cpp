@@ -30,6 +30,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QResizeEvent>
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
@@ -245,9 +246,27 @@ void MainWindow::createToolBars()
     editBar->setObjectName(QStringLiteral("mapToolBar"));
     m_mapTools->addTo(editBar);
 
-    QToolBar *runBar = addToolBar(tr("Run"));
-    runBar->setObjectName(QStringLiteral("runToolBar"));
-    m_runControls->addTo(runBar);
+    m_runBar = addToolBar(tr("Run"));
+    m_runBar->setObjectName(QStringLiteral("runToolBar"));
+    m_runControls->addTo(m_runBar);
+}
+
+void MainWindow::resizeEvent(QResizeEvent *event)
+{
+    QMainWindow::resizeEvent(event);
+    // The run controls never fall into an overflow menu: where the three toolbars do not fit in
+    // one row (900 px), the run toolbar takes a row of its own.
+    int needed = 0;
+    for (QToolBar *bar : findChildren<QToolBar *>())
+        if (bar->isVisible() && toolBarArea(bar) == Qt::TopToolBarArea)
+            needed += bar->sizeHint().width() + 8;
+    const bool ownRow = needed > width();
+    if (m_runBar && ownRow != toolBarBreak(m_runBar)) {
+        if (ownRow)
+            insertToolBarBreak(m_runBar);
+        else
+            removeToolBarBreak(m_runBar);
+    }
 }
 
 void MainWindow::createDocks()

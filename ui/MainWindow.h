@@ -14,6 +14,7 @@
 
 class QAction;
 class QMenu;
+class QToolBar;
 
 namespace msts::ui {
 
@@ -75,6 +76,7 @@ public:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
     void dragEnterEvent(QDragEnterEvent *event) override;
     void dropEvent(QDropEvent *event) override;
 
@@ -122,6 +124,7 @@ private:
     QAction *m_resetLayoutAction = nullptr;
     QByteArray m_defaultLayout; // the docks and toolbars as built, for View > Reset Layout
     QMenu *m_viewMenu = nullptr;
+    QToolBar *m_runBar = nullptr;
     std::function<void()> m_defaultDockSizes;
     bool m_interactive = true;
 };

@@ -451,16 +451,20 @@ private slots:
     void longRunsAxesLabelWholeNumbers()
     {
         // A 2 000 000 s run with a 80 000 km error: ticks read "500000" and "80000000", never
-        // "%g"'s "5e+05"; fractions keep %g.
+        // "%g"'s "5e+05"; fractions keep %g. A narrow chart gets fewer time ticks, each readable.
         struct Axes : ChartView {
             using ChartView::fitValueAxis;
             using ChartView::setTimeRange;
+            using ChartView::setTitles;
         } chart;
+        chart.setTitles(QStringLiteral("Position error"), QStringLiteral("position error (m)"));
         chart.setTimeRange(2e6);
         const auto label = [](const QValueAxis *axis, double v) {
             return QString::asprintf(axis->labelFormat().toLatin1().constData(), v);
         };
-        QCOMPARE(label(chart.timeAxis(), chart.timeAxis()->tickInterval()), QStringLiteral("500000"));
+        const double interval = chart.timeAxis()->tickInterval(); // 2 to 6 ticks, as the width allows
+        QVERIFY(interval >= 2e6 / 6.0 && interval <= 1e6);
+        QCOMPARE(label(chart.timeAxis(), interval), QString::number(interval, 'f', 0));
         QCOMPARE(label(chart.timeAxis(), chart.timeAxis()->max()), QStringLiteral("2000000"));
         ValueExtent errors;
         errors.include(0.0);
@@ -474,6 +478,17 @@ private slots:
         small.include(0.3);
         chart.fitValueAxis(small, ValueFit::FromZero);
         QCOMPARE(label(value, 0.25), QStringLiteral("0.25"));
+
+        chart.resize(260, 200);
+        chart.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&chart));
+        QTRY_VERIFY(chart.chart()->plotArea().width() > 0.0);
+        QVERIFY2(chart.timeAxis()->tickInterval() >= 1e6,
+                 qPrintable(QString::number(chart.timeAxis()->tickInterval())));
+        // ... and a short one the unit alone as the value axis's title.
+        QCOMPARE(chart.valueAxis()->titleText(), QStringLiteral("m"));
+        chart.resize(700, 600);
+        QTRY_COMPARE(chart.valueAxis()->titleText(), QStringLiteral("position error (m)"));
     }
 
     void toolTipShowsTheValue()

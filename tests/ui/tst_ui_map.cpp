@@ -85,6 +85,7 @@ private slots:
     void itemsFollowTheDocument();
     void fitAllContainsEverything();
     void fitAllReachesAnyExtent();
+    void aFittedViewStaysFittedWhenResized();
     void wheelZoomKeepsThePointUnderTheCursor();
     void arrowKeysAndMiddleDragPan();
     void runOverlays();
@@ -166,6 +167,26 @@ void TestUiMap::itemsFollowTheDocument()
     big.receivers.resize(5, big.receivers.front());
     f.document.reset(big);
     QCOMPARE(itemsOfType<map::ReceiverItem>(f.scene.get()).size(), 5);
+}
+
+// The docks and toolbars settle after the first fit (and a user resizes the window): a view not
+// zoomed or panned since its fit refits; one the user zoomed keeps the user's zoom.
+void TestUiMap::aFittedViewStaysFittedWhenResized()
+{
+    MapFixture f;
+    f.view->fitAll();
+    const double before = f.view->pixelsPerMetre();
+    f.view->resize(400, 300);
+    QTRY_VERIFY(f.view->pixelsPerMetre() < 0.8 * before);
+    const QRect inner = f.viewport()->rect().adjusted(10, 10, -10, -10);
+    for (QGraphicsItem *i : f.scene->items())
+        if (auto *p = dynamic_cast<map::PlatformItem *>(i))
+            QVERIFY2(inner.contains(f.view->mapFromScene(p->pos())), qPrintable(p->display().name));
+    f.view->zoomBy(2.0);
+    const double zoomed = f.view->pixelsPerMetre();
+    f.view->resize(900, 700);
+    QTest::qWait(50);
+    QCOMPARE(f.view->pixelsPerMetre(), zoomed);
 }
 
 void TestUiMap::fitAllContainsEverything()

@@ -33,6 +33,7 @@ class TestUiWindow : public QObject {
 private slots:
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); } // no user settings read or written
     void toolbarStaysPutWhenTheUndoTextChanges();
+    void runControlsNeverOverflowInANarrowWindow();
     void resetLayoutBringsTheDocksBack();
     void shortcutSheetListsTheActions();
 };
@@ -95,6 +96,29 @@ void TestUiWindow::shortcutSheetListsTheActions()
                                     QStringLiteral("F5"), QStringLiteral("Shift-drag")})
         QVERIFY2(html.contains(expected), qPrintable(expected));
     QVERIFY(actionNamed(window, QStringLiteral("&Keyboard Shortcuts")));
+}
+
+// At 900 px the three toolbars do not fit in one row: the run toolbar takes a row of its own,
+// so Run, Pause, Step and Reset stay visible (they fell into the overflow menu); back at 1600 px
+// they share the row again.
+void TestUiWindow::runControlsNeverOverflowInANarrowWindow()
+{
+    MainWindow window;
+    window.resize(1600, 1000);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QToolBar *run = window.findChild<QToolBar *>(QStringLiteral("runToolBar"));
+    QVERIFY(run);
+    QVERIFY(!window.toolBarBreak(run));
+    window.resize(900, 560);
+    QTRY_VERIFY(window.toolBarBreak(run));
+    QCoreApplication::processEvents();
+    for (QAction *a : run->actions())
+        if (!a->isSeparator() && a->isVisible() && run->widgetForAction(a))
+            QVERIFY2(run->widgetForAction(a)->isVisible(), qPrintable(a->text()));
+    QVERIFY(run->width() >= run->sizeHint().width() - 1); // no overflow extension
+    window.resize(1600, 1000);
+    QTRY_VERIFY(!window.toolBarBreak(run));
 }
 
 QTEST_MAIN(TestUiWindow)

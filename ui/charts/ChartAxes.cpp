@@ -3,6 +3,7 @@
 #include "ChartView.h"
 
 #include <QChart>
+#include <QFontMetricsF>
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QValueAxis>
@@ -65,8 +66,35 @@ bool ChartView::setTimeRange(double maxS)
         return false;
     m_timeMaxS = maxS;
     m_bucketWidthS = maxS / kBuckets;
-    setTicks(m_timeAxis, 0.0, maxS, niceStep(maxS / 6.0));
+    setTicks(m_timeAxis, 0.0, maxS, niceStep(maxS / timeTickTarget()));
     return true;
+}
+
+int ChartView::timeTickTarget() const
+{
+    // About one label per 80 px ("1250" and the gap beside it): a narrow dock shows 2 readable
+    // labels rather than 7 cut to "2...".
+    const double width = chart()->plotArea().width();
+    return width > 0.0 ? std::clamp(static_cast<int>(width / 80.0), 2, 6) : 6;
+}
+
+void ChartView::fitToPlotArea()
+{
+    if (m_timeMaxS > 0.0) {
+        const double interval = niceStep(m_timeMaxS / timeTickTarget());
+        if (interval != m_timeAxis->tickInterval())
+            setTicks(m_timeAxis, 0.0, m_timeMaxS, interval);
+    }
+    // The value axis's title runs along the plot's height: where "position error (m)" does not
+    // fit, its unit alone ("m") says what the chart's title does not.
+    const QFontMetricsF metrics(m_valueAxis->titleFont());
+    QString title = m_valueTitle;
+    const qsizetype open = title.lastIndexOf(QLatin1Char('('));
+    if (open >= 0 && title.endsWith(QLatin1Char(')')) &&
+        metrics.horizontalAdvance(title) > chart()->plotArea().height())
+        title = title.mid(open + 1, title.size() - open - 2);
+    if (m_valueAxis->titleText() != title)
+        m_valueAxis->setTitleText(title);
 }
 
 void ChartView::setFixedValueRange(double lo, double hi, double tickInterval)
@@ -95,6 +123,7 @@ void ChartView::setValueAxisLog(bool log)
     }
     chart()->addAxis(m_valueAxis, Qt::AlignLeft);
     styleAxis(m_valueAxis, m_valueTitle);
+    fitToPlotArea();
     for (const Line &line : m_lines) {
         for (QLineSeries *series : line.pieces)
             series->attachAxis(m_valueAxis);
@@ -120,6 +149,8 @@ bool ChartView::fitValueAxis(const ValueExtent &extent, ValueFit fit)
         // log10(pow(10, -1)) may come out a rounding error above -1, losing the bottom label.
         const double min = lo * (1.0 - 1e-9);
         const double max = hi * (1.0 + 1e-9);
+        // Decades from 1 up in full ("1000000", not "1e+06"); below 1 ("0.001") only %g reads well.
+        axis->setLabelFormat(lo >= 1.0 && hi < 1e12 ? QStringLiteral("%.0f") : QStringLiteral("%g"));
         if (axis->min() != min || axis->max() != max)
             axis->setRange(min, max);
         const bool moved = lo != m_logFloor;

@@ -67,6 +67,7 @@ ChartView::ChartView(QWidget *parent)
 
     // The replay cursor follows the plot area and the time axis.
     connect(c, &QChart::plotAreaChanged, this, &ChartView::placeCursor);
+    connect(c, &QChart::plotAreaChanged, this, &ChartView::fitToPlotArea);
     connect(m_timeAxis, &QValueAxis::rangeChanged, this, &ChartView::placeCursor);
 
     setRenderHint(QPainter::Antialiasing);
@@ -106,6 +107,7 @@ void ChartView::setTitles(const QString &title, const QString &valueTitle)
     chart()->setTitle(title);
     m_valueTitle = valueTitle;
     m_valueAxis->setTitleText(valueTitle);
+    fitToPlotArea();
 }
 
 // The axes' ranges and fits: ChartAxes.cpp.

@@ -167,8 +167,11 @@ public:
 
     // The value as drawn: on a log axis, clamped to the axis floor (a log axis cannot show 0).
     double plotted(double y) const;
+    // The time ticks and the value axis's title to the plot area's size (a narrow or short dock).
+    void fitToPlotArea();
+    int timeTickTarget() const;
 
-private:
+  private:
     struct Line {
         LineStyle style;
         std::vector<QLineSeries *> pieces; // in use, in order

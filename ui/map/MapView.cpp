@@ -1,6 +1,7 @@
 #include "MapView.h"
 #include <QApplication>
 #include <QCursor>
+#include <QResizeEvent>
 
 #include "InformationOverlay.h"
 #include "MapCoordinates.h"
@@ -68,6 +69,7 @@ void MapView::setScale(double pixelsPerMetre)
 
 void MapView::zoomAt(const QPointF &viewportPos, double factor)
 {
+    m_fitted = false;
     const QPointF anchor = mapToScene(viewportPos.toPoint());
     setScale(pixelsPerMetre() * factor);
     const QPointF centre(viewport()->width() / 2.0, viewport()->height() / 2.0);
@@ -81,6 +83,7 @@ void MapView::zoomBy(double factor)
 
 void MapView::panBy(const QPointF &deltaPx)
 {
+    m_fitted = false;
     horizontalScrollBar()->setValue(horizontalScrollBar()->value() - qRound(deltaPx.x()));
     verticalScrollBar()->setValue(verticalScrollBar()->value() - qRound(deltaPx.y()));
 }
@@ -111,6 +114,7 @@ void MapView::fitAllWithHeadroom(double fraction)
         m_scene->setSceneRect(sceneRect().united(needed));
     // Centre in the part of the viewport the rulers leave free.
     centerOn(centre - QPointF(map::kRulerPx / 2, -map::kRulerPx / 2) / pixelsPerMetre());
+    m_fitted = true;
 }
 
 void MapView::followRun(const RunHistory &h, bool last)
@@ -119,13 +123,11 @@ void MapView::followRun(const RunHistory &h, bool last)
     constexpr double kFollowHeadroom = 0.15; // of the content's size on every side: refits stay rare
     if (h.isEmpty() || (!last && m_followClock.isValid() && m_followClock.elapsed() < 500))
         return;
-    if (underMouse()) {
-        const QPoint cursor = viewport()->mapFromGlobal(QCursor::pos());
-        const QGraphicsItem *hovered = itemAt(cursor);
-        if (QApplication::mouseButtons() != Qt::NoButton ||
-            (hovered && (hovered->flags() & QGraphicsItem::ItemIsSelectable)))
-            return;
+    if (userHoldsTheMap()) {
+        m_finalFollowPending = m_finalFollowPending || last; // done when the cursor moves off (mouseMoveEvent)
+        return;
     }
+    m_finalFollowPending = false;
     m_followClock.start();
     const QRectF visible = mapToScene(viewport()->rect()).boundingRect();
     // Far enough inside the edges that a platform's symbol, label and heading arrow stay visible.
@@ -138,6 +140,30 @@ void MapView::followRun(const RunHistory &h, bool last)
         outside = outside || !inner.contains(MapScene::scenePointFor(positionOf(t.truth)));
     if (outside)
         fitAllWithHeadroom(kFollowHeadroom);
+}
+
+bool MapView::userHoldsTheMap() const
+{
+    if (!underMouse())
+        return false;
+    const QGraphicsItem *hovered = itemAt(viewport()->mapFromGlobal(QCursor::pos()));
+    return QApplication::mouseButtons() != Qt::NoButton ||
+           (hovered && (hovered->flags() & QGraphicsItem::ItemIsSelectable));
+}
+
+void MapView::resizeEvent(QResizeEvent *event)
+{
+    QGraphicsView::resizeEvent(event);
+    // A view the user has not zoomed or panned since the last fit stays fitted (the docks and
+    // toolbars settle after the first fit, and a window is resized).
+    if (m_fitted && !m_refitQueued) {
+        m_refitQueued = true;
+        QTimer::singleShot(0, this, [this] {
+            m_refitQueued = false;
+            if (m_fitted)
+                fitAll();
+        });
+    }
 }
 
 void MapView::showEvent(QShowEvent *event)
@@ -184,7 +210,11 @@ void MapView::drawForeground(QPainter *painter, const QRectF &)
         info.targetColor = map::style::targetColor(0);
         info.estimateColor = map::style::estimateColor(0);
         info.receiverColor = map::style::receiverColor(0);
-        map::drawLegend(painter, legendPosition(map::legendSize(info)), info);
+        // On a map squeezed by the docks (a 900 x 560 window) the legend would hide the run: it
+        // stays out while it would cover more than a quarter of the view.
+        const QSizeF legend = map::legendSize(info);
+        if (legend.width() * legend.height() <= 0.25 * vp.width() * vp.height())
+            map::drawLegend(painter, legendPosition(legend), info);
     }
     if (m_information && m_information->heatMapShown())
         map::drawHeatMapBar(painter, vp, m_information->heatMap(), m_information->receiverName());
@@ -285,6 +315,9 @@ void MapView::mouseMoveEvent(QMouseEvent *event)
     }
     const Vec2 eastNorth = map::toEastNorth(mapToScene(event->position().toPoint()));
     emit cursorMoved(QPointF(eastNorth.x(), eastNorth.y()));
+    // The run's end was not brought into view while the cursor held an item: now it is.
+    if (m_finalFollowPending && !userHoldsTheMap() && m_scene->runHistory())
+        followRun(*m_scene->runHistory(), true);
 }
 
 void MapView::mouseReleaseEvent(QMouseEvent *event)

@@ -65,11 +65,14 @@ protected:
     void wheelEvent(QWheelEvent *event) override;
     void keyPressEvent(QKeyEvent *event) override;
     void showEvent(QShowEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
 
-private:
+  private:
     void updateToolMode();
     void setScale(double pixelsPerMetre);
     void panBy(const QPointF &deltaPx);
+    // The user drags, or the cursor rests on an item: the map must not move under it.
+    bool userHoldsTheMap() const;
     QPointF legendPosition(const QSizeF &size);
 
     MapScene *m_scene;
@@ -78,6 +81,9 @@ private:
     bool m_rubberBandGesture = false;
     QPointF m_lastPanPos;
     bool m_fittedOnce = false;
+    bool m_fitted = false; // fitted, and not zoomed or panned since: a resize refits
+    bool m_refitQueued = false;
+    bool m_finalFollowPending = false; // the run's last follow waits for the cursor to move off an item
     QElapsedTimer m_followClock;
     int m_legendCorner = 0; // kept unless another corner is clearly emptier: no jumping
 };
