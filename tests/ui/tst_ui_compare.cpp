@@ -5,6 +5,7 @@
 #include "OutputFiles.h"
 #include "UiTestSupport.h"
 #include "charts/ComparePanel.h"
+#include "charts/NeesComparisonChart.h"
 #include "charts/RmseComparisonChart.h"
 #include "charts/StudyTable.h"
 #include "output/MonteCarloWriter.h"
@@ -21,6 +22,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLineEdit>
+#include <QLogValueAxis>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -57,6 +59,8 @@ struct Independent {
     int diverged = 0;
     double stepsInBand = 0.0;          // Bar-Shalom's test
     std::vector<double> stepRmseM;     // [step - 1]: sqrt of the mean over runs
+    std::vector<double> stepMeanNees;  // [step - 1]: the mean over runs
+    double bandLow = 0.0, bandHigh = 0.0;
     std::vector<double> positionMsRun; // [run]: the mean over steps of |p_hat - p|^2
 };
 
@@ -93,9 +97,12 @@ Independent simulateIndependently(const Scenario &s, const std::string &policy, 
     for (int k = 0; k < K; ++k) {
         out.stepRmseM.push_back(std::sqrt(stepPosition[k] / runs));
         const double mean = stepNees[k] / runs;
+        out.stepMeanNees.push_back(mean);
         inBand += mean >= low && mean <= high ? 1 : 0;
     }
     out.stepsInBand = static_cast<double>(inBand) / K;
+    out.bandLow = low;
+    out.bandHigh = high;
     return out;
 }
 
@@ -174,6 +181,28 @@ private slots:
                          qPrintable(
                              QStringLiteral("step %1: %2 vs %3").arg(k + 1).arg(points[k].y()).arg(ind.stepRmseM[k])));
             }
+        }
+        // The NEES tab: each policy's mean NEES over the runs at every step over the shaded band,
+        // the legend saying its share of steps inside.
+        NeesComparisonChart *nees = panel.neesChart();
+        for (int p = 0; p < 2; ++p) {
+            const Independent ind = simulateIndependently(s, policies[p].toStdString(), 3);
+            QVERIFY(nees->band());
+            QVERIFY(std::abs(nees->band()->first - ind.bandLow) <= 1e-12 &&
+                    std::abs(nees->band()->second - ind.bandHigh) <= 1e-12);
+            const QList<QPointF> points = nees->linePoints(nees->neesLine(p, 0));
+            QCOMPARE(points.size(), static_cast<int>(ind.stepMeanNees.size()));
+            // On the log axis a value below its floor (6 decades under the top) is drawn at the floor.
+            const auto *axis = qobject_cast<QLogValueAxis *>(nees->valueAxis());
+            QVERIFY(axis);
+            for (int k = 0; k < points.size(); ++k) {
+                const double expected = std::max(ind.stepMeanNees[k], axis->min());
+                QVERIFY2(std::abs(points[k].y() - expected) <= 1e-6 * expected,
+                         qPrintable(QStringLiteral("step %1: %2 vs %3").arg(k + 1).arg(points[k].y()).arg(expected)));
+            }
+            QVERIFY2(nees->lineName(nees->neesLine(p, 0))
+                         .contains(QStringLiteral("%1% in band").arg(100.0 * ind.stepsInBand, 0, 'f', 0)),
+                     qPrintable(nees->lineName(nees->neesLine(p, 0))));
         }
         // The policies' figures differ: a row showing the other policy's would fail.
         QVERIFY(cellText(panel, 0, StudyTable::PositionRmseColumn) !=

@@ -132,6 +132,7 @@ void ChartView::setValueAxisLog(bool log)
     }
     for (int m = 0; m < marksCount(); ++m)
         setMarks(m, {}); // set again by the caller, at the values the new axis draws
+    reattachBand();
     m_log = log;
     m_logFloor = 1.0;
 }

@@ -29,9 +29,11 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
 
 class QAbstractAxis;
+class QAreaSeries;
 class QGraphicsItem;
 class QGraphicsLineItem;
 class QMouseEvent;
@@ -155,6 +157,9 @@ public:
     // Replaces the marks' points (y as the value axis draws it: see plotted()).
     void setMarks(int marks, const QList<QPointF> &points);
 
+    // A shaded band [low, high] across the time axis, named in the legend; empty: none.
+    void setBand(std::optional<std::pair<double, double>> lowHigh, const QString &name = {});
+
     // [0, maxS] s. True when the display buckets changed: the caller must append every point again.
     bool setTimeRange(double maxS);
     void setFixedValueRange(double lo, double hi, double tickInterval);
@@ -193,6 +198,8 @@ public:
     // Caches every piece's drawing (on screen), or not (exports).
     void setPieceCaching(bool cached);
     void placeCursor();
+    void placeBand();
+    void reattachBand(); // after the value axis was swapped
 
     QValueAxis *m_timeAxis = nullptr;
     QAbstractAxis *m_valueAxis = nullptr;
@@ -217,6 +224,10 @@ public:
     std::optional<double> m_cursorTimeS;
     QGraphicsLineItem *m_cursor = nullptr; // owned by the chart; created at the first cursor
     bool m_rendering = false;              // in renderTo(): the cursor stays hidden
+    QAreaSeries *m_band = nullptr;         // owned by the chart; created at the first band
+    QLineSeries *m_bandUpper = nullptr;
+    QLineSeries *m_bandLower = nullptr;
+    std::optional<std::pair<double, double>> m_bandRange;
 };
 
 } // namespace msts::ui

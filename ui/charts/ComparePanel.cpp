@@ -1,5 +1,6 @@
 #include "ComparePanel.h"
 
+#include "NeesComparisonChart.h"
 #include "RmseComparisonChart.h"
 #include "StudyTable.h"
 #include "output/MonteCarloWriter.h"
@@ -144,6 +145,12 @@ ComparePanel::ComparePanel(QWidget *parent)
                                  "consistency"));
     m_views->addTab(m_chart, tr("RMSE per step"));
     m_views->setTabToolTip(1, tr("The position RMSE over the runs at every step, with the PCRLB"));
+    m_neesChart = new NeesComparisonChart(m_views);
+    m_neesChart->setMinimumHeight(140);
+    m_views->addTab(m_neesChart, tr("NEES per step"));
+    m_views->setTabToolTip(2, tr("The filter's consistency: the mean NEES over the runs at every step against its "
+                                 "95% band (Bar-Shalom's test; a consistent filter keeps about 95% of the steps "
+                                 "in it)"));
     layout->addWidget(m_views, 1);
 
     m_progressTimer.setInterval(100);
@@ -245,6 +252,7 @@ void ComparePanel::onStudyFinished()
     }
     const MonteCarloData &data = outcome.data;
     m_chart->setStudy(data, study.summary, study.scenario, comparisonBoundPolicy(data.policies, study.scenario));
+    m_neesChart->setStudy(data, study.summary, study.scenario);
     m_table->setSummary(study.summary, data.targetCount());
     QStringList policies;
     for (const std::string &p : data.policies)
@@ -263,6 +271,7 @@ void ComparePanel::clearStudy()
 {
     m_study.reset();
     m_chart->clearStudy();
+    m_neesChart->clearStudy();
     m_table->clearSummary();
     m_exportButton->setEnabled(false);
 }
@@ -286,9 +295,10 @@ bool ComparePanel::exportChart(const QString &path, QString *error)
             *error = tr("There is no study to export: run one first.");
         return false;
     }
-    return path.endsWith(QStringLiteral(".svg"), Qt::CaseInsensitive)
-               ? m_chart->exportSvg(path, kChartExportSize, error)
-               : m_chart->exportPng(path, kChartExportSize, error);
+    // The chart on show: the RMSE chart unless the NEES tab is the current one.
+    ChartView *chart = m_views->currentWidget() == m_neesChart ? static_cast<ChartView *>(m_neesChart) : m_chart;
+    return path.endsWith(QStringLiteral(".svg"), Qt::CaseInsensitive) ? chart->exportSvg(path, kChartExportSize, error)
+                                                                      : chart->exportPng(path, kChartExportSize, error);
 }
 
 bool ComparePanel::exportData(const QString &folder, QString *error)

@@ -24,6 +24,7 @@ class QTabWidget;
 
 namespace msts::ui {
 
+class NeesComparisonChart;
 class RmseComparisonChart;
 class StudyTable;
 namespace panels {
@@ -59,12 +60,13 @@ public:
 
     // The exports the Export menu offers, after its dialog (tests call them directly). False with
     // the reason in `error` when there is no study or the file or folder cannot be written.
-    // The chart as PNG, or SVG when the path ends in .svg.
+    // The chart on show (the RMSE, or the NEES tab's) as PNG, or SVG when the path ends in .svg.
     bool exportChart(const QString &path, QString *error);
     // The study as `msts montecarlo --out folder` writes it; an unrelated folder is never replaced.
     bool exportData(const QString &folder, QString *error);
 
     RmseComparisonChart *chart() const { return m_chart; }
+    NeesComparisonChart *neesChart() const { return m_neesChart; }
     QTabWidget *views() const { return m_views; }
     StudyTable *table() const { return m_table; }
     QProgressBar *progressBar() const { return m_progress; }
@@ -95,6 +97,7 @@ private:
     QLabel *m_status = nullptr;
     QTabWidget *m_views = nullptr; // the table and the chart
     RmseComparisonChart *m_chart = nullptr;
+    NeesComparisonChart *m_neesChart = nullptr;
     StudyTable *m_table = nullptr;
     QTimer m_progressTimer;
 
