@@ -53,6 +53,17 @@ struct InitialEstimate {
     bool operator==(const InitialEstimate &) const = default;
 };
 
+// A scheduled manoeuvre of a target's truth (MODEL.md 11.3): over (start, start + duration] it
+// turns at a constant rate and/or accelerates along its track; the filter knows nothing of it.
+struct Manoeuvre {
+    double startS = 0.0;
+    double durationS = 1.0;
+    double turnRateDegPerS = 0.0; // counter-clockwise positive
+    double accelMps2 = 0.0;       // along the track
+
+    bool operator==(const Manoeuvre &) const = default;
+};
+
 struct Target {
     std::string name;
     Vec2 positionM = Vec2::Zero();
@@ -62,6 +73,7 @@ struct Target {
     Vec4 processNoise{50.0, 50.0, 3.0, 3.0}; // diagonal of the truth's Q, per step
     double weight = 1.0;
     std::optional<InitialEstimate> initialEstimate; // wins over filter.initial_estimate
+    std::vector<Manoeuvre> manoeuvres;              // in time order, not overlapping
 
     Vec4 initialState() const
     {

@@ -98,6 +98,11 @@ class ScenarioReader : public JsonFieldReader {
     bool readMember(const QJsonObject &o, const std::string &path, const FieldSchema &f, void *target)
     {
         const Member &m = f.member;
+        if (f.required && (m.number || m.integer) && !member(o, f.key)) {
+            error(childPath(path, f.key), "required key is missing (a number " + f.range.text() +
+                                              (f.unit.empty() ? "" : " in " + std::string(f.unit)) + ")");
+            return false;
+        }
         if (m.number)
             return readNumber(o, path, f, *m.number(target));
         if (m.integer)
@@ -325,7 +330,41 @@ class ScenarioReader : public JsonFieldReader {
             }
             return true;
         });
+        readManoeuvres(o, p, t);
         return t;
+    }
+
+    // targets[i].manoeuvres: optional, an array of manoeuvre objects in time order.
+    void readManoeuvres(const QJsonObject &o, const std::string &targetPath, Target &t)
+    {
+        const auto v = member(o, "manoeuvres");
+        if (!v)
+            return;
+        const std::string path = childPath(targetPath, "manoeuvres");
+        const auto maxCount = static_cast<qsizetype>(field(O::Target, "manoeuvres").range.hi);
+        if (!v->isArray()) {
+            error(path, "must be an array of manoeuvre objects (got " + describe(*v) + ")");
+            return;
+        }
+        const QJsonArray a = v->toArray();
+        if (a.size() > maxCount)
+            error(path, "must list at most " + std::to_string(maxCount) + " manoeuvres (got " +
+                            std::to_string(a.size()) + ")");
+        for (qsizetype i = 0; i < std::min(a.size(), maxCount); ++i) {
+            const std::string p = indexPath(path, i);
+            if (!a.at(i).isObject()) {
+                error(p, "must be a manoeuvre object (got " + describe(a.at(i)) + ")");
+                continue;
+            }
+            const QJsonObject mo = a.at(i).toObject();
+            checkKeys(mo, p, keysOf(O::Manoeuvre));
+            Manoeuvre m;
+            const std::size_t before = issues.size() + unlisted;
+            readFields(mo, p, O::Manoeuvre, &m, [](const FieldSchema &) { return false; });
+            t.manoeuvres.push_back(m);
+            if (issues.size() + unlisted == before) // the rules between fields only on valid fields
+                report(manoeuvreIssue(t.manoeuvres, t.manoeuvres.size() - 1, path));
+        }
     }
 
     void readPolicy(const QJsonObject &o, const QJsonObject &root, Scenario &s)

@@ -36,6 +36,26 @@ std::optional<Issue> pulseTrainIssue(const Transmitter &t, const std::string &pa
                  {childPath(path, "ipp_s")}};
 }
 
+std::optional<Issue> manoeuvreIssue(const std::vector<Manoeuvre> &manoeuvres, std::size_t i,
+                                    const std::string &listPath)
+{
+    const Manoeuvre &m = manoeuvres[i];
+    const std::string path = indexPath(listPath, static_cast<qsizetype>(i));
+    if (m.turnRateDegPerS == 0.0 && m.accelMps2 == 0.0)
+        return Issue{path, "must turn or accelerate: give turn_rate_deg_per_s or accel_mps2 a non-zero value", {}};
+    if (i == 0)
+        return std::nullopt;
+    const Manoeuvre &previous = manoeuvres[i - 1];
+    const double end = previous.startS + previous.durationS;
+    if (m.startS >= end)
+        return std::nullopt;
+    return Issue{childPath(path, "start_s"),
+                 "must be at least the end of the manoeuvre before it, " + shortestNumber(previous.startS) + " + " +
+                     shortestNumber(previous.durationS) + " = " + shortestNumber(end) + " s (got " +
+                     shortestNumber(m.startS) + "): a target's manoeuvres come in time order and do not overlap",
+                 {indexPath(listPath, static_cast<qsizetype>(i - 1))}};
+}
+
 std::vector<Issue> duplicateNameIssues(const std::vector<std::pair<std::string, std::string>> &names)
 {
     std::vector<Issue> issues;

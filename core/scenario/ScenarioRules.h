@@ -33,6 +33,12 @@ Range miaSamplesRange(std::size_t transmitters);
 // kMaxGridEvaluations.
 std::optional<Issue> gridCostIssue(const Scenario &scenario);
 
+// Manoeuvre i of a target's list (listPath: e.g. "targets[0].manoeuvres") must turn or accelerate,
+// and start no earlier than the end of the one before it: a target's manoeuvres come in time
+// order and never overlap.
+std::optional<Issue> manoeuvreIssue(const std::vector<Manoeuvre> &manoeuvres, std::size_t i,
+                                    const std::string &listPath);
+
 // A mobile receiver must move (the schema's range of speed_mps); one that stays put may have any
 // speed >= 0, which is unused.
 Range receiverSpeedRange(bool mobile);

@@ -62,7 +62,19 @@ constexpr Range openClosed(double lo, double hi) { return {lo, hi, true, false};
 
 // The objects of a scenario file that hold fields; the elements of transmitters, receivers and
 // targets are one object each.
-enum class SchemaObject { Document, Time, Environment, Measurement, Transmitter, Receiver, Target, Filter, Policy, Metrics };
+enum class SchemaObject {
+    Document,
+    Time,
+    Environment,
+    Measurement,
+    Transmitter,
+    Receiver,
+    Target,
+    Filter,
+    Policy,
+    Metrics,
+    Manoeuvre, // an element of a target's manoeuvres
+};
 
 enum class FieldType {
     Text,            // a string

@@ -195,6 +195,17 @@ private:
             }
             return true;
         });
+        const std::string path = childPath(p, "manoeuvres");
+        const auto maxCount = static_cast<std::size_t>(field(O::Target, "manoeuvres").range.hi);
+        if (t.manoeuvres.size() > maxCount)
+            error(path, "must list at most " + std::to_string(maxCount) + " manoeuvres (got " +
+                            std::to_string(t.manoeuvres.size()) + ")");
+        for (std::size_t i = 0; i < std::min(t.manoeuvres.size(), maxCount); ++i) {
+            const std::size_t before = issues.size() + unlisted;
+            checkFields(indexPath(path, static_cast<qsizetype>(i)), O::Manoeuvre, &t.manoeuvres[i], none);
+            if (issues.size() + unlisted == before)
+                report(manoeuvreIssue(t.manoeuvres, i, path));
+        }
     }
 
     // Explicit values: finite, the position within its range (the reader's readInitialEstimate).

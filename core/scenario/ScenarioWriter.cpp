@@ -182,6 +182,19 @@ QJsonObject scenarioToJson(const Scenario &s)
         QJsonObject o = membersOf(SchemaObject::Target, &t);
         if (t.initialEstimate) // absent: the filter's initial_estimate applies
             o.insert("initial_estimate", toJson(*t.initialEstimate));
+        if (!t.manoeuvres.empty()) { // absent: none (files from before manoeuvres read the same)
+            QJsonArray manoeuvres;
+            for (const Manoeuvre &m : t.manoeuvres) {
+                QJsonObject mo = membersOf(SchemaObject::Manoeuvre, &m);
+                // Only what it does: a turn, an acceleration, or both (each defaults to 0).
+                if (m.turnRateDegPerS == 0.0)
+                    mo.remove("turn_rate_deg_per_s");
+                if (m.accelMps2 == 0.0)
+                    mo.remove("accel_mps2");
+                manoeuvres.append(mo);
+            }
+            o.insert("manoeuvres", manoeuvres);
+        }
         targets.append(o);
     }
     QJsonObject measurement = membersOf(SchemaObject::Measurement, &s);

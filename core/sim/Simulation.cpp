@@ -1,5 +1,7 @@
 #include "sim/Simulation.h"
 
+#include "sim/TargetMotion.h"
+
 #include <chrono>
 #include <stdexcept>
 
@@ -159,7 +161,8 @@ void Simulation::moveTargets()
         Vec4 w;
         for (int s = 0; s < 4; ++s)
             w[s] = std::sqrt(m_scenario.targets[t].processNoise[s]) * m_truthStreams[t].normal();
-        m_truth[t] = m_A * m_truth[t] + w;
+        m_truth[t] =
+            truthStep(m_scenario.targets[t], m_truth[t], m_scenario.time.timeAt(m_k), m_scenario.time.stepS, m_A) + w;
     }
 
 }

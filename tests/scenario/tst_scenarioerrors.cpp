@@ -247,6 +247,32 @@ void TestScenarioErrors::validationRules_data()
     row("unknown key, swapped letters", {"measurement.nosie=true"}, "measurement.nosie",
         R"(unknown key (did you mean "noise"?))");
     row("unknown metrics key", {"metrics.rmse=1"}, "metrics.rmse", "unknown key (known here: divergence_m)");
+    // targets[].manoeuvres (MODEL.md 11.3)
+    const auto manoeuvres = [](const char *list) {
+        return QStringList{QStringLiteral("targets[0].manoeuvres=") + list};
+    };
+    row("manoeuvres not array", manoeuvres("5"), "targets[0].manoeuvres",
+        "must be an array of manoeuvre objects (got 5)");
+    row("manoeuvre not object", manoeuvres("[3]"), "targets[0].manoeuvres[0]", "must be a manoeuvre object (got 3)");
+    row("manoeuvre without start", manoeuvres(R"([{"duration_s": 5, "turn_rate_deg_per_s": 1}])"),
+        "targets[0].manoeuvres[0].start_s", "required key is missing");
+    row("manoeuvre start negative", manoeuvres(R"([{"start_s": -1, "duration_s": 5, "accel_mps2": 1}])"),
+        "targets[0].manoeuvres[0].start_s", "must be >= 0 (got -1)");
+    row("manoeuvre duration 0", manoeuvres(R"([{"start_s": 1, "duration_s": 0, "accel_mps2": 1}])"),
+        "targets[0].manoeuvres[0].duration_s", "must be in (0, 1e7] (got 0)");
+    row("manoeuvre turn 31", manoeuvres(R"([{"start_s": 1, "duration_s": 5, "turn_rate_deg_per_s": 31}])"),
+        "targets[0].manoeuvres[0].turn_rate_deg_per_s", "must be in [-30, 30] (got 31)");
+    row("manoeuvre accel -101", manoeuvres(R"([{"start_s": 1, "duration_s": 5, "accel_mps2": -101}])"),
+        "targets[0].manoeuvres[0].accel_mps2", "must be in [-100, 100] (got -101)");
+    row("manoeuvre does nothing", manoeuvres(R"([{"start_s": 1, "duration_s": 5}])"), "targets[0].manoeuvres[0]",
+        "must turn or accelerate");
+    row("manoeuvres overlap",
+        manoeuvres(
+            R"([{"start_s": 10, "duration_s": 5, "turn_rate_deg_per_s": 2}, {"start_s": 14, "duration_s": 5, "accel_mps2": 1}])"),
+        "targets[0].manoeuvres[1].start_s",
+        "must be at least the end of the manoeuvre before it, 10 + 5 = 15 s (got 14)");
+    row("manoeuvre unknown key", manoeuvres(R"([{"start_s": 1, "duration_s": 5, "turn_rate": 2}])"),
+        "targets[0].manoeuvres[0].turn_rate", R"(unknown key (did you mean "turn_rate_deg_per_s"?))");
 }
 
 void TestScenarioErrors::validationRules()

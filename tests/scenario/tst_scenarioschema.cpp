@@ -37,6 +37,9 @@ std::string valuePath(const FieldSchema &f)
     case SchemaObject::Transmitter:
     case SchemaObject::Receiver:
     case SchemaObject::Target: path = std::string(objectKey(f.object)) + "[0]."; break;
+    case SchemaObject::Manoeuvre:
+        path = "targets[0].manoeuvres[0].";
+        break;
     default: path = std::string(objectKey(f.object)) + "."; break;
     }
     path += f.key;
@@ -53,6 +56,12 @@ std::pair<void *, std::size_t> ownerOf(Scenario &s, SchemaObject object)
     case SchemaObject::Transmitter: return {&s.transmitters.front(), sizeof(Transmitter)};
     case SchemaObject::Receiver: return {&s.receivers.front(), sizeof(Receiver)};
     case SchemaObject::Target: return {&s.targets.front(), sizeof(Target)};
+    case SchemaObject::Manoeuvre: {
+        std::vector<Manoeuvre> &manoeuvres = s.targets.front().manoeuvres;
+        if (manoeuvres.empty()) // the paper's target has none: give it one
+            manoeuvres.push_back({100.0, 30.0, 3.0, 0.0});
+        return {&manoeuvres.front(), sizeof(Manoeuvre)};
+    }
     default: return {&s, sizeof(Scenario)};
     }
 }
@@ -150,8 +159,9 @@ void TestScenarioSchema::boundsAreTheReadersChecks_data()
     for (const FieldSchema &f : scenarioSchema()) {
         const bool numeric = f.type == FieldType::Number || f.type == FieldType::Integer ||
                              f.type == FieldType::Point || f.type == FieldType::Quadruple;
-        if (!numeric || f.object == SchemaObject::Document || !f.rule.empty())
-            continue; // the document's header and seed, and rules that depend on other fields
+        if (!numeric || f.object == SchemaObject::Document || f.object == SchemaObject::Manoeuvre || !f.rule.empty())
+            continue; // the document's header and seed, rules that depend on other fields, and the
+                      // manoeuvres the paper's target has none of (tst_scenarioerrors reads theirs)
         const Range &r = f.range;
         const std::string path = valuePath(f);
         const std::string what = f.type == FieldType::Integer ? "must be an integer " : "must be ";
@@ -197,12 +207,15 @@ void TestScenarioSchema::writerFollowsTheKeyOrder()
 {
     const ScenarioLoadResult r = parseScenario(paperScenario(), "paper", policyNames());
     QVERIFY(r.ok());
-    const std::string text = serializeScenario(*r.scenario).toStdString();
+    Scenario withManoeuvre = *r.scenario; // so that every key is written
+    withManoeuvre.targets.front().manoeuvres = {{100.0, 30.0, 3.0, 1.0}};
+    withManoeuvre.targets.front().initialEstimate = InitialEstimate{};
+    const std::string text = serializeScenario(withManoeuvre).toStdString();
     // Each object's keys appear in the table's order, after the key the object sits under.
     for (const SchemaObject object :
          {SchemaObject::Document, SchemaObject::Time, SchemaObject::Environment, SchemaObject::Measurement,
-          SchemaObject::Transmitter, SchemaObject::Receiver, SchemaObject::Target, SchemaObject::Filter,
-          SchemaObject::Policy, SchemaObject::Metrics}) {
+          SchemaObject::Transmitter, SchemaObject::Receiver, SchemaObject::Target, SchemaObject::Manoeuvre,
+          SchemaObject::Filter, SchemaObject::Policy, SchemaObject::Metrics}) {
         std::size_t at = object == SchemaObject::Document ? 0 : text.find("\"" + std::string(objectKey(object)) + "\": ");
         QVERIFY(at != std::string::npos);
         for (const std::string_view key : keysOf(object)) {
@@ -226,7 +239,7 @@ void TestScenarioSchema::everyWrittenKeyIsInTheSchema()
         // and every field of the table is written (initial_estimate of a target only when set)
         for (const std::string_view k : keys)
             QVERIFY2(o.contains(QString::fromLatin1(k.data(), qsizetype(k.size()))) ||
-                         (object == SchemaObject::Target && k == "initial_estimate"),
+                         (object == SchemaObject::Target && (k == "initial_estimate" || k == "manoeuvres")),
                      std::string(k).c_str());
     };
     check(root, SchemaObject::Document);

@@ -41,6 +41,10 @@ void *ownerOf(Scenario &s, SchemaObject object)
         return &s.receivers.front();
     case SchemaObject::Target:
         return &s.targets.front();
+    case SchemaObject::Manoeuvre:
+        if (s.targets.front().manoeuvres.empty()) // the paper's target has none: give it one
+            s.targets.front().manoeuvres.push_back({100.0, 30.0, 3.0, 0.0});
+        return &s.targets.front().manoeuvres.front();
     default:
         return &s;
     }
@@ -107,6 +111,12 @@ std::vector<Case> cases()
                    }});
     all.push_back({"unknown policy", [](Scenario &s) { s.policy.name = "greedy\"one\""; }});
     all.push_back({"zero weights", [](Scenario &s) { s.policy.ecmWeights = Vec4::Zero(); }});
+    all.push_back({"manoeuvre does nothing", [](Scenario &s) {
+                       s.targets.front().manoeuvres = {{10.0, 5.0, 0.0, 0.0}};
+                   }});
+    all.push_back({"manoeuvres overlap", [](Scenario &s) {
+                       s.targets.front().manoeuvres = {{10.0, 5.0, 2.0, 0.0}, {14.0, 5.0, 0.0, 1.0}};
+                   }});
     all.push_back({"grid too costly", [](Scenario &s) {
                        s.policy.solver = SolverKind::Grid;
                        s.policy.gridPoints = 700;
