@@ -76,6 +76,7 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_replay, &window::ReplayControls::shownChanged, this, [this] {
         m_mapScene->refreshRun();
         m_stepInspector->showStep(m_controller->history().shown());
+        m_status->refresh();
     });
 
     m_files = new window::ScenarioFiles(m_document, this);

@@ -1,5 +1,6 @@
 #include "RunHistory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -42,6 +43,10 @@ void RunHistory::reset(const Scenario &scenario)
     m_records.clear();
     m_states.clear();
     m_replayPoint.reset();
+    m_recordStride = 1;
+    const std::size_t recordBytes = sizeof(StepRecord) + T * (sizeof(TrackRecord) + sizeof(TrackState)) +
+                                    (M + N) * sizeof(PlatformRecord) + T * M * N * sizeof(MeasurementRecord);
+    m_maxRecords = std::clamp<std::size_t>(kReplayBudgetBytes / recordBytes, 64, kMaxPoints);
     m_timeS.clear();
     m_computeUs.clear();
     m_headingDeg.assign(N, {});
@@ -74,7 +79,6 @@ bool RunHistory::append(const StepRecord &record)
     }
     m_latest = record;
     m_hasLatest = true;
-    m_replayPoint.reset(); // a run that goes on shows its latest step
     if (record.step > 0)
         for (std::size_t t = 0; t < m_health.size(); ++t)
             m_health[t].add(record.timeS, record.tracks[t]);
@@ -89,18 +93,30 @@ bool RunHistory::append(const StepRecord &record)
     }
     if (record.step % m_stride == 0)
         keep(record);
+    if (record.step % m_recordStride == 0)
+        keepRecord(record);
     if (pointCount() > kMaxPoints)
         thin();
     return true;
 }
 
-void RunHistory::keep(const StepRecord &record)
+void RunHistory::keepRecord(const StepRecord &record)
 {
     m_records.push_back(record);
     std::vector<TrackState> states;
     for (const TrackHealth &h : m_health)
         states.push_back(h.state());
     m_states.push_back(std::move(states));
+    if (m_records.size() > m_maxRecords) {
+        dropEveryOther(m_records);
+        dropEveryOther(m_states);
+        m_recordStride *= 2;
+        m_replayPoint.reset();
+    }
+}
+
+void RunHistory::keep(const StepRecord &record)
+{
     const std::size_t M = m_transmitterTrack.size();
     const double none = std::numeric_limits<double>::quiet_NaN();
     m_timeS.push_back(record.timeS);
@@ -142,9 +158,6 @@ void RunHistory::thin()
     dropEveryOther(m_estimatedTrack);
     dropEveryOther(m_receiverTrack);
     dropEveryOther(m_transmitterTrack);
-    dropEveryOther(m_records);
-    dropEveryOther(m_states);
-    m_replayPoint.reset();
     m_stride *= 2;
     ++m_generation;
 }
@@ -154,7 +167,7 @@ int RunHistory::replayPointCount() const
     if (!m_hasLatest)
         return 0;
     const bool latestKept = !m_records.empty() && m_records.back().step == m_latest.step;
-    return pointCount() + (latestKept ? 0 : 1);
+    return static_cast<int>(m_records.size()) + (latestKept ? 0 : 1);
 }
 
 const StepRecord &RunHistory::recordAt(int point) const

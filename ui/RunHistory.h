@@ -62,16 +62,20 @@ public:
     const std::vector<Vec2> &targetMarkers(int target) const { return m_targetMarkers[target]; }
 
     // --- Replay: a paused or finished run scrubbed through. ---
-    // The points a replay can show: every kept step (its whole record is kept, thinned with the
-    // series), then the latest step when it was not kept. Point i < pointCount() is timesS()[i].
+    // The whole records of every recordStride()-th step, thinned like the series but within a
+    // memory budget of their own (a record of 32 targets x 16 transmitters x 64 receivers holds
+    // 32768 channels): as many as the series for the scenarios of today, fewer for huge ones.
+    static constexpr std::size_t kReplayBudgetBytes = std::size_t(256) << 20;
+    int recordStride() const { return m_recordStride; }
+    // The points a replay can show: the kept records, then the latest step when it was not kept.
     int replayPointCount() const;
     const StepRecord &recordAt(int point) const;
     // Target t's state after the step of `point` (TrackHealth as it was then).
     TrackState stateAt(int point, int target) const;
     // The point nearest `timeS`; 0 for an empty history.
     int replayPointNear(double timeS) const;
-    // The point shown (the map, its ellipses, the step inspector); empty: the latest step. Reset,
-    // thinning and every appended step return to the latest.
+    // The point shown (the map, its ellipses, the step inspector); empty: the latest step. Reset
+    // and thinning return to the latest (the controller does when a run goes on).
     void setReplayPoint(std::optional<int> point);
     std::optional<int> replayPoint() const { return m_replayPoint; }
     const StepRecord &shown() const { return m_replayPoint ? recordAt(*m_replayPoint) : m_latest; }
@@ -85,6 +89,7 @@ public:
 private:
     bool fits(const StepRecord &record) const;
     void keep(const StepRecord &record);
+    void keepRecord(const StepRecord &record);
     void thin();
 
     double m_stepS = 1.0;
@@ -98,6 +103,8 @@ private:
     std::vector<StepRecord> m_records;             // per kept point
     std::vector<std::vector<TrackState>> m_states; // per kept point, per target
     std::optional<int> m_replayPoint;
+    int m_recordStride = 1;
+    std::size_t m_maxRecords = 0;
 
     std::vector<double> m_timeS;
     std::vector<double> m_computeUs;

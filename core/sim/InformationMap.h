@@ -1,9 +1,9 @@
 #pragma once
 // Where one more look would help most: the studio's information overlay. Over a square grid, the
-// value MII maximises (MODEL.md 7.2: sum over targets of w_t ln det(P_t^-1 + Phi_t)) that the team
-// would reach at the next step if one receiver were at the grid point, flying its present
-// velocity, while the others fly straight on and every target is predicted from its estimate.
-// Built on PolicyContext, so the information terms are the policies' own.
+// log-determinant of the next step's information, sum over targets of w_t ln det(P_t^-1 + Phi_t)
+// (the posterior information MII's cost is built on, MODEL.md 7.2), that the team would reach if one receiver were at
+// the grid point, flying its present velocity, while the others fly straight on and every target is predicted from its
+// estimate. Built on PolicyContext, so the information terms are the policies' own.
 #include "model/Scenario.h"
 #include "sim/StepRecord.h"
 

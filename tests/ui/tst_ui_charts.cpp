@@ -478,6 +478,14 @@ private slots:
         small.include(0.3);
         chart.fitValueAxis(small, ValueFit::FromZero);
         QCOMPARE(label(value, 0.25), QStringLiteral("0.25"));
+        // A 2.5 step (0 to 9 m, with headroom) keeps its decimal: 7.5 is not "8".
+        ValueExtent nine;
+        nine.include(0.0);
+        nine.include(9.0);
+        chart.fitValueAxis(nine, ValueFit::FromZero);
+        QCOMPARE(value->tickInterval(), 2.5);
+        QCOMPARE(label(value, 7.5), QStringLiteral("7.5"));
+        QCOMPARE(label(value, 10.0), QStringLiteral("10.0"));
 
         chart.resize(260, 200);
         chart.show();

@@ -15,8 +15,11 @@
 #include "run/SimulationController.h"
 #include "sim/Simulation.h"
 #include "window/ReplayControls.h"
+#include "window/RunStatusBar.h"
 
 #include <QChart>
+#include <QLabel>
+#include <QStatusBar>
 #include <QSlider>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -65,6 +68,7 @@ class TestUiReplay : public QObject {
     void thinnedHistoryKeepsEveryKeptRecord();
     void scrubbingMovesMapChartsAndInspector();
     void chartClickJumpsAndANewRunGoesLive();
+    void chartClickDuringARunPausesThere();
 };
 
 void TestUiReplay::historyKeepsTheRunsRecords()
@@ -95,8 +99,8 @@ void TestUiReplay::historyKeepsTheRunsRecords()
     h.setReplayPoint(120); // the last point is the latest: live
     QVERIFY(!h.replayPoint());
     h.setReplayPoint(3);
-    QVERIFY(h.append(records.back())); // a new step returns to the latest
-    QVERIFY(!h.replayPoint());
+    QVERIFY(h.append(records.back())); // steps drained after a pause keep the replay (the controller
+    QCOMPARE(*h.replayPoint(), 3);     // returns to the latest when the run goes on)
 }
 
 void TestUiReplay::thinnedHistoryKeepsEveryKeptRecord()
@@ -151,6 +155,12 @@ void TestUiReplay::scrubbingMovesMapChartsAndInspector()
     QCOMPARE(window.headingChart()->cursorTime(), std::optional<double>(100.0));
     QCOMPARE(window.errorChart()->positionChart()->cursorTime(), std::optional<double>(100.0));
     QVERIFY(window.headingChart()->isCursorShown() || !window.headingChart()->isVisible());
+    // The status bar gives the replayed step's error, not the latest's.
+    QStringList texts;
+    for (const QLabel *label : window.statusBar()->findChildren<QLabel *>())
+        texts << label->text();
+    const QString expectedError = QStringLiteral("replay 1:40: error %1").arg(window::formatDistance(records[100].tracks[0].positionErrorM));
+    QVERIFY2(texts.join(QLatin1Char('|')).contains(expectedError), qPrintable(texts.join(QLatin1Char('|'))));
 
     // The inspector lists step 100's channels: UAV 1's SNR and its sigma as a range sum.
     window.stepInspector()->showStep(window.controller()->history().shown());
@@ -189,11 +199,40 @@ void TestUiReplay::chartClickJumpsAndANewRunGoesLive()
     QVERIFY(window.controller()->history().replayPoint());
     QCOMPARE(window.controller()->history().shown().step, static_cast<int>(std::lround(*t)));
 
+    // Run on: the latest step again.
+    window.controller()->reset();
+    window.controller()->run();
+    QVERIFY(!window.controller()->history().replayPoint());
+    window.controller()->pause();
+
     // Reset and run again: the replay is over, the cursor gone, the slider disabled while running.
     window.controller()->reset();
     QVERIFY(!window.controller()->history().replayPoint());
     QVERIFY(!window.replayControls()->slider()->isEnabled());
     QVERIFY(!chart->cursorTime());
+}
+
+// A click on a chart while the run goes on pauses it and shows the clicked time, though the
+// worker's last batch is drained after the pause (each drained step used to return to the latest).
+void TestUiReplay::chartClickDuringARunPausesThere()
+{
+    MainWindow window;
+    window.setInteractive(false);
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.document()->reset(test::shortPaperScenario(200000));
+    window.controller()->setSpeed(0);
+    window.controller()->run();
+    QTRY_VERIFY_WITH_TIMEOUT(window.controller()->simTimeS() > 2000.0, 20000);
+    window.replayControls()->showTime(1000.0);
+    QCOMPARE(window.controller()->state(), State::Paused);
+    QTest::qWait(300); // the drained frames
+    QVERIFY(window.controller()->history().replayPoint());
+    QVERIFY2(std::abs(window.controller()->history().shown().timeS - 1000.0) <=
+                 2.0 * window.controller()->history().recordStride(),
+             qPrintable(QString::number(window.controller()->history().shown().timeS)));
+    QCOMPARE(window.headingChart()->cursorTime(), std::optional<double>(window.controller()->history().shown().timeS));
 }
 
 QTEST_MAIN(TestUiReplay)

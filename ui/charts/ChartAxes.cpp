@@ -30,9 +30,14 @@ double niceStep(double rough)
 QString tickLabelFormat(double lo, double hi, double interval)
 {
     const double largest = std::max(std::abs(lo), std::abs(hi));
-    if (interval >= 1.0 && largest < 1e12)
+    if (largest >= 1e12)
+        return QStringLiteral("%.3g");
+    if (interval >= 1.0 && std::fmod(interval, 1.0) == 0.0 && std::fmod(lo, 1.0) == 0.0)
         return QStringLiteral("%.0f");
-    return largest < 1e12 ? QStringLiteral("%g") : QStringLiteral("%.3g");
+    // A step of 2.5 (niceStep's 2.5 x 10^0) needs its one decimal: "7.5", not "8".
+    if (interval >= 1.0 && std::fmod(interval * 10.0, 1.0) == 0.0 && std::fmod(lo * 10.0, 1.0) == 0.0)
+        return QStringLiteral("%.1f");
+    return QStringLiteral("%g");
 }
 
 // Sets a dynamic-tick axis's range and tick interval in the order that never lays out more ticks

@@ -4,6 +4,7 @@
 
 #include <QAreaSeries>
 #include <QChart>
+#include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QValueAxis>
@@ -34,6 +35,9 @@ void ChartView::setBand(std::optional<std::pair<double, double>> lowHigh, const 
     }
     m_band->setName(name);
     m_band->show();
+    for (QLegendMarker *marker : chart()->legend()->markers(m_band))
+        marker->setShape(QLegend::MarkerShapeRectangle); // the band's fill, not its edge
+
     placeBand();
 }
 

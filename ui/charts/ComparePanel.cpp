@@ -97,14 +97,17 @@ ComparePanel::ComparePanel(QWidget *parent)
     runsLabel->setToolTip(m_runsField->toolTip());
     controls->addWidget(m_runsField);
     controls->addStretch(1);
+    // The buttons share the progress row: in a 900 px window, beside the policies, Run and Export
+    // were pushed out of view.
+    auto *actions = new QHBoxLayout;
     m_logBox = new QCheckBox(tr("Log scale"), this);
     m_logBox->setChecked(true);
     m_logBox->setToolTip(tr("A logarithmic error axis: errors that differ by decades between policies"));
-    controls->addWidget(m_logBox);
+    actions->addWidget(m_logBox);
     m_runButton = new QPushButton(tr("Run"), this);
     m_runButton->setToolTip(tr("Run the study: the runs of every checked policy on the current scenario, on every "
                                "core"));
-    controls->addWidget(m_runButton);
+    actions->addWidget(m_runButton);
     m_exportButton = new QPushButton(tr("Export"), this);
     m_exportButton->setToolTip(tr("Save the chart as an image, or the study as `msts montecarlo` writes it"));
     auto *exportMenu = new QMenu(m_exportButton);
@@ -112,7 +115,7 @@ ComparePanel::ComparePanel(QWidget *parent)
     exportMenu->addAction(tr("Study Data (summary.csv, per_step.csv, run.json)..."), this,
                           &ComparePanel::exportDataDialog);
     m_exportButton->setMenu(exportMenu);
-    controls->addWidget(m_exportButton);
+    actions->addWidget(m_exportButton);
     layout->addLayout(controls);
 
     auto *progressRow = new QHBoxLayout;
@@ -130,6 +133,7 @@ ComparePanel::ComparePanel(QWidget *parent)
     progressRow->addWidget(m_status, 1);
     progressRow->addWidget(m_progress, 1);
     progressRow->addWidget(m_cancelButton);
+    progressRow->addLayout(actions);
     layout->addLayout(progressRow);
 
     // The table and the chart as tabs: the dock has a third of the window's height, too little
@@ -158,6 +162,9 @@ ComparePanel::ComparePanel(QWidget *parent)
     connect(m_runButton, &QPushButton::clicked, this, &ComparePanel::run);
     connect(m_cancelButton, &QPushButton::clicked, this, &ComparePanel::cancel);
     connect(m_logBox, &QCheckBox::toggled, m_chart, &RmseComparisonChart::setLogScale);
+    // The NEES chart is always logarithmic (4 against 1e12): the box belongs to the RMSE chart.
+    connect(m_views, &QTabWidget::currentChanged, this,
+            [this] { m_logBox->setEnabled(m_views->currentWidget() != m_neesChart); });
     connect(m_runsField, &panels::NumberSpinBox::inputRejected, this, &ComparePanel::showStatus);
     connect(&m_runner, &StudyRunner::finished, this, &ComparePanel::onStudyFinished);
     setRunningUi(false);
@@ -168,11 +175,19 @@ ComparePanel::~ComparePanel() { m_runner.cancel(); }
 
 void ComparePanel::setScenario(const Scenario &scenario)
 {
+    const bool running = m_runner.isRunning();
+    const bool shown = m_study.has_value();
     cancel();
     m_scenario = scenario;
     m_hasScenario = true;
     clearStudy();
-    showStatus(readyText());
+    // Said, not silent: an edit (a stray drag on the map) costs the user a study.
+    if (running)
+        showStatus(tr("The scenario was edited: the study in progress was cancelled. %1").arg(readyText()));
+    else if (shown)
+        showStatus(tr("The scenario was edited: the study of the old one was cleared. %1").arg(readyText()));
+    else
+        showStatus(readyText());
 }
 
 QStringList ComparePanel::selectedPolicies() const
@@ -336,7 +351,9 @@ bool ComparePanel::exportData(const QString &folder, QString *error)
 void ComparePanel::exportChartDialog()
 {
     const QString start =
-        QDir(window::lastFolder(kFoldersKey)).filePath(nameFor(m_scenario) + QStringLiteral("-rmse.png"));
+        QDir(window::lastFolder(kFoldersKey))
+            .filePath(nameFor(m_scenario) + (m_views->currentWidget() == m_neesChart ? QStringLiteral("-nees.png")
+                                                                                     : QStringLiteral("-rmse.png")));
     const QString path = QFileDialog::getSaveFileName(this, tr("Export Study Chart"), start,
                                                       tr("PNG image (*.png);;SVG drawing (*.svg)"));
     if (path.isEmpty())

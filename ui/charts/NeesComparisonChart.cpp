@@ -44,9 +44,8 @@ void NeesComparisonChart::setStudy(const MonteCarloData &data, const MonteCarloS
     m_band.reset();
     if (!summary.steps.empty())
         m_band = std::pair{summary.steps.front().neesBandLow, summary.steps.front().neesBandHigh};
-    chart()->setTitle(
-        tr("Mean NEES over %n runs: %1", nullptr, static_cast<int>(std::min<std::int64_t>(data.runs, 1 << 30)))
-            .arg(QString::fromStdString(scenario.name)));
+    chart()->setTitle((data.runs == 1 ? tr("Mean NEES of 1 run: %1") : tr("Mean NEES over %1 runs: %2").arg(data.runs))
+                          .arg(QString::fromStdString(scenario.name)));
     rebuild();
 }
 

@@ -55,8 +55,9 @@ void RmseComparisonChart::setStudy(const MonteCarloData &data, const MonteCarloS
                     m_boundM[t][k - 1] = summary.steps[data.sumIndex(p, t, k)].pcrlbPositionM;
             }
         }
-    chart()->setTitle(tr("Position RMSE over %n runs: %1", nullptr, static_cast<int>(std::min<std::int64_t>(data.runs, 1 << 30)))
-                          .arg(QString::fromStdString(scenario.name)));
+    chart()->setTitle(
+        (data.runs == 1 ? tr("Position RMSE of 1 run: %1") : tr("Position RMSE over %1 runs: %2").arg(data.runs))
+            .arg(QString::fromStdString(scenario.name)));
     rebuild();
 }
 

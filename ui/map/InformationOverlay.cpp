@@ -117,7 +117,7 @@ InformationOverlay::InformationOverlay(QGraphicsScene *scene, const RunHistory *
     m_interval.setSingleShot(true);
     m_interval.setInterval(kMinIntervalMs);
     connect(&m_interval, &QTimer::timeout, this, [this] {
-        if (m_pending)
+        if (m_pending && !m_watcher.isRunning()) // a slow map is let finish, never replaced
             startHeatMap();
     });
     connect(&m_watcher, &QFutureWatcher<InformationMap>::finished, this, &InformationOverlay::heatMapReady);
@@ -196,10 +196,14 @@ void InformationOverlay::startHeatMap()
 
 void InformationOverlay::heatMapReady()
 {
-    if (!m_heatShown || m_startedGeneration != m_generation)
-        return; // turned off, or a map of another scenario
-    m_map = m_watcher.result();
-    ++m_computed;
+    if (!m_heatShown)
+        return;
+    if (m_startedGeneration == m_generation) { // not a map of a scenario edited since
+        m_map = m_watcher.result();
+        ++m_computed;
+    } else {
+        m_map = InformationMap{};
+    }
     m_heat->setMap(m_map);
     emit heatMapChanged();
     if (m_pending && !m_interval.isActive())

@@ -105,8 +105,11 @@ void MapView::fitAllWithHeadroom(double fraction)
     const QPointF centre = r.center();
     const double w = std::max(r.width(), kFitMinExtentM);
     const double h = std::max(r.height(), kFitMinExtentM);
-    const double availableW = std::max(40.0, viewport()->width() - 2 * kFitMarginPx - map::kRulerPx);
-    const double availableH = std::max(40.0, viewport()->height() - 2 * kFitMarginPx - map::kRulerPx);
+    // The margin keeps labels and arrows in view; on a small map (a 900 x 560 window) a fixed 56 px
+    // would leave the content a sliver.
+    const double margin = std::min<double>(kFitMarginPx, 0.12 * std::min(viewport()->width(), viewport()->height()));
+    const double availableW = std::max(40.0, viewport()->width() - 2 * margin - map::kRulerPx);
+    const double availableH = std::max(40.0, viewport()->height() - 2 * margin - map::kRulerPx);
     setScale(std::min(availableW / w, availableH / h));
     // The scene grows to hold what is fitted (a run can leave the initial +- 10,000 km).
     const QRectF needed(centre.x() - w, centre.y() - h, 2 * w, 2 * h);
@@ -311,6 +314,8 @@ void MapView::mouseMoveEvent(QMouseEvent *event)
         m_lastPanPos = event->position();
         event->accept();
     } else {
+        if (dragMode() == ScrollHandDrag && (event->buttons() & Qt::LeftButton))
+            m_fitted = false; // Qt pans by the scroll bars: the user's view, no more refits
         QGraphicsView::mouseMoveEvent(event);
     }
     const Vec2 eastNorth = map::toEastNorth(mapToScene(event->position().toPoint()));

@@ -19,7 +19,7 @@ StepInspector::StepInspector(QWidget *parent) : QWidget(parent)
                                         tr("σ rate (m/s)"), tr("σ delay (ns)"), tr("σ Doppler (Hz)")});
     const QStringList tips{
         tr("Target · transmitter → receiver"),
-        tr("measured, or excluded (MODEL.md sec. 4: below the SNR threshold, or a degenerate geometry)"),
+        tr("measured, or excluded (model sec. 4: the target within 1 m of the transmitter or the receiver)"),
         tr("The channel's signal-to-noise ratio"),
         tr("The delay's standard deviation as a range sum: c · σ_delay"),
         tr("The Doppler's standard deviation as a range-sum rate: λ · σ_Doppler"),

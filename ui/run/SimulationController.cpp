@@ -73,6 +73,7 @@ void SimulationController::run()
     }
     if (m_state == State::Running)
         return;
+    m_history.setReplayPoint(std::nullopt); // a run that goes on shows its latest step
     m_rateSamples.clear();
     m_worker.setRunning(true);
     setState(State::Running);
@@ -95,6 +96,7 @@ void SimulationController::step()
             emit runFailed(m_error);
         return;
     }
+    m_history.setReplayPoint(std::nullopt);
     if (m_state == State::Running) {
         pause();
         return;

@@ -111,6 +111,10 @@ void RunStatusBar::refresh()
         showTrackState(TrackState::Tracking);
         return;
     }
+    if (h.replayPoint()) {
+        showReplayedStep(h);
+        return;
+    }
     // The worst target's health, coloured when it is not tracking; every target's in the tooltip.
     const std::vector<TrackHealth> &health = h.health();
     const std::vector<TrackRecord> &tracks = h.latest().tracks;
@@ -133,6 +137,34 @@ void RunStatusBar::refresh()
                  .toHtmlEscaped();
     m_errorLabel->setToolTip(lines.join(QStringLiteral("<br>")));
     showTrackState(health[worst].state());
+}
+
+void RunStatusBar::showReplayedStep(const RunHistory &h)
+{
+    // A replay shows the step replayed: its errors and each target's state as it was then.
+    const StepRecord &shown = h.shown();
+    const std::vector<Target> &targets = m_document->scenario().targets;
+    std::size_t worst = 0;
+    for (std::size_t t = 1; t < shown.tracks.size(); ++t)
+        if (h.shownState(static_cast<int>(t)) > h.shownState(static_cast<int>(worst)))
+            worst = t;
+    const auto line = [&](std::size_t t, bool named) {
+        const TrackRecord &track = shown.tracks[t];
+        const TrackState state = h.shownState(static_cast<int>(t));
+        return tr("%1%2error %3, %4 m/s")
+            .arg(named && t < targets.size() ? QString::fromStdString(targets[t].name) + QStringLiteral(": ")
+                                             : QString(),
+                 state == TrackState::Tracking ? QString()
+                                               : QString::fromLatin1(trackStateName(state)) + QStringLiteral(" · "),
+                 formatDistance(track.positionErrorM))
+            .arg(track.velocityErrorMps, 0, 'f', 2);
+    };
+    m_errorLabel->setText(tr("replay %1: %2").arg(formatRunTime(shown.timeS), line(worst, shown.tracks.size() > 1)));
+    QStringList lines;
+    for (std::size_t t = 0; t < shown.tracks.size(); ++t)
+        lines << line(t, true).toHtmlEscaped();
+    m_errorLabel->setToolTip(lines.join(QStringLiteral("<br>")));
+    showTrackState(h.shownState(static_cast<int>(worst)));
 }
 
 void RunStatusBar::showTrackState(TrackState state)

@@ -1,7 +1,8 @@
 #pragma once
 // The main window's status bar fields: the map cursor's position, and the run's error, policy
 // compute time, rate, time and progress. Brought up to date by refresh() (at each frame of a run
-// and after every edit) and on every state change of the controller.
+// and after every edit) and on every state change of the controller. During a replay the error is
+// the replayed step's.
 #include "sim/TrackHealth.h"
 
 #include <QObject>
@@ -13,6 +14,7 @@ class QStatusBar;
 
 namespace msts::ui {
 class MapView;
+class RunHistory;
 class ScenarioDocument;
 class SimulationController;
 } // namespace msts::ui
@@ -38,6 +40,7 @@ public:
 
 private:
     void showTrackState(TrackState state);
+    void showReplayedStep(const RunHistory &history);
 
     const ScenarioDocument *m_document;
     const SimulationController *m_controller;
