@@ -48,6 +48,14 @@ template <typename Item> Item *platformNamed(MapScene *scene, const QString &nam
     return nullptr;
 }
 
+// Non-interactive (no dialogs), at a size the docks and charts have room in, shown.
+void showForTest(MainWindow &window)
+{
+    window.setInteractive(false);
+    window.resize(1400, 900);
+    window.show();
+}
+
 void runToTheEnd(MainWindow &window, const Scenario &s)
 {
     window.document()->reset(s);
@@ -132,9 +140,7 @@ void TestUiReplay::thinnedHistoryKeepsEveryKeptRecord()
 void TestUiReplay::scrubbingMovesMapChartsAndInspector()
 {
     MainWindow window;
-    window.setInteractive(false);
-    window.resize(1400, 900);
-    window.show();
+    showForTest(window);
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     const Scenario s = test::shortPaperScenario(300);
     runToTheEnd(window, s);
@@ -181,9 +187,7 @@ void TestUiReplay::scrubbingMovesMapChartsAndInspector()
 void TestUiReplay::chartClickJumpsAndANewRunGoesLive()
 {
     MainWindow window;
-    window.setInteractive(false);
-    window.resize(1400, 900);
-    window.show();
+    showForTest(window);
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     runToTheEnd(window, test::shortPaperScenario(300));
     HeadingChart *chart = window.headingChart();
@@ -217,9 +221,7 @@ void TestUiReplay::chartClickJumpsAndANewRunGoesLive()
 void TestUiReplay::chartClickDuringARunPausesThere()
 {
     MainWindow window;
-    window.setInteractive(false);
-    window.resize(1400, 900);
-    window.show();
+    showForTest(window);
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     window.document()->reset(test::shortPaperScenario(200000));
     window.controller()->setSpeed(0);

@@ -41,6 +41,7 @@ void TestUiTrackHealth::initTestCase()
         loadScenarioFile(MSTS_SOURCE_DIR "/scenarios/two-targets.msts.json", policyNames());
     QVERIFY(loaded.ok());
     m_scenario = *loaded.scenario;
+    m_scenario.policy.standoffM = 0.0; // the file's standoff keeps both tracks; without it B is lost
     Simulation sim(m_scenario);
     m_history.reset(m_scenario);
     m_history.append(sim.initialRecord());

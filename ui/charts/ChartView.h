@@ -57,6 +57,11 @@ struct ValueExtent {
         if (v > 0.0)
             minPositive = std::min(minPositive, v);
     }
+    template <typename Values> void includeAll(const Values &values)
+    {
+        for (double v : values)
+            include(v);
+    }
     bool isEmpty() const { return !(min <= max); }
 };
 

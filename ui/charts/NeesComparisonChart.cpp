@@ -5,6 +5,8 @@
 #include <QChart>
 #include <QLegend>
 
+#include <array>
+
 namespace msts::ui {
 
 NeesComparisonChart::NeesComparisonChart(QWidget *parent) : ChartView(parent)
@@ -77,12 +79,9 @@ void NeesComparisonChart::rebuild()
     ValueExtent extent;
     for (const auto &perTarget : m_nees)
         for (const std::vector<double> &values : perTarget)
-            for (double v : values)
-                extent.include(v);
-    if (m_band) {
-        extent.include(m_band->first);
-        extent.include(m_band->second);
-    }
+            extent.includeAll(values);
+    if (m_band)
+        extent.includeAll(std::array{m_band->first, m_band->second});
     fitValueAxis(extent, ValueFit::FromZero);
     setBand(m_band, tr("95% band, consistent filter"));
     int label = 0;

@@ -107,11 +107,9 @@ void RmseComparisonChart::rebuild()
     ValueExtent extent;
     for (const auto &perTarget : m_rmseM)
         for (const std::vector<double> &values : perTarget)
-            for (double v : values)
-                extent.include(v);
+            extent.includeAll(values);
     for (const std::vector<double> &values : m_boundM)
-        for (double v : values)
-            extent.include(v);
+        extent.includeAll(values);
     fitValueAxis(extent, ValueFit::FromZero);
 
     const bool several = m_targets.size() > 1;
