@@ -16,10 +16,12 @@
 #include <QDoubleSpinBox>
 #include <QGroupBox>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QTableWidget>
 #include <QTest>
 #include <QToolButton>
 #include <QTreeWidget>
@@ -79,6 +81,7 @@ private slots:
     void editorRefusesWhatTheValidatorRejects();
     void editorRefreshesOnMapDragWithoutEditing();
     void editorTargetInitialEstimate();
+    void editorTargetManoeuvres();
 
     void policyPanelSetsPolicyAndEnablesWhatApplies_data();
     void policyPanelSetsPolicyAndEnablesWhatApplies();
@@ -390,6 +393,48 @@ void TestUiPanels::editorAcceptsScientificInput()
     QTest::keyClick(alpha, Qt::Key_Return);
     QCOMPARE(m_document->scenario().transmitters[0].pulseAlphaPerS, 2.5e5);
     QCOMPARE(alpha->text(), QStringLiteral("250000 1/s"));
+}
+
+// The target's manoeuvres: Add, a cell edit and Remove are undoable edits of the document; an
+// overlapping start is refused in words and the table shows the document again.
+void TestUiPanels::editorTargetManoeuvres()
+{
+    PropertyEditor editor(m_document.get());
+    editor.show();
+    select({{EntityKind::Target, 0}});
+    auto *table = field<QTableWidget>(&editor, "target.manoeuvres");
+    QCOMPARE(table->rowCount(), 0);
+    QPushButton *add = nullptr;
+    QPushButton *remove = nullptr;
+    for (QPushButton *b : table->parentWidget()->findChildren<QPushButton *>()) {
+        if (b->text() == QStringLiteral("Add"))
+            add = b;
+        if (b->text() == QStringLiteral("Remove"))
+            remove = b;
+    }
+    QVERIFY(add && remove);
+    add->click();
+    QCOMPARE(m_document->scenario().targets[0].manoeuvres, (std::vector<Manoeuvre>{{60.0, 30.0, 3.0, 0.0}}));
+    QCOMPARE(table->rowCount(), 1);
+    table->item(0, 1)->setData(Qt::EditRole, 10.0); // duration 10 s
+    QCOMPARE(m_document->scenario().targets[0].manoeuvres[0].durationS, 10.0);
+    add->click(); // after the first: at 70 s
+    QCOMPARE(m_document->scenario().targets[0].manoeuvres[1].startS, 70.0);
+    const int before = m_document->undoStack()->count();
+    table->item(1, 0)->setData(Qt::EditRole, 65.0); // inside the first: refused
+    QCOMPARE(m_document->scenario().targets[0].manoeuvres[1].startS, 70.0);
+    QCOMPARE(m_document->undoStack()->count(), before);
+    auto *message = messageOf(&editor);
+    QVERIFY2(message->isVisible() && message->text().contains(QStringLiteral("must be at least the end")),
+             qPrintable(message->text()));
+    QCOMPARE(table->item(1, 0)->data(Qt::EditRole).toDouble(), 70.0);
+    table->setCurrentCell(0, 0);
+    remove->click();
+    QCOMPARE(m_document->scenario().targets[0].manoeuvres.size(), std::size_t(1));
+    QCOMPARE(m_document->scenario().targets[0].manoeuvres[0].startS, 70.0);
+    m_document->undoStack()->undo();
+    QCOMPARE(m_document->scenario().targets[0].manoeuvres.size(), std::size_t(2));
+    QCOMPARE(table->rowCount(), 2);
 }
 
 void TestUiPanels::editorRefusesDuplicateName()

@@ -1,9 +1,10 @@
 #include "EntityPages.h"
 
 #include "EntityFields.h"
+#include "ManoeuvreSection.h"
 #include "PanelSupport.h"
-#include "SchemaFields.h"
 #include "PropertyEditor.h"
+#include "SchemaFields.h"
 #include "StateAxes.h"
 
 #include <QCheckBox>
@@ -195,6 +196,7 @@ QWidget *buildTargetPage(ScenarioBinder *b, std::function<Target *(Scenario &)> 
     layout->addWidget(motionSection(b, lookup, &labels));
     layout->addWidget(processNoiseSection(b, lookup, &labels));
     layout->addWidget(initialEstimateSection(b, lookup, &labels));
+    layout->addWidget(manoeuvreSection(b, lookup));
     layout->addStretch(1);
     alignLabelColumns(labels);
     auto *page = makeScrollPage(content);
