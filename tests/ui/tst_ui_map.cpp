@@ -14,7 +14,9 @@
 #include "map/MapView.h"
 #include "map/PlatformItem.h"
 #include "map/TrackOverlay.h"
+#include "sim/Simulation.h"
 
+#include <QGraphicsPathItem>
 #include <QImage>
 #include <QPainter>
 #include <QSignalSpy>
@@ -86,6 +88,7 @@ private slots:
     void fitAllContainsEverything();
     void fitAllReachesAnyExtent();
     void aFittedViewStaysFittedWhenResized();
+    void manoeuvresDrawThePlannedPath();
     void wheelZoomKeepsThePointUnderTheCursor();
     void arrowKeysAndMiddleDragPan();
     void runOverlays();
@@ -187,6 +190,40 @@ void TestUiMap::aFittedViewStaysFittedWhenResized()
     f.view->resize(900, 700);
     QTest::qWait(50);
     QCOMPARE(f.view->pixelsPerMetre(), zoomed);
+}
+
+// A target with manoeuvres shows its planned path (the noise-free truth, from the core's motion)
+// before a run; one without shows none.
+void TestUiMap::manoeuvresDrawThePlannedPath()
+{
+    MapFixture f;
+    const auto planned = [&f] {
+        QList<QGraphicsPathItem *> paths;
+        for (QGraphicsItem *i : f.scene->items())
+            if (auto *p = dynamic_cast<QGraphicsPathItem *>(i); p && p->isVisible() &&
+                                                                p->pen().style() == Qt::DashLine &&
+                                                                p->toolTip().contains(QStringLiteral("planned")))
+                paths.append(p);
+        return paths;
+    };
+    QVERIFY(planned().isEmpty());
+    Scenario s = f.document.scenario();
+    s.targets[0].processNoise = Vec4::Zero();
+    s.targets[0].manoeuvres = {{100.0, 30.0, 3.0, 0.0}};
+    f.document.edit(s, QStringLiteral("manoeuvre"));
+    const QList<QGraphicsPathItem *> paths = planned();
+    QCOMPARE(paths.size(), 1);
+    const QPainterPath &path = paths.front()->path();
+    QCOMPARE(path.elementCount(), s.time.steps() + 1);
+    // Its end is where the core's noise-free truth ends.
+    Simulation sim(s, 0, "fixed");
+    Vec4 truth = sim.initialRecord().tracks[0].truth;
+    while (!sim.finished())
+        truth = sim.step().tracks[0].truth;
+    const QPointF end = path.elementAt(path.elementCount() - 1);
+    QVERIFY2(QLineF(end, toScene(positionOf(truth))).length() < 1e-6, qPrintable(QString::number(end.x())));
+    f.document.undoStack()->undo();
+    QVERIFY(planned().isEmpty());
 }
 
 void TestUiMap::fitAllContainsEverything()

@@ -2,15 +2,19 @@
 
 #include "HeadingHandle.h"
 #include "MapCoordinates.h"
+#include "MapStyle.h"
+#include "OverlayPathItem.h"
 #include "PlatformItem.h"
 #include "RunDisplay.h"
 #include "RunHistory.h"
 #include "TrackOverlay.h"
 
+#include <QGraphicsPathItem>
 #include <QGraphicsSceneContextMenuEvent>
 #include <QGraphicsSceneMouseEvent>
 #include <QGraphicsView>
 #include <QMenu>
+#include <QPainterPath>
 
 #include <algorithm>
 #include <cmath>
@@ -147,6 +151,7 @@ void MapScene::syncItems()
     updateEditableState();
     updatePlatformDisplays();
     updateRangeEllipses();
+    updatePlannedPaths();
     syncSelectionFromDocument();
 }
 
@@ -174,6 +179,41 @@ void MapScene::updatePlatformDisplays()
     for (const auto &[items, displays] : kinds)
         for (std::size_t i = 0; i < items->size() && i < displays.size(); ++i)
             (*items)[i]->setDisplay(displays[i]);
+}
+
+void MapScene::updatePlannedPaths()
+{
+    const bool show = m_document && !isShowingRun();
+    const std::size_t T = m_document ? m_document->scenario().targets.size() : 0;
+    while (m_plannedPaths.size() > T) {
+        delete m_plannedPaths.back();
+        m_plannedPaths.pop_back();
+    }
+    for (std::size_t t = 0; t < T; ++t) {
+        const std::vector<Vec2> path =
+            show ? map::plannedTargetPath(m_document->scenario().targets[t], m_document->scenario().time)
+                 : std::vector<Vec2>{};
+        if (path.empty()) {
+            if (t < m_plannedPaths.size() && m_plannedPaths[t])
+                m_plannedPaths[t]->setVisible(false);
+            continue;
+        }
+        while (m_plannedPaths.size() <= t)
+            m_plannedPaths.push_back(nullptr);
+        if (!m_plannedPaths[t]) {
+            m_plannedPaths[t] = new QGraphicsPathItem;
+            m_plannedPaths[t]->setPen(
+                map::cosmeticPen(map::style::targetColor(static_cast<int>(t)), 1.4, Qt::DashLine));
+            m_plannedPaths[t]->setZValue(-1.0); // under the platforms
+            m_plannedPaths[t]->setToolTip(tr("The target's planned path: its manoeuvres without noise"));
+            addItem(m_plannedPaths[t]);
+        }
+        QPainterPath line(map::toScene(path.front()));
+        for (std::size_t k = 1; k < path.size(); ++k)
+            line.lineTo(map::toScene(path[k]));
+        m_plannedPaths[t]->setPath(line);
+        m_plannedPaths[t]->setVisible(true);
+    }
 }
 
 void MapScene::updateRangeEllipses()
@@ -205,6 +245,7 @@ void MapScene::refreshRun()
     updateEditableState();
     updatePlatformDisplays();
     updateRangeEllipses();
+    updatePlannedPaths();
     update(); // the views' legend and clock (drawn in the foreground)
 }
 

@@ -8,6 +8,8 @@
 #include "map/PlatformEditor.h"
 
 #include <QGraphicsScene>
+
+class QGraphicsPathItem;
 #include <QList>
 #include <QPointer>
 
@@ -117,6 +119,7 @@ private:
     void syncSelectionToDocument();
     void syncSelectionFromDocument();
     void updateRangeEllipses();
+    void updatePlannedPaths();
     void placeAt(EntityKind kind, const QPointF &scenePos, double metresPerPixel);
 
     QList<EntityRef> selectedEntities() const;
@@ -136,6 +139,7 @@ private:
     std::vector<map::PlatformItem *> m_transmitters;
     std::vector<map::PlatformItem *> m_receivers;
     std::vector<map::PlatformItem *> m_targets;
+    std::vector<QGraphicsPathItem *> m_plannedPaths; // per target: its manoeuvres' path, before a run
     std::unique_ptr<map::TrackOverlay> m_overlay;
 };
 

@@ -3,6 +3,8 @@
 #include "MapCoordinates.h"
 #include "MapStyle.h"
 #include "RunHistory.h"
+#include "filter/Ekf.h"
+#include "sim/TargetMotion.h"
 
 #include <algorithm>
 
@@ -92,6 +94,22 @@ std::vector<PlatformDisplay> targetDisplays(const Scenario &s, const RunHistory 
         displays.push_back(d);
     }
     return displays;
+}
+
+std::vector<Vec2> plannedTargetPath(const Target &target, const TimeConfig &time)
+{
+    std::vector<Vec2> path;
+    if (target.manoeuvres.empty())
+        return path;
+    const Mat4 A = transitionMatrix(time.stepS);
+    Vec4 x = target.initialState();
+    path.push_back(positionOf(x));
+    const int steps = std::min(time.steps(), kMaxPlannedSteps);
+    for (int k = 1; k <= steps; ++k) {
+        x = truthStep(target, x, time.timeAt(k), time.stepS, A);
+        path.push_back(positionOf(x));
+    }
+    return path;
 }
 
 std::vector<RangeChannel> rangeChannels(const Scenario &s, const RunHistory *run)

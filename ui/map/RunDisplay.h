@@ -21,6 +21,11 @@ std::vector<PlatformDisplay> transmitterDisplays(const Scenario &scenario, const
 std::vector<PlatformDisplay> receiverDisplays(const Scenario &scenario, const RunHistory *run);
 std::vector<PlatformDisplay> targetDisplays(const Scenario &scenario, const RunHistory *run);
 
+// Where a target with manoeuvres will fly without noise (its planned path, MODEL.md 11.3), at every
+// step up to kMaxPlannedSteps; empty for a target without manoeuvres (its arrow says it all).
+inline constexpr int kMaxPlannedSteps = 20000;
+std::vector<Vec2> plannedTargetPath(const Target &target, const TimeConfig &time);
+
 // Each bistatic channel (target x transmitter x receiver) with the point its range ellipse passes
 // through: the run's current estimate, or the target's scenario position when `run` is nullptr.
 std::vector<RangeChannel> rangeChannels(const Scenario &scenario, const RunHistory *run);
