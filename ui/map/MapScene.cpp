@@ -2,19 +2,16 @@
 
 #include "HeadingHandle.h"
 #include "MapCoordinates.h"
-#include "MapStyle.h"
-#include "OverlayPathItem.h"
+#include "PlannedPaths.h"
 #include "PlatformItem.h"
 #include "RunDisplay.h"
 #include "RunHistory.h"
 #include "TrackOverlay.h"
 
-#include <QGraphicsPathItem>
 #include <QGraphicsSceneContextMenuEvent>
 #include <QGraphicsSceneMouseEvent>
 #include <QGraphicsView>
 #include <QMenu>
-#include <QPainterPath>
 
 #include <algorithm>
 #include <cmath>
@@ -63,9 +60,8 @@ EntityKind kindOf(MapScene::Tool tool)
 } // namespace
 
 MapScene::MapScene(ScenarioDocument *document, QObject *parent)
-    : QGraphicsScene(parent)
-    , m_document(document)
-    , m_overlay(std::make_unique<map::TrackOverlay>(this))
+    : QGraphicsScene(parent), m_document(document), m_overlay(std::make_unique<map::TrackOverlay>(this)),
+      m_plannedPaths(std::make_unique<map::PlannedPaths>(this))
 {
     setSceneRect(-kSceneHalfExtentM, -kSceneHalfExtentM, 2 * kSceneHalfExtentM, 2 * kSceneHalfExtentM);
     // Few items, many of them changing every frame during a run: no BSP index.
@@ -183,37 +179,8 @@ void MapScene::updatePlatformDisplays()
 
 void MapScene::updatePlannedPaths()
 {
-    const bool show = m_document && !isShowingRun();
-    const std::size_t T = m_document ? m_document->scenario().targets.size() : 0;
-    while (m_plannedPaths.size() > T) {
-        delete m_plannedPaths.back();
-        m_plannedPaths.pop_back();
-    }
-    for (std::size_t t = 0; t < T; ++t) {
-        const std::vector<Vec2> path =
-            show ? map::plannedTargetPath(m_document->scenario().targets[t], m_document->scenario().time)
-                 : std::vector<Vec2>{};
-        if (path.empty()) {
-            if (t < m_plannedPaths.size() && m_plannedPaths[t])
-                m_plannedPaths[t]->setVisible(false);
-            continue;
-        }
-        while (m_plannedPaths.size() <= t)
-            m_plannedPaths.push_back(nullptr);
-        if (!m_plannedPaths[t]) {
-            m_plannedPaths[t] = new QGraphicsPathItem;
-            m_plannedPaths[t]->setPen(
-                map::cosmeticPen(map::style::targetColor(static_cast<int>(t)), 1.4, Qt::DashLine));
-            m_plannedPaths[t]->setZValue(-1.0); // under the platforms
-            m_plannedPaths[t]->setToolTip(tr("The target's planned path: its manoeuvres without noise"));
-            addItem(m_plannedPaths[t]);
-        }
-        QPainterPath line(map::toScene(path.front()));
-        for (std::size_t k = 1; k < path.size(); ++k)
-            line.lineTo(map::toScene(path[k]));
-        m_plannedPaths[t]->setPath(line);
-        m_plannedPaths[t]->setVisible(true);
-    }
+    if (m_document)
+        m_plannedPaths->update(m_document->scenario(), !isShowingRun());
 }
 
 void MapScene::updateRangeEllipses()

@@ -8,8 +8,6 @@
 #include "map/PlatformEditor.h"
 
 #include <QGraphicsScene>
-
-class QGraphicsPathItem;
 #include <QList>
 #include <QPointer>
 
@@ -24,6 +22,7 @@ namespace msts::ui {
 class RunHistory;
 
 namespace map {
+class PlannedPaths;
 class PlatformItem;
 class TrackOverlay;
 } // namespace map
@@ -139,8 +138,9 @@ private:
     std::vector<map::PlatformItem *> m_transmitters;
     std::vector<map::PlatformItem *> m_receivers;
     std::vector<map::PlatformItem *> m_targets;
-    std::vector<QGraphicsPathItem *> m_plannedPaths; // per target: its manoeuvres' path, before a run
+
     std::unique_ptr<map::TrackOverlay> m_overlay;
+    std::unique_ptr<map::PlannedPaths> m_plannedPaths;
 };
 
 } // namespace msts::ui
