@@ -39,7 +39,7 @@ if(MSTS_TSAN)
   add_link_options(-fsanitize=thread)
 endif()
 
-# The whole suite once more under AddressSanitizer and UndefinedBehaviorSanitizer, in its own build
+# The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer, in its own build
 # folder: tests/run-sanitized.sh (which CI runs through the README's test command) configures
 # build-asan with this option, builds it and runs ctest there, failing on any report. Every report
 # ends the process (-fno-sanitize-recover=all), so a test cannot pass over one. -O1 keeps the build

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite once more under AddressSanitizer and UndefinedBehaviorSanitizer, in its own
-# build folder (default build-asan; the MSTS_SANITIZE option of the top-level CMakeLists.txt).
-# The README's test command (and so CI, .ci/run) runs it after the normal build and tests.
+# The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer, in its own build
+# folder (default build-asan; the MSTS_SANITIZE option of the top-level CMakeLists.txt). It is the
+# README's test command (and so CI, .ci/run): one build of everything, so that CI builds once.
 #
 # It fails on any report, also from a process a test starts (the msts command line, whose exit
 # code a test may expect to be 1 or 2): a report aborts the process (abort_on_error), so that it
