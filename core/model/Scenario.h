@@ -3,6 +3,7 @@
 // Units as in the file (degrees for angles); the core converts to radians where it computes.
 // Equality is field by field and exact (one ulp is a difference), with no tolerance: the app uses
 // it to tell whether an edit changed anything, the tests to check a save/load round trip.
+#include "model/Airspace.h"
 #include "model/Geometry.h"
 
 #include <algorithm>
@@ -141,6 +142,7 @@ struct Scenario {
     std::vector<Transmitter> transmitters;
     std::vector<Receiver> receivers;
     std::vector<Target> targets;
+    Airspace airspace; // MODEL.md 11: no zones, no separation by default
     FilterConfig filter;
     PolicyConfig policy;
     double divergenceM = 5000.0;
