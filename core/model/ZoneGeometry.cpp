@@ -42,21 +42,29 @@ bool insidePolygon(std::span<const Vec2> polygon, const Vec2 &p)
     return inside;
 }
 
-// Distance from p to the polygon's boundary, and the boundary point nearest to it.
-double boundaryDistance(std::span<const Vec2> polygon, const Vec2 &p, Vec2 *nearest = nullptr,
-                        std::size_t *edge = nullptr)
+// Distance from p to the polygon's boundary; with nearestEdge, the edge holding the nearest
+// boundary point, and with atVertex whether that point is one of the edge's ends.
+double boundaryDistance(std::span<const Vec2> polygon, const Vec2 &p, std::size_t *nearestEdge = nullptr,
+                        bool *atVertex = nullptr, Vec2 *nearest = nullptr)
 {
     double best = std::numeric_limits<double>::infinity();
     const std::size_t n = polygon.size();
     for (std::size_t i = 0; i < n; ++i) {
-        const Vec2 q = nearestOnSegment(p, polygon[i], polygon[(i + 1) % n]);
-        const double d = (p - q).norm();
-        if (d < best) {
-            best = d;
+        const Vec2 &u = polygon[i];
+        const Vec2 d = polygon[(i + 1) % n] - u;
+        const double length2 = d.squaredNorm();
+        const double t = length2 > 0.0 ? (p - u).dot(d) / length2 : 0.0;
+        const double clamped = std::clamp(t, 0.0, 1.0);
+        const Vec2 q = u + clamped * d;
+        const double distance = (p - q).norm();
+        if (distance < best) {
+            best = distance;
+            if (nearestEdge)
+                *nearestEdge = i;
+            if (atVertex)
+                *atVertex = t <= 0.0 || t >= 1.0;
             if (nearest)
                 *nearest = q;
-            if (edge)
-                *edge = i;
         }
     }
     return best;
@@ -149,14 +157,17 @@ double signedDistance(const Zone &zone, const Vec2 &p, Vec2 *gradient)
             *gradient = r > 0.0 ? Vec2(offset / r) : Vec2(1.0, 0.0);
         return r - zone.circle->radiusM;
     }
-    Vec2 nearest = p;
     std::size_t edge = 0;
-    const double d = boundaryDistance(zone.polygonM, p, &nearest, &edge);
+    bool atVertex = false;
+    Vec2 nearest = p;
+    const double d = boundaryDistance(zone.polygonM, p, &edge, &atVertex, &nearest);
     const bool inside = d > 0.0 && insidePolygon(zone.polygonM, p);
     if (gradient) {
-        if (d > 0.0) {
+        // Nearest to an edge's interior: the edge's outward normal, exactly (from p - nearest it
+        // would be rounding noise near the edge). Nearest to a vertex: away from the vertex.
+        if (atVertex && d > 0.0) {
             *gradient = (inside ? -1.0 : 1.0) * (p - nearest) / d;
-        } else { // on the boundary: the edge's outward normal
+        } else {
             const std::size_t n = zone.polygonM.size();
             const Vec2 e = zone.polygonM[(edge + 1) % n] - zone.polygonM[edge];
             const double orientation = signedArea(zone.polygonM) > 0.0 ? 1.0 : -1.0;
@@ -196,8 +207,17 @@ double segmentClearance(const Zone &zone, const Vec2 &a, const Vec2 &b)
 {
     if (zone.circle)
         return segmentDistance(zone.circle->centreM, a, b) - zone.circle->radiusM;
-    if (segmentEnters(zone, a, b)) {
-        double deepest = 0.0;
+    // Entering: the deepest of the pieces' midpoints inside (each strictly inside) and of 65 samples.
+    double deepest = 0.0;
+    bool enters = false;
+    visitSegmentSides(zone, a, b, [&](ZoneSide side, const Vec2 &point) {
+        if (side == ZoneSide::Inside) {
+            enters = true;
+            deepest = std::min(deepest, signedDistance(zone, point));
+        }
+        return true;
+    });
+    if (enters) {
         for (int k = 0; k <= 64; ++k)
             deepest = std::min(deepest, signedDistance(zone, a + (k / 64.0) * (b - a)));
         return deepest;
@@ -235,10 +255,12 @@ BoundingDisc boundingDisc(const Zone &zone)
 
 double signedArea(std::span<const Vec2> vertices)
 {
+    // Relative to the first vertex: far from the origin, absolute cross products of ~1e9 m^2
+    // would drown a small polygon's area in their rounding.
     double twice = 0.0;
     const std::size_t n = vertices.size();
-    for (std::size_t i = 0; i < n; ++i)
-        twice += cross(vertices[i], vertices[(i + 1) % n]);
+    for (std::size_t i = 1; i + 1 < n; ++i)
+        twice += cross(vertices[i] - vertices[0], vertices[i + 1] - vertices[0]);
     return 0.5 * twice;
 }
 
@@ -279,6 +301,30 @@ std::optional<std::string> polygonProblem(std::span<const Vec2> vertices)
         extent = std::max(extent, (v - vertices.front()).norm());
     if (!(std::abs(signedArea(vertices)) > 1e-12 * extent * extent))
         return "has zero area";
+    return std::nullopt;
+}
+
+} // namespace msts
+
+namespace msts {
+
+TurnCircle tightestTurnCircle(const Vec2 &positionM, double headingRad, double stepLengthM, double maxTurnRad, int side)
+{
+    const double half = 0.5 * std::min(maxTurnRad, kPi);
+    const double radius = stepLengthM / (2.0 * std::sin(half));
+    // The chain's tangent at the vertex bisects the arriving and the leaving step: heading + C/2
+    // (left); the centre is a radius to its left.
+    const double toCentre = headingRad + side * (half + 0.5 * kPi);
+    return {positionM + radius * unitVector(toCentre), radius};
+}
+
+std::optional<int> discObstacle(const Airspace &airspace, const Vec2 &centreM, double radiusM, double toleranceM)
+{
+    for (std::size_t z = 0; z < airspace.noFly.size(); ++z)
+        if (signedDistance(airspace.noFly[z], centreM) < radiusM - toleranceM)
+            return static_cast<int>(z);
+    if (airspace.keepIn && signedDistance(*airspace.keepIn, centreM) > -(radiusM - toleranceM))
+        return kKeepInIndex;
     return std::nullopt;
 }
 

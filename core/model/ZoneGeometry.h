@@ -49,3 +49,26 @@ std::optional<std::string> polygonProblem(std::span<const Vec2> vertices);
 double signedArea(std::span<const Vec2> vertices);
 
 } // namespace msts
+
+namespace msts {
+
+// The circle a receiver traces when, from `position` with heading headingRad, it turns by its
+// largest turn C every step of length L = V dt (side +1: to the left, -1: to the right): the
+// vertices of that regular polygon lie on a circle of radius L / (2 sin(C / 2)), and its steps
+// (chords) inside it. A receiver whose disc is clear can circle there for ever (MODEL.md 11.2).
+struct TurnCircle {
+    Vec2 centreM = Vec2::Zero();
+    double radiusM = 0.0;
+};
+TurnCircle tightestTurnCircle(const Vec2 &positionM, double headingRad, double stepLengthM, double maxTurnRad,
+                              int side);
+
+// The index of the first no-fly zone the disc reaches into (the boundary allowed), -1 for the
+// keep-in area when the disc leaves it, or nothing when the disc is clear. Within toleranceM the
+// disc counts as clear, so that a receiver circling on a disc that touches a zone stays feasible
+// after the rounding of its steps.
+inline constexpr int kKeepInIndex = -1;
+std::optional<int> discObstacle(const Airspace &airspace, const Vec2 &centreM, double radiusM,
+                                double toleranceM = 1e-6);
+
+} // namespace msts

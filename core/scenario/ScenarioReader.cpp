@@ -70,6 +70,9 @@ class ScenarioReader : public JsonFieldReader {
                  [&](const QJsonObject &o, const std::string &p) { s.targets.push_back(readTarget(o, p)); });
         checkUniqueNames();
 
+        if (const auto o = section(root, "airspace"))
+            readAirspace(*o, s);
+
         if (const auto o = section(root, "filter")) {
             checkKeys(*o, "filter", keysOf(SchemaObject::Filter));
             readFields(*o, "filter", O::Filter, &s, [&](const FieldSchema &f) {
@@ -86,6 +89,10 @@ class ScenarioReader : public JsonFieldReader {
 
         if (const auto o = section(root, "metrics"))
             readSection(*o, "metrics", O::Metrics, s);
+        // The starts against the airspace need every other value valid (MODEL.md 11.2).
+        if (issues.empty() && unlisted == 0)
+            for (Issue &issue : airspaceStartIssues(s))
+                report(std::move(issue));
         return s;
     }
 
@@ -364,6 +371,112 @@ class ScenarioReader : public JsonFieldReader {
             t.manoeuvres.push_back(m);
             if (issues.size() + unlisted == before) // the rules between fields only on valid fields
                 report(manoeuvreIssue(t.manoeuvres, t.manoeuvres.size() - 1, path));
+        }
+    }
+
+    void readAirspace(const QJsonObject &o, Scenario &s)
+    {
+        const std::string p = "airspace";
+        Airspace &airspace = s.airspace;
+        checkKeys(o, p, keysOf(O::Airspace));
+        readFields(o, p, O::Airspace, &s, [](const FieldSchema &) { return false; }); // min_separation_m
+        if (const auto v = member(o, "no_fly")) {
+            const std::string path = childPath(p, "no_fly");
+            const auto maxCount = static_cast<qsizetype>(field(O::Airspace, "no_fly").range.hi);
+            if (!v->isArray()) {
+                error(path, "must be an array of zone objects (got " + describe(*v) + ")");
+            } else {
+                const QJsonArray a = v->toArray();
+                if (a.size() > maxCount)
+                    error(path, "must list at most " + std::to_string(maxCount) + " zones (got " +
+                                    std::to_string(a.size()) + ")");
+                for (qsizetype i = 0; i < std::min(a.size(), maxCount); ++i) {
+                    const std::string zp = indexPath(path, i);
+                    if (!a.at(i).isObject()) {
+                        error(zp, "must be a zone object (got " + describe(a.at(i)) + ")");
+                        continue;
+                    }
+                    if (auto zone = readZone(a.at(i).toObject(), zp))
+                        airspace.noFly.push_back(std::move(*zone));
+                }
+            }
+        }
+        if (const auto v = member(o, "keep_in")) {
+            const std::string path = childPath(p, "keep_in");
+            if (!v->isObject())
+                error(path, "must be a zone object (got " + describe(*v) + ")");
+            else
+                airspace.keepIn = readZone(v->toObject(), path);
+        }
+        for (Issue &issue : duplicateZoneNameIssues(airspace))
+            report(std::move(issue));
+    }
+
+    // A zone: a name and exactly one of circle and polygon_m; nothing when it is invalid.
+    std::optional<Zone> readZone(const QJsonObject &o, const std::string &path)
+    {
+        checkKeys(o, path, keysOf(O::Zone));
+        const std::size_t before = issues.size() + unlisted;
+        Zone zone;
+        readZoneName(o, path, zone.name);
+        const auto circle = member(o, "circle");
+        const auto polygon = member(o, "polygon_m");
+        if (circle && polygon) {
+            error(path, "must have exactly one of \"circle\" and \"polygon_m\" (got both)");
+        } else if (!circle && !polygon) {
+            error(path, "must have a \"circle\" or a \"polygon_m\"");
+        } else if (circle) {
+            const std::string cp = childPath(path, "circle");
+            if (!circle->isObject()) {
+                error(cp, "must be an object {\"centre_m\": [x, y], \"radius_m\": r} (got " + describe(*circle) + ")");
+            } else {
+                checkKeys(circle->toObject(), cp, keysOf(O::ZoneCircle));
+                ZoneCircle c;
+                readFields(circle->toObject(), cp, O::ZoneCircle, &c, [](const FieldSchema &) { return false; });
+                zone.circle = c;
+            }
+        } else {
+            readPolygon(*polygon, childPath(path, "polygon_m"), zone.polygonM);
+        }
+        if (issues.size() + unlisted != before)
+            return std::nullopt;
+        if (auto issue = zonePolygonIssue(zone, path)) {
+            report(std::move(issue));
+            return std::nullopt;
+        }
+        return zone;
+    }
+
+    void readZoneName(const QJsonObject &o, const std::string &path, std::string &out)
+    {
+        const std::string p = childPath(path, "name");
+        const auto v = member(o, "name");
+        if (!v)
+            error(p, "required key is missing (a non-empty string)");
+        else if (!v->isString() || v->toString().isEmpty())
+            error(p, "must be a non-empty string (got " + describe(*v) + ")");
+        else
+            out = v->toString().toStdString();
+    }
+
+    void readPolygon(const QJsonValue &v, const std::string &path, std::vector<Vec2> &out)
+    {
+        const Range count = field(O::Zone, "polygon_m").range;
+        if (!v.isArray()) {
+            error(path, "must be an array of [x, y] vertices (got " + describe(v) + ")");
+            return;
+        }
+        const QJsonArray a = v.toArray();
+        if (!count.contains(static_cast<double>(a.size()))) {
+            error(path, "must list " + shortestNumber(count.lo) + " to " + shortestNumber(count.hi) +
+                            " vertices (got " + std::to_string(a.size()) + ")");
+            return;
+        }
+        const Range &position = field(O::ZoneCircle, "centre_m").range;
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            Vec2 vertex = Vec2::Zero();
+            if (numberArray<2>(a.at(i), indexPath(path, i), position, vertex, " [x, y]"))
+                out.push_back(vertex);
         }
     }
 

@@ -1,5 +1,7 @@
 #include "scenario/ScenarioRules.h"
 
+#include "model/ZoneGeometry.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -92,6 +94,119 @@ std::optional<Issue> gridCostIssue(const Scenario &s)
                      shortestNumber(kMaxGridEvaluations) +
                      "; use \"solver\": \"quasi-newton\" (or \"auto\"), or fewer grid points",
                  {"policy.solver"}};
+}
+
+std::optional<Issue> zonePolygonIssue(const Zone &zone, const std::string &path)
+{
+    if (zone.circle)
+        return std::nullopt;
+    if (const auto problem = polygonProblem(zone.polygonM))
+        return Issue{childPath(path, "polygon_m"), "is not a simple polygon: " + *problem, {}};
+    return std::nullopt;
+}
+
+namespace {
+
+// Every zone with its key path, the no-fly zones first.
+std::vector<std::pair<const Zone *, std::string>> zonesWithPaths(const Airspace &airspace)
+{
+    std::vector<std::pair<const Zone *, std::string>> zones;
+    for (std::size_t z = 0; z < airspace.noFly.size(); ++z)
+        zones.emplace_back(&airspace.noFly[z], indexPath("airspace.no_fly", static_cast<qsizetype>(z)));
+    if (airspace.keepIn)
+        zones.emplace_back(&*airspace.keepIn, std::string("airspace.keep_in"));
+    return zones;
+}
+
+std::string zoneWords(const Airspace &airspace, int obstacle)
+{
+    if (obstacle == kKeepInIndex)
+        return "the keep-in area " + jsonQuoted(airspace.keepIn->name) + " (airspace.keep_in)";
+    return "no-fly zone " + jsonQuoted(airspace.noFly[obstacle].name) + " (" + indexPath("airspace.no_fly", obstacle) +
+           ")";
+}
+
+std::string zonePath(int obstacle)
+{
+    return obstacle == kKeepInIndex ? std::string("airspace.keep_in") : indexPath("airspace.no_fly", obstacle);
+}
+
+} // namespace
+
+std::vector<Issue> duplicateZoneNameIssues(const Airspace &airspace)
+{
+    std::vector<Issue> issues;
+    const auto zones = zonesWithPaths(airspace);
+    for (std::size_t i = 0; i < zones.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (zones[i].first->name == zones[j].first->name) {
+                issues.push_back({childPath(zones[i].second, "name"),
+                                  "duplicate zone name " + jsonQuoted(zones[i].first->name) + " (also " +
+                                      childPath(zones[j].second, "name") + "); zone names must be unique",
+                                  {childPath(zones[j].second, "name")}});
+                break;
+            }
+    return issues;
+}
+
+std::vector<Issue> airspaceStartIssues(const Scenario &s)
+{
+    std::vector<Issue> issues;
+    const Airspace &airspace = s.airspace;
+    if (airspace.empty())
+        return issues;
+    for (std::size_t i = 0; i < s.receivers.size(); ++i) {
+        const Receiver &r = s.receivers[i];
+        if (!r.mobile)
+            continue;
+        const std::string path = childPath(indexPath("receivers", static_cast<qsizetype>(i)), "position_m");
+        const std::string who = jsonQuoted(r.name);
+        bool inside = false;
+        for (std::size_t z = 0; z < airspace.noFly.size(); ++z)
+            if (zoneSide(airspace.noFly[z], r.positionM) == ZoneSide::Inside) {
+                issues.push_back({path,
+                                  "receiver " + who + " starts inside " + zoneWords(airspace, static_cast<int>(z)),
+                                  {zonePath(static_cast<int>(z))}});
+                inside = true;
+            }
+        if (airspace.keepIn && zoneSide(*airspace.keepIn, r.positionM) == ZoneSide::Outside) {
+            issues.push_back({path,
+                              "receiver " + who + " starts outside " + zoneWords(airspace, kKeepInIndex),
+                              {zonePath(kKeepInIndex)}});
+            inside = true;
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+            const Receiver &other = s.receivers[j];
+            const double d = (r.positionM - other.positionM).norm();
+            if (other.mobile && d < airspace.minSeparationM)
+                issues.push_back(
+                    {path,
+                     "receiver " + who + " starts " + shortestNumber(d) + " m from receiver " + jsonQuoted(other.name) +
+                         ", closer than airspace.min_separation_m = " + shortestNumber(airspace.minSeparationM) + " m",
+                     {"airspace.min_separation_m",
+                      childPath(indexPath("receivers", static_cast<qsizetype>(j)), "position_m")}});
+        }
+        if (inside || (airspace.noFly.empty() && !airspace.keepIn))
+            continue;
+        // Recursive feasibility needs one clear turn circle at the start (MODEL.md 11.2).
+        const double step = s.time.stepS * r.speedMps;
+        const double turn = degToRad(r.maxTurnDegPerStep);
+        const double heading = degToRad(r.headingDeg);
+        const TurnCircle left = tightestTurnCircle(r.positionM, heading, step, turn, +1);
+        const TurnCircle right = tightestTurnCircle(r.positionM, heading, step, turn, -1);
+        const auto leftObstacle = discObstacle(airspace, left.centreM, left.radiusM);
+        const auto rightObstacle = discObstacle(airspace, right.centreM, right.radiusM);
+        if (leftObstacle && rightObstacle)
+            issues.push_back(
+                {path,
+                 "receiver " + who + " cannot circle clear of the airspace from its start: at its tightest turn (" +
+                     shortestNumber(r.maxTurnDegPerStep) + " deg per step, a circle of radius " +
+                     shortestNumber(std::round(left.radiusM)) + " m) " + zoneWords(airspace, *leftObstacle) +
+                     " is in the way on its left and " + zoneWords(airspace, *rightObstacle) +
+                     " on its right; start it farther from the zone or on another heading",
+                 {zonePath(*leftObstacle), zonePath(*rightObstacle)}});
+    }
+    return issues;
 }
 
 Range receiverSpeedRange(bool mobile)

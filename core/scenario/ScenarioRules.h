@@ -39,6 +39,19 @@ std::optional<Issue> gridCostIssue(const Scenario &scenario);
 std::optional<Issue> manoeuvreIssue(const std::vector<Manoeuvre> &manoeuvres, std::size_t i,
                                     const std::string &listPath);
 
+// A zone's polygon must be simple (model/ZoneGeometry.h polygonProblem); path: the zone's, e.g.
+// "airspace.no_fly[2]".
+std::optional<Issue> zonePolygonIssue(const Zone &zone, const std::string &path);
+
+// Zone names are unique among the zones (no-fly zones and the keep-in area).
+std::vector<Issue> duplicateZoneNameIssues(const Airspace &airspace);
+
+// The mobile receivers' starts (MODEL.md 11.2): outside every no-fly zone, inside the keep-in
+// area, pairwise at least min_separation_m apart, and able to circle clear of the airspace at
+// their tightest turn on one side (else no heading would ever be feasible). Each issue names the
+// receiver and the zone or the other receiver.
+std::vector<Issue> airspaceStartIssues(const Scenario &scenario);
+
 // A mobile receiver must move (the schema's range of speed_mps); one that stays put may have any
 // speed >= 0, which is unused.
 Range receiverSpeedRange(bool mobile);

@@ -56,6 +56,14 @@ const std::array kFields{
     FieldSchema{O::Document, "transmitters", T::List, "", closed(1, 16), "", "", "The illuminators: 1 to 16."},
     FieldSchema{O::Document, "receivers", T::List, "", closed(1, 64), "", "", "The UAV receivers: 1 to 64."},
     FieldSchema{O::Document, "targets", T::List, "", closed(1, 32), "", "", "The targets tracked: 1 to 32."},
+    FieldSchema{O::Document,
+                "airspace",
+                T::Section,
+                "",
+                {},
+                "",
+                "",
+                "Where the mobile receivers may fly (MODEL.md 11); absent: anywhere."},
     FieldSchema{O::Document, "filter", T::Section, "", {}, "", "", "The tracking filter (an EKF per target)."},
     FieldSchema{O::Document, "policy", T::Section, "", {}, "", "", "How the mobile receivers choose their headings."},
     FieldSchema{O::Document, "metrics", T::Section, "", {}, "", "", "How runs are judged."},
@@ -267,6 +275,40 @@ const std::array kFields{
                 member<&Manoeuvre::turnRateDegPerS>()},
     FieldSchema{O::Manoeuvre, "accel_mps2", T::Number, "m/s2", closed(-100.0, 100.0), "", "",
                 "Its acceleration along the track (the speed never goes below 0).", member<&Manoeuvre::accelMps2>()},
+
+    FieldSchema{O::Airspace, "no_fly", T::List, "", closed(0, 1000), "", "",
+                "Zones no mobile receiver's step may enter (the boundary is allowed)."},
+    FieldSchema{O::Airspace,
+                "keep_in",
+                T::Section,
+                "",
+                {},
+                "",
+                "",
+                "The area every mobile receiver must stay inside (the operating area); absent: none."},
+    FieldSchema{O::Airspace, "min_separation_m", T::Number, "m", atLeast(0.0), "", "0 (off)",
+                "Least distance between any two mobile receivers at every step.",
+                member<&Scenario::airspace, &Airspace::minSeparationM>()},
+
+    FieldSchema{O::Zone,
+                "name",
+                T::Text,
+                "",
+                {},
+                "and unique among the zones",
+                "",
+                "The zone's name, shown on the map and in messages.",
+                member<&Zone::name>(),
+                true},
+    FieldSchema{O::Zone, "circle", T::Section, "", {}, "or polygon_m, exactly one", "", "A circular zone."},
+    FieldSchema{O::Zone, "polygon_m", T::List, "m", closed(3, 10000),
+                "or circle, exactly one; not self-intersecting, non-zero area", "",
+                "A polygonal zone: its vertices [x, y] in order, either orientation."},
+
+    FieldSchema{O::ZoneCircle, "centre_m", T::Point, "m", kPosition, "", "", "The circle's centre [x, y].",
+                member<&ZoneCircle::centreM>(), true},
+    FieldSchema{O::ZoneCircle, "radius_m", T::Number, "m", openClosed(0.0, 1e7), "", "", "The circle's radius.",
+                member<&ZoneCircle::radiusM>(), true},
 };
 
 constexpr std::array kObjectKeys{std::pair{O::Document, std::string_view()},
@@ -279,7 +321,10 @@ constexpr std::array kObjectKeys{std::pair{O::Document, std::string_view()},
                                  std::pair{O::Filter, std::string_view("filter")},
                                  std::pair{O::Policy, std::string_view("policy")},
                                  std::pair{O::Metrics, std::string_view("metrics")},
-                                 std::pair{O::Manoeuvre, std::string_view("manoeuvres")}};
+                                 std::pair{O::Manoeuvre, std::string_view("manoeuvres")},
+                                 std::pair{O::Airspace, std::string_view("airspace")},
+                                 std::pair{O::Zone, std::string_view("no_fly")},
+                                 std::pair{O::ZoneCircle, std::string_view("circle")}};
 
 // keysOf's lists, made once from the table.
 const std::vector<std::string_view> &keyTable(SchemaObject object)
@@ -311,6 +356,8 @@ std::string_view objectKey(SchemaObject object) { return kObjectKeys[static_cast
 
 KeyList keyOrderFor(std::string_view parentKey)
 {
+    if (parentKey == "keep_in") // the other place a zone sits
+        return keysOf(O::Zone);
     for (const auto &[object, key] : kObjectKeys)
         if (key == parentKey)
             return keysOf(object);

@@ -74,6 +74,9 @@ enum class SchemaObject {
     Policy,
     Metrics,
     Manoeuvre, // an element of a target's manoeuvres
+    Airspace,
+    Zone,       // an element of airspace.no_fly, or airspace.keep_in
+    ZoneCircle, // a zone's circle
 };
 
 enum class FieldType {

@@ -56,6 +56,7 @@ public:
         checkList(s.targets, "targets", "target", [&](const Target &t, const std::string &p) { checkTarget(t, p); });
         for (Issue &issue : duplicateNameIssues(m_names))
             report(std::move(issue));
+        checkAirspace(s);
         checkFields("filter", O::Filter, &s, [&](const FieldSchema &f) {
             if (f.key != "initial_estimate")
                 return false;
@@ -64,6 +65,9 @@ public:
         });
         checkPolicy(s);
         checkFields("metrics", O::Metrics, &s, none);
+        if (issues.empty() && unlisted == 0) // as the reader: on otherwise valid values
+            for (Issue &issue : airspaceStartIssues(s))
+                report(std::move(issue));
     }
 
 private:
@@ -206,6 +210,43 @@ private:
             if (issues.size() + unlisted == before)
                 report(manoeuvreIssue(t.manoeuvres, i, path));
         }
+    }
+
+    void checkAirspace(const Scenario &s)
+    {
+        checkFields("airspace", O::Airspace, &s, none);
+        const auto maxCount = static_cast<std::size_t>(field(O::Airspace, "no_fly").range.hi);
+        if (s.airspace.noFly.size() > maxCount)
+            error("airspace.no_fly", "must list at most " + std::to_string(maxCount) + " zones (got " +
+                                         std::to_string(s.airspace.noFly.size()) + ")");
+        for (std::size_t z = 0; z < std::min(s.airspace.noFly.size(), maxCount); ++z)
+            checkZone(s.airspace.noFly[z], indexPath("airspace.no_fly", static_cast<qsizetype>(z)));
+        if (s.airspace.keepIn)
+            checkZone(*s.airspace.keepIn, "airspace.keep_in");
+        for (Issue &issue : duplicateZoneNameIssues(s.airspace))
+            report(std::move(issue));
+    }
+
+    void checkZone(const Zone &zone, const std::string &path)
+    {
+        const std::size_t before = issues.size() + unlisted;
+        if (zone.name.empty())
+            error(childPath(path, "name"), "must be a non-empty string (got \"\")");
+        if (zone.circle) {
+            checkFields(childPath(path, "circle"), O::ZoneCircle, &*zone.circle, none);
+        } else {
+            const std::string p = childPath(path, "polygon_m");
+            const Range count = field(O::Zone, "polygon_m").range;
+            if (!count.contains(static_cast<double>(zone.polygonM.size())))
+                error(p, "must list " + shortestNumber(count.lo) + " to " + shortestNumber(count.hi) +
+                             " vertices (got " + std::to_string(zone.polygonM.size()) + ")");
+            else
+                for (std::size_t i = 0; i < zone.polygonM.size(); ++i)
+                    checkArray<2>(indexPath(p, static_cast<qsizetype>(i)), zone.polygonM[i],
+                                  field(O::ZoneCircle, "centre_m").range);
+        }
+        if (issues.size() + unlisted == before)
+            report(zonePolygonIssue(zone, path));
     }
 
     // Explicit values: finite, the position within its range (the reader's readInitialEstimate).

@@ -167,6 +167,34 @@ QJsonObject membersOf(SchemaObject object, const void *source)
     return o;
 }
 
+QJsonObject zoneToJson(const Zone &zone)
+{
+    QJsonObject o = membersOf(SchemaObject::Zone, &zone); // name
+    if (zone.circle) {
+        o.insert("circle", membersOf(SchemaObject::ZoneCircle, &*zone.circle));
+    } else {
+        QJsonArray vertices;
+        for (const Vec2 &v : zone.polygonM)
+            vertices.append(toArray(v));
+        o.insert("polygon_m", vertices);
+    }
+    return o;
+}
+
+// airspace: the section's plain members (min_separation_m) and its zones.
+QJsonObject airspaceToJson(const Airspace &airspace, QJsonObject o)
+{
+    if (!airspace.noFly.empty()) {
+        QJsonArray noFly;
+        for (const Zone &zone : airspace.noFly)
+            noFly.append(zoneToJson(zone));
+        o.insert("no_fly", noFly);
+    }
+    if (airspace.keepIn)
+        o.insert("keep_in", zoneToJson(*airspace.keepIn));
+    return o;
+}
+
 } // namespace
 
 QJsonObject scenarioToJson(const Scenario &s)
@@ -216,6 +244,8 @@ QJsonObject scenarioToJson(const Scenario &s)
     document.insert("transmitters", transmitters);
     document.insert("receivers", receivers);
     document.insert("targets", targets);
+    if (s.airspace != Airspace{}) // absent: none (files from before airspace read the same)
+        document.insert("airspace", airspaceToJson(s.airspace, membersOf(SchemaObject::Airspace, &s)));
     document.insert("filter", filter);
     document.insert("policy", policy);
     document.insert("metrics", membersOf(SchemaObject::Metrics, &s));

@@ -271,6 +271,66 @@ void TestScenarioErrors::validationRules_data()
             R"([{"start_s": 10, "duration_s": 5, "turn_rate_deg_per_s": 2}, {"start_s": 14, "duration_s": 5, "accel_mps2": 1}])"),
         "targets[0].manoeuvres[1].start_s",
         "must be at least the end of the manoeuvre before it, 10 + 5 = 15 s (got 14)");
+    // airspace (MODEL.md 11.1, FORMATS.md "Airspace"); UAV 1 starts at (10, 20) km, UAV 2 at (10, 10) km.
+    const auto airspace = [](const char *value) { return QStringList{QStringLiteral("airspace=") + value}; };
+    row("airspace not object", airspace("3"), "airspace", "must be an object (got 3)");
+    row("airspace unknown key", airspace(R"({"no_fly_zones": []})"), "airspace.no_fly_zones",
+        "unknown key (known here: no_fly, keep_in, min_separation_m)");
+    row("no_fly not array", airspace(R"({"no_fly": {}})"), "airspace.no_fly", "must be an array of zone objects");
+    row("zone not object", airspace(R"({"no_fly": [1]})"), "airspace.no_fly[0]", "must be a zone object (got 1)");
+    row("zone without name", airspace(R"({"no_fly": [{"circle": {"centre_m": [0, 0], "radius_m": 5}}]})"),
+        "airspace.no_fly[0].name", "required key is missing");
+    row("zone empty name", airspace(R"({"no_fly": [{"name": "", "circle": {"centre_m": [0, 0], "radius_m": 5}}]})"),
+        "airspace.no_fly[0].name", "must be a non-empty string");
+    row("zone without shape", airspace(R"({"no_fly": [{"name": "A"}]})"), "airspace.no_fly[0]",
+        R"(must have a "circle" or a "polygon_m")");
+    row("zone with both shapes",
+        airspace(
+            R"({"no_fly": [{"name": "A", "circle": {"centre_m": [0, 0], "radius_m": 5}, "polygon_m": [[0, 0], [1, 0], [0, 1]]}]})"),
+        "airspace.no_fly[0]", "exactly one of");
+    row("zone radius 0", airspace(R"({"no_fly": [{"name": "A", "circle": {"centre_m": [0, 0], "radius_m": 0}}]})"),
+        "airspace.no_fly[0].circle.radius_m", "must be in (0, 1e7] (got 0)");
+    row("zone radius negative",
+        airspace(R"({"no_fly": [{"name": "A", "circle": {"centre_m": [0, 0], "radius_m": -5}}]})"),
+        "airspace.no_fly[0].circle.radius_m", "must be in (0, 1e7] (got -5)");
+    row("zone without centre", airspace(R"({"no_fly": [{"name": "A", "circle": {"radius_m": 5}}]})"),
+        "airspace.no_fly[0].circle.centre_m", "required key is missing");
+    row("polygon two vertices", airspace(R"({"no_fly": [{"name": "A", "polygon_m": [[0, 0], [1, 0]]}]})"),
+        "airspace.no_fly[0].polygon_m", "must list 3 to 10000 vertices (got 2)");
+    row("polygon vertex not pair", airspace(R"({"no_fly": [{"name": "A", "polygon_m": [[0, 0], [1, 0], [1]]}]})"),
+        "airspace.no_fly[0].polygon_m[2]", "must be an array of 2 numbers [x, y]");
+    row("polygon vertex far", airspace(R"({"no_fly": [{"name": "A", "polygon_m": [[0, 0], [2e7, 0], [0, 1]]}]})"),
+        "airspace.no_fly[0].polygon_m[1][0]", "must be in [-1e7, 1e7] (got 2e7)");
+    row("polygon self-intersecting",
+        airspace(R"({"no_fly": [{"name": "Bowtie", "polygon_m": [[0, 0], [1000, 1000], [1000, 0], [0, 1000]]}]})"),
+        "airspace.no_fly[0].polygon_m", "is not a simple polygon: edges 0 and 2 meet");
+    row("polygon zero area", airspace(R"({"no_fly": [{"name": "Line", "polygon_m": [[0, 0], [1000, 0], [2000, 0]]}]})"),
+        "airspace.no_fly[0].polygon_m", "is not a simple polygon");
+    row("polygon repeated vertex",
+        airspace(R"({"no_fly": [{"name": "A", "polygon_m": [[0, 0], [1000, 0], [1000, 0], [0, 1000]]}]})"),
+        "airspace.no_fly[0].polygon_m", "vertices 1 and 2 are the same point");
+    row("zone names repeat",
+        airspace(
+            R"({"no_fly": [{"name": "A", "circle": {"centre_m": [0, 0], "radius_m": 5}}], "keep_in": {"name": "A", "circle": {"centre_m": [0, 0], "radius_m": 1e6}}})"),
+        "airspace.keep_in.name", R"(duplicate zone name "A")");
+    row("separation negative", airspace(R"({"min_separation_m": -1})"), "airspace.min_separation_m",
+        "must be >= 0 (got -1)");
+    row("receiver starts in zone",
+        airspace(R"({"no_fly": [{"name": "Town", "circle": {"centre_m": [10000, 20500], "radius_m": 1000}}]})"),
+        "receivers[0].position_m", R"(receiver "UAV 1" starts inside no-fly zone "Town" (airspace.no_fly[0]))");
+    row("receiver starts in polygon",
+        airspace(
+            R"({"no_fly": [{"name": "Box", "polygon_m": [[9000, 9000], [11000, 9000], [11000, 11000], [9000, 11000]]}]})"),
+        "receivers[1].position_m", R"(receiver "UAV 2" starts inside no-fly zone "Box")");
+    row("receiver starts outside keep-in",
+        airspace(R"({"keep_in": {"name": "Area", "circle": {"centre_m": [0, 0], "radius_m": 15000}}})"),
+        "receivers[0].position_m", R"(receiver "UAV 1" starts outside the keep-in area "Area")");
+    row("receivers start too close", airspace(R"({"min_separation_m": 10001})"), "receivers[1].position_m",
+        R"(receiver "UAV 2" starts 10000 m from receiver "UAV 1", closer than airspace.min_separation_m = 10001 m)");
+    row("receiver cannot circle clear",
+        airspace(
+            R"({"no_fly": [{"name": "L", "circle": {"centre_m": [10000, 20400], "radius_m": 300}}, {"name": "R", "circle": {"centre_m": [10000, 19600], "radius_m": 300}}]})"),
+        "receivers[0].position_m", R"(receiver "UAV 1" cannot circle clear of the airspace from its start)");
     row("manoeuvre unknown key", manoeuvres(R"([{"start_s": 1, "duration_s": 5, "turn_rate": 2}])"),
         "targets[0].manoeuvres[0].turn_rate", R"(unknown key (did you mean "turn_rate_deg_per_s"?))");
 }

@@ -7,7 +7,6 @@
 #include "scenario/ScenarioIo.h"
 #include "scenario/ScenarioSchema.h"
 
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -61,6 +60,15 @@ std::pair<void *, std::size_t> ownerOf(Scenario &s, SchemaObject object)
         if (manoeuvres.empty()) // the paper's target has none: give it one
             manoeuvres.push_back({100.0, 30.0, 3.0, 0.0});
         return {&manoeuvres.front(), sizeof(Manoeuvre)};
+    }
+    case SchemaObject::Zone:
+    case SchemaObject::ZoneCircle: {
+        std::vector<Zone> &zones = s.airspace.noFly;
+        if (zones.empty()) // the paper has no airspace: give it a zone far from everyone
+            zones.push_back({"Far", ZoneCircle{Vec2(-5e4, 0.0), 1e3}, {}});
+        if (object == SchemaObject::Zone)
+            return {&zones.front(), sizeof(Zone)};
+        return {&*zones.front().circle, sizeof(ZoneCircle)};
     }
     default: return {&s, sizeof(Scenario)};
     }
@@ -147,6 +155,7 @@ private slots:
     void membersLieInsideTheirObject();
     void everyBoundFieldRoundTrips_data();
     void everyBoundFieldRoundTrips();
+    void airspaceRoundTrips();
 };
 
 void TestScenarioSchema::boundsAreTheReadersChecks_data()
@@ -159,9 +168,10 @@ void TestScenarioSchema::boundsAreTheReadersChecks_data()
     for (const FieldSchema &f : scenarioSchema()) {
         const bool numeric = f.type == FieldType::Number || f.type == FieldType::Integer ||
                              f.type == FieldType::Point || f.type == FieldType::Quadruple;
-        if (!numeric || f.object == SchemaObject::Document || f.object == SchemaObject::Manoeuvre || !f.rule.empty())
+        if (!numeric || f.object == SchemaObject::Document || f.object == SchemaObject::Manoeuvre ||
+            f.object == SchemaObject::ZoneCircle || !f.rule.empty())
             continue; // the document's header and seed, rules that depend on other fields, and the
-                      // manoeuvres the paper's target has none of (tst_scenarioerrors reads theirs)
+                      // manoeuvres and zones the paper has none of (tst_scenarioerrors reads theirs)
         const Range &r = f.range;
         const std::string path = valuePath(f);
         const std::string what = f.type == FieldType::Integer ? "must be an integer " : "must be ";
@@ -210,12 +220,16 @@ void TestScenarioSchema::writerFollowsTheKeyOrder()
     Scenario withManoeuvre = *r.scenario; // so that every key is written
     withManoeuvre.targets.front().manoeuvres = {{100.0, 30.0, 3.0, 1.0}};
     withManoeuvre.targets.front().initialEstimate = InitialEstimate{};
+    withManoeuvre.airspace.noFly = {{"Far", ZoneCircle{Vec2(-5e4, 0.0), 1e3}, {}}};
+    withManoeuvre.airspace.keepIn = Zone{"Area", ZoneCircle{Vec2::Zero(), 1e6}, {}};
+    withManoeuvre.airspace.minSeparationM = 100.0;
     const std::string text = serializeScenario(withManoeuvre).toStdString();
     // Each object's keys appear in the table's order, after the key the object sits under.
     for (const SchemaObject object :
          {SchemaObject::Document, SchemaObject::Time, SchemaObject::Environment, SchemaObject::Measurement,
           SchemaObject::Transmitter, SchemaObject::Receiver, SchemaObject::Target, SchemaObject::Manoeuvre,
-          SchemaObject::Filter, SchemaObject::Policy, SchemaObject::Metrics}) {
+          SchemaObject::Airspace, SchemaObject::ZoneCircle, SchemaObject::Filter, SchemaObject::Policy,
+          SchemaObject::Metrics}) {
         std::size_t at = object == SchemaObject::Document ? 0 : text.find("\"" + std::string(objectKey(object)) + "\": ");
         QVERIFY(at != std::string::npos);
         for (const std::string_view key : keysOf(object)) {
@@ -236,10 +250,12 @@ void TestScenarioSchema::everyWrittenKeyIsInTheSchema()
         const KeyList keys = keysOf(object);
         for (const QString &k : o.keys())
             QVERIFY2(std::find(keys.begin(), keys.end(), k.toStdString()) != keys.end(), qPrintable(k));
-        // and every field of the table is written (initial_estimate of a target only when set)
+        // and every field of the table is written (a target's initial_estimate and manoeuvres, and
+        // the airspace, only when set)
         for (const std::string_view k : keys)
             QVERIFY2(o.contains(QString::fromLatin1(k.data(), qsizetype(k.size()))) ||
-                         (object == SchemaObject::Target && (k == "initial_estimate" || k == "manoeuvres")),
+                         (object == SchemaObject::Target && (k == "initial_estimate" || k == "manoeuvres")) ||
+                         (object == SchemaObject::Document && k == "airspace"),
                      std::string(k).c_str());
     };
     check(root, SchemaObject::Document);
@@ -311,6 +327,24 @@ void TestScenarioSchema::everyBoundFieldRoundTrips()
     const ScenarioLoadResult again = parseScenario(serializeScenario(changed), "paper", policyNames());
     QVERIFY2(again.ok(), allMessages(again).c_str());
     QVERIFY(*again.scenario == changed);
+}
+
+// Polygons, circles, the keep-in area and the separation come back as written, to the bit.
+void TestScenarioSchema::airspaceRoundTrips()
+{
+    const ScenarioLoadResult r = parseScenario(paperScenario(), "paper", policyNames());
+    QVERIFY(r.ok());
+    Scenario s = *r.scenario;
+    s.airspace.noFly = {{"Town", {}, {{-5000.0, 20000.0}, {0.0, 25000.0}, {-8000.0, 28000.0 + 1.0 / 3.0}}},
+                        {"Restricted A", ZoneCircle{Vec2(5000.0, 30000.0), 4000.0}, {}}};
+    s.airspace.keepIn = Zone{"Area", {}, {{-1e5, -1e5}, {1e5, -1e5}, {1e5, 1e5}, {-1e5, 1e5}}};
+    s.airspace.minSeparationM = 1000.0;
+    const QByteArray text = serializeScenario(s);
+    const ScenarioLoadResult again = parseScenario(text, "paper", policyNames());
+    QVERIFY2(again.ok(), allMessages(again).c_str());
+    QVERIFY(again.scenario->airspace == s.airspace);
+    QVERIFY(*again.scenario == s);
+    QVERIFY(text.contains("[-8000, 28000.333333333332]")); // a vertex a line, in the shortest exact form
 }
 
 QTEST_GUILESS_MAIN(TestScenarioSchema)

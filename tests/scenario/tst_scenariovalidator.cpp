@@ -45,6 +45,10 @@ void *ownerOf(Scenario &s, SchemaObject object)
         if (s.targets.front().manoeuvres.empty()) // the paper's target has none: give it one
             s.targets.front().manoeuvres.push_back({100.0, 30.0, 3.0, 0.0});
         return &s.targets.front().manoeuvres.front();
+    case SchemaObject::ZoneCircle:
+        if (s.airspace.noFly.empty()) // the paper has no airspace: give it a zone far from everyone
+            s.airspace.noFly.push_back({"Far", ZoneCircle{Vec2(-50000.0, -50000.0), 1000.0}, {}});
+        return &*s.airspace.noFly.front().circle;
     default:
         return &s;
     }
@@ -116,6 +120,39 @@ std::vector<Case> cases()
                    }});
     all.push_back({"manoeuvres overlap", [](Scenario &s) {
                        s.targets.front().manoeuvres = {{10.0, 5.0, 2.0, 0.0}, {14.0, 5.0, 0.0, 1.0}};
+                   }});
+    // The airspace (MODEL.md 11): UAV 1 starts at (10, 20) km, UAV 2 at (10, 10) km.
+    const auto square = [](double x, double y, double half) {
+        return std::vector<Vec2>{
+            {x - half, y - half}, {x + half, y - half}, {x + half, y + half}, {x - half, y + half}};
+    };
+    all.push_back({"zone polygon bowtie", [](Scenario &s) {
+                       s.airspace.noFly.push_back({"Bowtie", {}, {{0.0, 0.0}, {1e3, 1e3}, {1e3, 0.0}, {0.0, 1e3}}});
+                   }});
+    all.push_back({"zone polygon short", [](Scenario &s) {
+                       s.airspace.noFly.push_back({"Two", {}, {{0.0, 0.0}, {1e3, 1e3}}});
+                   }});
+    all.push_back({"zone vertex NaN", [square](Scenario &s) {
+                       s.airspace.noFly.push_back({"NaN", {}, square(-5e4, 0.0, 1e3)});
+                       s.airspace.noFly.back().polygonM[2].x() = std::nan("");
+                   }});
+    all.push_back({"zone names repeat", [square](Scenario &s) {
+                       s.airspace.noFly.push_back({"A", {}, square(-5e4, 0.0, 1e3)});
+                       s.airspace.keepIn = Zone{"A", ZoneCircle{Vec2::Zero(), 1e6}, {}};
+                   }});
+    all.push_back({"zone empty name", [](Scenario &s) {
+                       s.airspace.noFly.push_back({"", ZoneCircle{Vec2(-5e4, 0.0), 1e3}, {}});
+                   }});
+    all.push_back({"receiver in polygon", [square](Scenario &s) {
+                       s.airspace.noFly.push_back({"Box", {}, square(1e4, 1e4, 1e3)});
+                   }});
+    all.push_back({"receiver outside keep-in", [](Scenario &s) {
+                       s.airspace.keepIn = Zone{"Area", ZoneCircle{Vec2::Zero(), 15000.0}, {}};
+                   }});
+    all.push_back({"receivers too close", [](Scenario &s) { s.airspace.minSeparationM = 10001.0; }});
+    all.push_back({"receiver boxed in", [](Scenario &s) {
+                       s.airspace.noFly.push_back({"L", ZoneCircle{Vec2(1e4, 20400.0), 300.0}, {}});
+                       s.airspace.noFly.push_back({"R", ZoneCircle{Vec2(1e4, 19600.0), 300.0}, {}});
                    }});
     all.push_back({"grid too costly", [](Scenario &s) {
                        s.policy.solver = SolverKind::Grid;
