@@ -330,6 +330,7 @@ bool RunWriter::commit(const RunInfo &info)
     counters[QStringLiteral("prior_fallbacks")] = static_cast<qint64>(info.counters.priorFallbacks);
     counters[QStringLiteral("rejected_updates")] = static_cast<qint64>(info.counters.rejectedUpdates);
     counters[QStringLiteral("invalid_headings")] = static_cast<qint64>(info.counters.invalidHeadings);
+    counters[QStringLiteral("constraint_fallbacks")] = static_cast<qint64>(info.counters.constraintFallbacks);
     counters[QStringLiteral("nonfinite_cells")] = static_cast<qint64>(nonFiniteCells());
     QJsonObject byColumn;
     for (const NonFiniteColumn &column : nonFiniteByColumn())
@@ -354,6 +355,11 @@ bool RunWriter::commit(const RunInfo &info)
     run[QStringLiteral("scenario")] = scenarioToJson(d.scenario);
     run[QStringLiteral("counters")] = counters;
     run[QStringLiteral("targets")] = targets;
+    // The airspace's outcome (MODEL.md 11), only for a scenario that has one.
+    if (!d.scenario.airspace.noFly.empty() && std::isfinite(info.counters.minZoneClearanceM))
+        run[QStringLiteral("min_zone_clearance_m")] = info.counters.minZoneClearanceM;
+    if (d.scenario.airspace != Airspace{} && std::isfinite(info.counters.minSeparationSeenM))
+        run[QStringLiteral("min_separation_seen_m")] = info.counters.minSeparationSeenM;
     run[QStringLiteral("wall_time_s")] = std::isfinite(info.wallTimeS) ? info.wallTimeS : 0.0;
 
     QString error;

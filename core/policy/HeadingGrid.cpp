@@ -144,6 +144,29 @@ GridSearchResult enumerateGrid(const PolicyContext &context, const HeadingGrid &
         for (int t = 0; t < T; ++t)
             addPacked(prefix[l * T + t], prefix[(l - 1) * T + t], tables.levels[l - 1][t]);
 
+    // Separation (MODEL.md 11.2): a combination counts only when every pair of the varied
+    // receivers' step ends is far enough apart; checked for a would-be best only.
+    const double separation = context.minSeparationM();
+    std::vector<std::vector<Vec2>> ends;
+    if (separation > 0.0 && L >= 2)
+        for (int l = 0; l < L; ++l) {
+            ends.emplace_back();
+            for (double h : grid.candidates[l])
+                ends.back().push_back(context.receiverAt(grid.receivers[l], h).positionM);
+        }
+    const auto separatedAt = [&](int last) {
+        if (ends.empty())
+            return true;
+        for (int l = 0; l < L; ++l)
+            for (int m = 0; m < l; ++m) {
+                const Vec2 &a = ends[l][l == L - 1 ? last : index[l]];
+                const Vec2 &b = ends[m][index[m]];
+                if ((a - b).norm() < separation)
+                    return false;
+            }
+        return true;
+    };
+
     double best = floorScore;
     bool found = false;
     const int lastCount = sizes[L - 1];
@@ -153,7 +176,7 @@ GridSearchResult enumerateGrid(const PolicyContext &context, const HeadingGrid &
         for (int b = 0; b < lastCount; ++b) {
             const SymmetricPacked4 *last = lastLevel + static_cast<std::size_t>(b) * T;
             const double s = score(outer, last);
-            if (s > best && confirm(outer, last)) {
+            if (s > best && separatedAt(b) && confirm(outer, last)) {
                 best = s;
                 found = true;
                 bestIndex = index;
@@ -215,13 +238,14 @@ HeadingGrid makeHeadingGrid(const PolicyContext &context, int gridPoints)
     grid.receivers = context.mobileReceivers();
     for (int i : grid.receivers) {
         std::vector<double> candidates = turnBoxHeadings(context, i, gridPoints);
-        if (context.standoffM > 0.0) {
+        if (context.constrained()) {
+            const NearbyZones near = context.zonesNear(i);
             std::vector<double> kept;
             for (double h : candidates)
-                if (context.keepsStandoff(i, h))
+                if (context.keepsStandoff(i, h) && context.stepClearOfZones(i, h, near))
                     kept.push_back(h);
             if (kept.empty())
-                kept.push_back(context.farthestHeading(i)); // MODEL.md 7.6
+                kept.push_back(context.farthestHeading(i)); // MODEL.md 7.6, 11.2: the fallback
             candidates.swap(kept);
         }
         grid.candidates.push_back(std::move(candidates));

@@ -1,5 +1,7 @@
 #include "policy/HeadingQuasiNewton.h"
 
+#include "model/ZoneGeometry.h"
+
 #include <nlopt.hpp>
 
 #include <algorithm>
@@ -60,16 +62,66 @@ double standoffConstraint(const std::vector<double> &x, std::vector<double> &gra
     return -margin;
 }
 
-bool keepsStandoffAt(const PolicyContext &context, int receiver, double headingRad)
+// Zone z (an index into the receiver's nearby zones; the keep-in area last) of receiver i: its
+// step's end keeps a signed distance >= 0 (outside a no-fly zone, inside the keep-in area).
+struct ZoneConstraintData {
+    const PolicyContext *context = nullptr;
+    int receiver = 0;
+    std::size_t variable = 0;
+    const Zone *zone = nullptr;
+    double sign = 1.0; // +1 no-fly, -1 keep-in
+};
+
+double zoneConstraint(const std::vector<double> &x, std::vector<double> &grad, void *data)
 {
-    return context.standoffM <= 0.0 || context.standoffMargin(receiver, headingRad) >= 0.0;
+    const auto *d = static_cast<const ZoneConstraintData *>(data);
+    const ReceiverKinematics &r = d->context->receivers[d->receiver];
+    const double heading = x[d->variable];
+    const double length = d->context->stepS * r.speedMps;
+    Vec2 gradient;
+    const double margin = d->sign * signedDistance(*d->zone, r.positionM + length * unitVector(heading), &gradient);
+    if (!grad.empty()) {
+        std::fill(grad.begin(), grad.end(), 0.0);
+        grad[d->variable] = -d->sign * gradient.dot(length * Vec2(-std::sin(heading), std::cos(heading)));
+    }
+    return -margin;
 }
 
-// Moves a heading that misses the standoff to the nearest point of the feasible intervals, just
-// inside; false if that does not keep it either.
-bool projectOntoStandoff(const PolicyContext &context, int receiver, double &headingRad)
+// The separation of free receivers i and j: |r_i,k - r_j,k| >= s.
+struct SeparationConstraintData {
+    const PolicyContext *context = nullptr;
+    int receivers[2] = {0, 0};
+    std::size_t variables[2] = {0, 0};
+};
+
+double separationConstraint(const std::vector<double> &x, std::vector<double> &grad, void *data)
 {
-    if (keepsStandoffAt(context, receiver, headingRad))
+    const auto *d = static_cast<const SeparationConstraintData *>(data);
+    Vec2 end[2];
+    Vec2 dEnd[2];
+    for (int k = 0; k < 2; ++k) {
+        const ReceiverKinematics &r = d->context->receivers[d->receivers[k]];
+        const double heading = x[d->variables[k]];
+        const double length = d->context->stepS * r.speedMps;
+        end[k] = r.positionM + length * unitVector(heading);
+        dEnd[k] = length * Vec2(-std::sin(heading), std::cos(heading));
+    }
+    const Vec2 offset = end[0] - end[1];
+    const double distance = offset.norm();
+    if (!grad.empty()) {
+        std::fill(grad.begin(), grad.end(), 0.0);
+        const Vec2 unit = distance > 0.0 ? Vec2(offset / distance) : Vec2(1.0, 0.0);
+        grad[d->variables[0]] = -unit.dot(dEnd[0]);
+        grad[d->variables[1]] = unit.dot(dEnd[1]);
+    }
+    return d->context->minSeparationM() - distance;
+}
+
+// Moves a heading that is not feasible (the standoff, the zones) to the nearest point of the
+// feasible intervals, just inside; false if that is not feasible either.
+bool projectOntoFeasible(const PolicyContext &context, int receiver, double &headingRad)
+{
+    if (!context.constrained() || context.headingFeasible(receiver, headingRad))
         return true;
     const std::vector<HeadingInterval> intervals = context.feasibleIntervals(receiver);
     double bestDistance = std::numeric_limits<double>::infinity();
@@ -87,12 +139,12 @@ bool projectOntoStandoff(const PolicyContext &context, int receiver, double &hea
     }
     if (!bestInterval)
         return false;
-    if (keepsStandoffAt(context, receiver, best)) {
+    if (context.headingFeasible(receiver, best)) {
         headingRad = best;
         return true;
     }
     const double middle = 0.5 * (bestInterval->loRad + bestInterval->hiRad);
-    if (keepsStandoffAt(context, receiver, middle)) {
+    if (context.headingFeasible(receiver, middle)) {
         headingRad = middle;
         return true;
     }
@@ -108,8 +160,8 @@ HeadingProblem makeHeadingProblem(const PolicyContext &context)
     for (int i : context.mobileReceivers()) {
         if (!(context.receivers[i].maxTurnRad > 0.0))
             continue;
-        if (context.standoffM > 0.0 && context.feasibleIntervals(i).empty()) {
-            problem.heldHeadingsRad[i] = context.farthestHeading(i); // MODEL.md 7.6
+        if (context.constrained() && context.feasibleIntervals(i).empty()) {
+            problem.heldHeadingsRad[i] = context.farthestHeading(i); // MODEL.md 7.6, 11.2: the fallback
             continue;
         }
         problem.freeReceivers.push_back(i);
@@ -152,10 +204,11 @@ HeadingGrid makeCoarseGrid(const PolicyContext &context, const HeadingProblem &p
             continue;
         }
         std::vector<double> candidates;
+        const NearbyZones near = context.zonesNear(i);
         for (double h : turnBoxHeadings(context, i, pointsPerReceiver))
-            if (context.keepsStandoff(i, h))
+            if (context.keepsStandoff(i, h) && context.stepClearOfZones(i, h, near))
                 candidates.push_back(h);
-        if (context.standoffM > 0.0)
+        if (context.constrained())
             for (const HeadingInterval &a : context.feasibleIntervals(i))
                 candidates.push_back(0.5 * (a.loRad + a.hiRad));
         if (candidates.empty())
@@ -223,10 +276,12 @@ std::vector<double> quasiNewtonHeadings(const PolicyContext &context, const Head
             if (!std::isfinite(x[k]))
                 return;
             double h = std::clamp(x[k], lower[k], upper[k]);
-            if (!projectOntoStandoff(context, free[k], h))
+            if (!projectOntoFeasible(context, free[k], h))
                 return;
             headings[free[k]] = h;
         }
+        if (!context.separated(headings))
+            return;
         double value = cost(headings, nullptr);
         if (!std::isfinite(value))
             value = std::numeric_limits<double>::infinity(); // valid, but any finite cost beats it
@@ -243,6 +298,22 @@ std::vector<double> quasiNewtonHeadings(const PolicyContext &context, const Head
     std::vector<ConstraintData> constraints(n);
     for (std::size_t k = 0; k < n; ++k)
         constraints[k] = {&context, free[k], k};
+    // The airspace (MODEL.md 11.2): each nearby zone's signed distance at the step's end, and the
+    // separation of every pair of free receivers; exactness comes from consider().
+    std::vector<ZoneConstraintData> zoneConstraints;
+    for (std::size_t k = 0; k < n; ++k) {
+        const NearbyZones near = context.zonesNear(free[k]);
+        for (const Zone *zone : near.noFly)
+            zoneConstraints.push_back({&context, free[k], k, zone, 1.0});
+        if (near.keepIn)
+            zoneConstraints.push_back({&context, free[k], k, near.keepIn, -1.0});
+    }
+    std::vector<SeparationConstraintData> separationConstraints;
+    if (context.minSeparationM() > 0.0)
+        for (std::size_t a = 0; a < n; ++a)
+            for (std::size_t b = 0; b < a; ++b)
+                separationConstraints.push_back({&context, {free[a], free[b]}, {a, b}});
+    const bool constrained = standoff || !zoneConstraints.empty() || !separationConstraints.empty();
 
     for (const std::vector<double> &start : starts) {
         std::vector<double> x(n);
@@ -253,13 +324,17 @@ std::vector<double> quasiNewtonHeadings(const PolicyContext &context, const Head
 
         ObjectiveData data{&cost, &problem, problem.heldHeadingsRad, std::vector<double>(context.receivers.size())};
         try {
-            nlopt::opt opt(standoff ? nlopt::LD_SLSQP : nlopt::LD_LBFGS, static_cast<unsigned>(n));
+            nlopt::opt opt(constrained ? nlopt::LD_SLSQP : nlopt::LD_LBFGS, static_cast<unsigned>(n));
             opt.set_lower_bounds(lower);
             opt.set_upper_bounds(upper);
             opt.set_min_objective(objective, &data);
             if (standoff)
                 for (ConstraintData &c : constraints)
                     opt.add_inequality_constraint(standoffConstraint, &c, kStandoffToleranceM);
+            for (ZoneConstraintData &c : zoneConstraints)
+                opt.add_inequality_constraint(zoneConstraint, &c, kStandoffToleranceM);
+            for (SeparationConstraintData &c : separationConstraints)
+                opt.add_inequality_constraint(separationConstraint, &c, kStandoffToleranceM);
             opt.set_xtol_rel(kRelativeXTolerance);
             opt.set_xtol_abs(kAbsoluteXToleranceRad);
             opt.set_maxeval(kMaxEvaluations);

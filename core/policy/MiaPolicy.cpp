@@ -90,14 +90,19 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
         m_weights[t] = context.targets[t].weight;
 
     const int L = m_fit.sampleCount();
+    // Separation couples the receivers: each keeps away from those placed before it (MODEL.md 11.2).
+    const bool separation = context.minSeparationM() > 0.0;
+    std::vector<Vec2> placed;
     for (int i = 0; i < N; ++i) {
         if (!context.receivers[i].mobile || T == 0)
             continue; // non-mobile receivers keep their headings
         const double previous = decision.headingsRad[i];
-        if (context.standoffM > 0.0) {
-            m_arcs = context.feasibleIntervals(i); // MODEL.md 7.6
+        if (context.constrained() || (separation && !placed.empty())) {
+            m_arcs = context.feasibleIntervals(i, placed); // MODEL.md 7.6, 11.2
             if (m_arcs.empty()) {
-                decision.headingsRad[i] = context.farthestHeading(i);
+                decision.headingsRad[i] = context.farthestHeading(i); // the fallback
+                if (separation)
+                    placed.push_back(context.receiverAt(i, decision.headingsRad[i]).positionM);
                 continue;
             }
         } else {
@@ -125,6 +130,8 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
             flat = m_weights[t] == 0.0 || isFlat(m_coefficients.col(t));
         if (flat) {
             decision.headingsRad[i] = fallbackHeading(previous); // nothing to gain: fly straight on
+            if (separation)
+                placed.push_back(context.receiverAt(i, decision.headingsRad[i]).positionM);
             continue;
         }
         // One target: the fit's maximiser over the arc (ends and stationary points); several:
@@ -133,6 +140,8 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
                                        : m_maximiser.maximiseLogSum(m_coefficients, m_weights, m_arcs);
         decision.headingsRad[i] =
             best.found && std::isfinite(best.headingRad) ? best.headingRad : fallbackHeading(previous);
+        if (separation)
+            placed.push_back(context.receiverAt(i, decision.headingsRad[i]).positionM);
     }
 
     decision.cost = miiCost(context, decision.headingsRad, priorForms);

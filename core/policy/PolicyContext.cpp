@@ -44,7 +44,8 @@ std::vector<ChannelRadar> channelRadars(const Scenario &scenario)
 }
 
 PolicyContext makePolicyContext(const Scenario &scenario, int k, std::vector<ReceiverKinematics> receivers,
-                                std::span<const TargetPrediction> predictions, std::vector<ChannelRadar> radar)
+                                std::span<const TargetPrediction> predictions, std::vector<ChannelRadar> radar,
+                                std::shared_ptr<const Airspace> airspace)
 {
     PolicyContext context;
     context.stepS = scenario.time.stepS;
@@ -63,6 +64,10 @@ PolicyContext makePolicyContext(const Scenario &scenario, int k, std::vector<Rec
     context.Q = scenario.filter.processNoise.asDiagonal();
     context.ecmWeights = scenario.policy.ecmWeights;
     context.standoffM = scenario.policy.standoffM;
+    if (airspace)
+        context.airspace = std::move(airspace);
+    else if (scenario.airspace != Airspace{})
+        context.airspace = std::make_shared<const Airspace>(scenario.airspace);
     return context;
 }
 
@@ -182,68 +187,19 @@ double PolicyContext::standoffMargin(int receiver, double headingRad, double *dM
     return best - standoffM;
 }
 
-std::vector<HeadingInterval> PolicyContext::feasibleIntervals(int receiver) const
-{
-    const HeadingInterval box = turnBox(receiver);
-    if (standoffM <= 0.0 || !receivers[receiver].mobile)
-        return {box};
-    const ReceiverKinematics &r = receivers[receiver];
-    const double s = stepS * r.speedMps;
-    // Forbidden sets: |r0 + s u(theta) - p| < d_min  <=>  cos(theta - phi) > kappa, phi the bearing
-    // of the target from r0, kappa = (D^2 + s^2 - d_min^2) / (2 s D). Collect them as intervals of
-    // theta, then subtract them from the box.
-    std::vector<HeadingInterval> forbidden;
-    for (const PredictedTarget &t : targets) {
-        const Vec2 toTarget = positionOf(t.x) - r.positionM;
-        const double D = toTarget.norm();
-        if (D <= 0.0 || s <= 0.0) {
-            if (D < standoffM)
-                return {};
-            continue;
-        }
-        const double kappa = (D * D + s * s - standoffM * standoffM) / (2.0 * s * D);
-        if (kappa >= 1.0)
-            continue; // every heading keeps it
-        if (kappa < -1.0)
-            return {}; // no heading keeps it
-        const double halfWidth = std::acos(kappa);
-        const double bearing = std::atan2(toTarget.y(), toTarget.x());
-        // Bring the forbidden arc's centre near the box centre; it may appear twice around.
-        const double centre = r.headingRad + wrapAngle(bearing - r.headingRad);
-        for (double shift : {-2.0 * kPi, 0.0, 2.0 * kPi})
-            forbidden.push_back({centre + shift - halfWidth, centre + shift + halfWidth});
-    }
-    std::vector<HeadingInterval> feasible{box};
-    for (const HeadingInterval &f : forbidden) {
-        std::vector<HeadingInterval> next;
-        for (const HeadingInterval &a : feasible) {
-            if (f.hiRad <= a.loRad || f.loRad >= a.hiRad) {
-                next.push_back(a);
-                continue;
-            }
-            if (f.loRad > a.loRad)
-                next.push_back({a.loRad, f.loRad});
-            if (f.hiRad < a.hiRad)
-                next.push_back({f.hiRad, a.hiRad});
-        }
-        feasible.swap(next);
-    }
-    std::sort(feasible.begin(), feasible.end(),
-              [](const HeadingInterval &a, const HeadingInterval &b) { return a.loRad < b.loRad; });
-    return feasible;
-}
-
 double PolicyContext::farthestHeading(int receiver) const
 {
     // The margin is smooth and has few extrema over the box: a fine scan, then a golden-section
     // polish around the best sample.
+    const NearbyZones near = hasZones() ? zonesNear(receiver) : NearbyZones{};
+    const auto margin = [&](double h) { return constraintMargin(receiver, h, nullptr, &near); };
     const HeadingInterval box = turnBox(receiver);
     constexpr int kSamples = 181;
     double bestHeading = box.loRad;
     double bestMargin = -std::numeric_limits<double>::infinity();
     for (int s = 0; s < kSamples; ++s) {
         const double h = box.loRad + (box.hiRad - box.loRad) * s / (kSamples - 1);
-        const double m = standoffMargin(receiver, h);
+        const double m = margin(h);
         if (m > bestMargin) {
             bestMargin = m;
             bestHeading = h;
@@ -256,13 +212,13 @@ double PolicyContext::farthestHeading(int receiver) const
     for (int it = 0; it < 40; ++it) {
         const double a = hi - g * (hi - lo);
         const double b = lo + g * (hi - lo);
-        if (standoffMargin(receiver, a) >= standoffMargin(receiver, b))
+        if (margin(a) >= margin(b))
             hi = b;
         else
             lo = a;
     }
     const double polished = 0.5 * (lo + hi);
-    return standoffMargin(receiver, polished) >= bestMargin ? polished : bestHeading;
+    return margin(polished) >= bestMargin ? polished : bestHeading;
 }
 
 } // namespace msts

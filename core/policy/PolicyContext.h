@@ -6,6 +6,7 @@
 #include "model/Scenario.h"
 #include "radar/DelayDopplerModel.h"
 
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -38,6 +39,13 @@ struct HeadingInterval {
     double hiRad = 0.0;
 };
 
+// The zones within one receiver's reach this step (pointers into the scenario's airspace).
+struct NearbyZones {
+    std::vector<const Zone *> noFly;
+    const Zone *keepIn = nullptr;
+    bool empty() const { return noFly.empty() && !keepIn; }
+};
+
 class PolicyContext {
 public:
     double stepS = 1.0;
@@ -50,6 +58,9 @@ public:
     Mat4 Q = Mat4::Zero(); // the filter's Q (ECM's tr(W Q))
     Vec4 ecmWeights{1.0, 1.0, 1.0, 1.0};
     double standoffM = 0.0;
+    // The scenario's airspace (MODEL.md 11), shared so that a context built every step copies no
+    // polygon; nullptr: none.
+    std::shared_ptr<const Airspace> airspace;
 
     int receiverCount() const { return static_cast<int>(receivers.size()); }
     int transmitterCount() const { return static_cast<int>(transmitters.size()); }
@@ -91,14 +102,41 @@ public:
     {
         return standoffM <= 0.0 || standoffMargin(receiver, headingRad) >= 0.0;
     }
-    // The parts of the turn box that keep the standoff, in increasing order; the whole box when
-    // the standoff is off; empty when no heading of the box keeps it.
-    std::vector<HeadingInterval> feasibleIntervals(int receiver) const;
-    // The heading of the box that maximises the smallest distance to the predicted targets: what a
-    // receiver takes when no feasible heading keeps the standoff.
-    double farthestHeading(int receiver) const;
+    // The airspace (MODEL.md 11.2, docs/model.md 7.8). hasZones: a no-fly zone or a keep-in area.
+    bool hasZones() const { return airspace && (!airspace->noFly.empty() || airspace->keepIn); }
+    double minSeparationM() const { return airspace ? airspace->minSeparationM : 0.0; }
+    // Whether any per-receiver constraint applies: the standoff or a zone.
+    bool constrained() const { return standoffM > 0.0 || hasZones(); }
+    // The zones a step of receiver i can reach this step (its reach: L + 2R, L = V dt and R its
+    // tightest turn circle's radius); the others cannot matter to its step or its turn circle.
+    NearbyZones zonesNear(int receiver) const;
+    // Receiver i's step along heading theta is feasible for the zones in `near`: its segment
+    // enters no no-fly zone and stays inside the keep-in area, and from its end the receiver can
+    // circle clear at its tightest turn on one side (recursive feasibility).
+    bool stepClearOfZones(int receiver, double headingRad, const NearbyZones &near) const;
+    // The standoff and the zones together; separation, which couples receivers, apart.
+    bool headingFeasible(int receiver, double headingRad) const;
+    // The smallest signed margin of the step's end to the standoff and the zones (a no-fly zone's
+    // signed distance, the keep-in area's negated), with its derivative with respect to theta:
+    // what a receiver with no feasible heading maximises.
+    double constraintMargin(int receiver, double headingRad, double *dMargin = nullptr,
+                            const NearbyZones *near = nullptr) const;
 
-private:
+    // The parts of the turn box that are feasible (the standoff and the zones), in increasing
+    // order; the whole box when nothing constrains the receiver; empty when no heading is. With
+    // separatedFrom, also at least min_separation_m from each of those positions at step k.
+    std::vector<HeadingInterval> feasibleIntervals(int receiver, std::span<const Vec2> separatedFrom = {}) const;
+    // The heading of the box that maximises constraintMargin: what a receiver takes when no
+    // heading is feasible (with only the standoff: the farthest from the predicted targets).
+    double farthestHeading(int receiver) const;
+    // Whether the step ends of the mobile receivers at these headings keep min_separation_m.
+    bool separated(const std::vector<double> &headingsRad) const;
+
+  private:
+    // The headings of the box within `distance` of `point` at step k, as intervals (closed form).
+    // all: every heading is; false return: none is.
+    bool headingsNear(int receiver, const Vec2 &point, double distance, std::vector<HeadingInterval> &near,
+                      bool &all) const;
     // Receiver i's position and velocity at k when it flies along headingUnit (eq. 15).
     void moveAlong(int receiver, const Vec2 &headingUnit, Vec2 &positionM, Vec2 &velocityMps) const;
 };
@@ -122,7 +160,10 @@ std::vector<ChannelRadar> channelRadars(const Scenario &scenario);
 // P^-1 by LDL^T and the scenario's weight, the radar constants (channelRadars(scenario), passed in
 // so that a caller computes them once), A = transitionMatrix(dt), the filter's Q, and the policy
 // section's ECM weights and standoff.
+// airspace: the scenario's, when the caller holds it shared (the simulation, once per run); by
+// default a copy of the scenario's (none when it has no airspace).
 PolicyContext makePolicyContext(const Scenario &scenario, int k, std::vector<ReceiverKinematics> receivers,
-                                std::span<const TargetPrediction> predictions, std::vector<ChannelRadar> radar);
+                                std::span<const TargetPrediction> predictions, std::vector<ChannelRadar> radar,
+                                std::shared_ptr<const Airspace> airspace = nullptr);
 
 } // namespace msts

@@ -1,5 +1,7 @@
 #include "sim/Simulation.h"
 
+#include "model/ZoneGeometry.h"
+
 #include "sim/TargetMotion.h"
 
 #include <chrono>
@@ -72,7 +74,14 @@ Simulation::Simulation(const Scenario &scenario, std::uint64_t runIndex, const s
                                                                                  static_cast<std::uint32_t>(i)});
     }
     m_receivers = initialReceivers(m_scenario, m_receiversMove);
+    if (m_scenario.airspace != Airspace{})
+        m_airspace = std::make_shared<const Airspace>(m_scenario.airspace);
     m_counters.diverged.assign(T, 0);
+    for (std::size_t i = 0; i < m_receivers.size(); ++i) // the starts count for the separation seen
+        for (std::size_t j = 0; j < i; ++j)
+            if (m_receivers[i].mobile && m_receivers[j].mobile)
+                m_counters.minSeparationSeenM = std::min(m_counters.minSeparationSeenM,
+                                                         (m_receivers[i].positionM - m_receivers[j].positionM).norm());
 
     m_initial.step = 0;
     m_initial.timeS = 0.0;
@@ -93,7 +102,7 @@ PolicyContext Simulation::makePolicyContext(const std::vector<Ekf> &predictedFil
     predictions.reserve(predictedFilters.size());
     for (const Ekf &filter : predictedFilters)
         predictions.push_back({filter.state(), filter.covariance()});
-    return msts::makePolicyContext(m_scenario, k, m_receivers, predictions, m_radar);
+    return msts::makePolicyContext(m_scenario, k, m_receivers, predictions, m_radar, m_airspace);
 }
 
 const StepRecord &Simulation::step()
@@ -121,7 +130,7 @@ const StepRecord &Simulation::step()
     m_counters.priorFallbacks += decision.priorFallbacks;
 
     // 3. receivers move with theta_k; transmitters move to p_j,k.
-    moveReceivers(decision, context);
+    moveReceivers(decision, context, record);
     const std::vector<TransmitterKinematics> transmitters = transmittersAt(k);
 
     // 4. the true targets move to x_k.
@@ -136,9 +145,11 @@ const StepRecord &Simulation::step()
     return record;
 }
 
-void Simulation::moveReceivers(const HeadingDecision &decision, const PolicyContext &context)
+void Simulation::moveReceivers(const HeadingDecision &decision, const PolicyContext &context, StepRecord &record)
 {
     const int N = static_cast<int>(m_scenario.receivers.size());
+    const Airspace &airspace = m_scenario.airspace;
+    std::vector<char> infeasible(N, 0);
     for (int i = 0; i < N; ++i) {
         ReceiverKinematics &r = m_receivers[i];
         if (!r.mobile)
@@ -150,8 +161,27 @@ void Simulation::moveReceivers(const HeadingDecision &decision, const PolicyCont
                 ? r.headingRad + std::clamp(wrapAngle(heading - r.headingRad), -r.maxTurnRad, r.maxTurnRad)
                 : r.headingRad;
         }
+        // The constraints judged from the step flown, not from the policy's word (MODEL.md 11.2).
+        if (context.constrained() && !context.headingFeasible(i, heading))
+            infeasible[i] = 1;
+        const Vec2 from = r.positionM;
         r = context.receiverAt(i, heading);
+        for (const Zone &zone : airspace.noFly)
+            m_counters.minZoneClearanceM =
+                std::min(m_counters.minZoneClearanceM, segmentClearance(zone, from, r.positionM));
     }
+    const double separation = airspace.minSeparationM;
+    for (int i = 0; i < N; ++i)
+        for (int j = 0; j < i; ++j)
+            if (m_receivers[i].mobile && m_receivers[j].mobile) {
+                const double d = (m_receivers[i].positionM - m_receivers[j].positionM).norm();
+                m_counters.minSeparationSeenM = std::min(m_counters.minSeparationSeenM, d);
+                if (d < separation)
+                    infeasible[i] = 1;
+            }
+    for (int i = 0; i < N; ++i)
+        record.constraintFallbacks += infeasible[i];
+    m_counters.constraintFallbacks += record.constraintFallbacks;
 }
 
 void Simulation::moveTargets()

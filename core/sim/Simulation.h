@@ -8,6 +8,7 @@
 #include "sim/StepRecord.h"
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 
 namespace msts {
@@ -18,6 +19,12 @@ struct RunCounters {
     std::int64_t priorFallbacks = 0;     // target-steps where MII/MIA used ln det(P^-1 + Phi) (7.2)
     std::int64_t rejectedUpdates = 0;    // filter updates refused (innovation covariance not positive)
     std::int64_t invalidHeadings = 0;    // policy headings that were not finite or left the turn box
+    std::int64_t constraintFallbacks = 0; // receiver-steps with no feasible heading (MODEL.md 11.2)
+    // The outcome against the airspace, from the positions flown (infinity until measured): the
+    // smallest signed distance of a step's segment to a no-fly zone, and the smallest distance
+    // between two mobile receivers (their starts included).
+    double minZoneClearanceM = std::numeric_limits<double>::infinity();
+    double minSeparationSeenM = std::numeric_limits<double>::infinity();
     std::vector<char> diverged;          // per target (sec. 9)
 };
 
@@ -50,32 +57,33 @@ public:
 
 private:
     // The parts of step(), in order.
-    void moveReceivers(const HeadingDecision &decision, const PolicyContext &context);
-    void moveTargets();
-    void measureAndUpdate(const std::vector<TransmitterKinematics> &transmitters, StepRecord &record);
-    void recordPlatforms(StepRecord &record) const;
-    void recordTracks(StepRecord &record);
-    std::vector<TransmitterKinematics> transmittersAt(int k) const;
+  void moveReceivers(const HeadingDecision &decision, const PolicyContext &context, StepRecord &record);
+  void moveTargets();
+  void measureAndUpdate(const std::vector<TransmitterKinematics> &transmitters, StepRecord &record);
+  void recordPlatforms(StepRecord &record) const;
+  void recordTracks(StepRecord &record);
+  std::vector<TransmitterKinematics> transmittersAt(int k) const;
 
-    Scenario m_scenario;
-    std::string m_policyName;
-    std::unique_ptr<HeadingPolicy> m_policy;
-    bool m_receiversMove = true;
-    Mat4 m_A;
-    Mat4 m_filterQ;
-    std::vector<Mat4> m_truthQ;
-    std::vector<ChannelRadar> m_radar; // (t * M + j) * N + i
+  Scenario m_scenario;
+  std::string m_policyName;
+  std::unique_ptr<HeadingPolicy> m_policy;
+  bool m_receiversMove = true;
+  Mat4 m_A;
+  Mat4 m_filterQ;
+  std::vector<Mat4> m_truthQ;
+  std::vector<ChannelRadar> m_radar; // (t * M + j) * N + i
 
-    int m_k = 0;
-    std::vector<Vec4> m_truth;
-    std::vector<Ekf> m_filters;
-    std::vector<Pcrlb> m_pcrlb;
-    std::vector<ReceiverKinematics> m_receivers;
-    std::vector<RandomStream> m_truthStreams;   // per target
-    std::vector<RandomStream> m_noiseStreams;   // per (target, transmitter, receiver)
-    RunCounters m_counters;
-    StepRecord m_initial;
-    StepRecord m_current;
+  int m_k = 0;
+  std::vector<Vec4> m_truth;
+  std::vector<Ekf> m_filters;
+  std::vector<Pcrlb> m_pcrlb;
+  std::vector<ReceiverKinematics> m_receivers;
+  std::vector<RandomStream> m_truthStreams; // per target
+  std::vector<RandomStream> m_noiseStreams; // per (target, transmitter, receiver)
+  RunCounters m_counters;
+  std::shared_ptr<const Airspace> m_airspace; // the scenario's, for every step's policy context
+  StepRecord m_initial;
+  StepRecord m_current;
 };
 
 } // namespace msts

@@ -48,6 +48,7 @@ struct StepRecord {
     CostKind costKind = CostKind::None;
     double cost = 0.0;       // meaningful unless costKind is None; may be non-finite (an empty cell)
     double computeUs = 0.0;  // the policy's own compute time
+    int constraintFallbacks = 0; // mobile receivers whose step had no feasible heading (MODEL.md 11.2)
 };
 
 } // namespace msts
