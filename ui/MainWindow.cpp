@@ -204,6 +204,8 @@ void MainWindow::createMenus()
     edit->addAction(m_deleteAction);
     edit->addSeparator();
     edit->addActions(m_mapTools->toolActions());
+    edit->addSeparator();
+    edit->addActions(m_mapTools->zoneToolActions());
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     m_viewMenu->addAction(m_mapTools->fitAction());

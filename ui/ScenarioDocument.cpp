@@ -3,9 +3,44 @@
 #include <QUndoCommand>
 
 #include <algorithm>
+#include <cmath>
 #include <type_traits>
 
 namespace msts::ui {
+
+Vec2 zoneCentre(const Zone &zone)
+{
+    if (zone.circle)
+        return zone.circle->centreM;
+    const std::vector<Vec2> &v = zone.polygonM;
+    if (v.empty())
+        return Vec2::Zero();
+    // The shoelace centroid, about the first vertex to keep far-away polygons exact.
+    const Vec2 o = v.front();
+    double twiceArea = 0.0;
+    Vec2 sum = Vec2::Zero();
+    Vec2 mean = Vec2::Zero();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const Vec2 a = v[i] - o;
+        const Vec2 b = v[(i + 1) % v.size()] - o;
+        const double cross = a.x() * b.y() - b.x() * a.y();
+        twiceArea += cross;
+        sum += (a + b) * cross;
+        mean += a;
+    }
+    if (std::abs(twiceArea) < 1e-9 * std::max(1.0, mean.squaredNorm()))
+        return o + mean / static_cast<double>(v.size());
+    return o + sum / (3.0 * twiceArea);
+}
+
+void translateZone(Zone &zone, const Vec2 &deltaM)
+{
+    if (zone.circle)
+        zone.circle->centreM += deltaM;
+    else
+        for (Vec2 &p : zone.polygonM)
+            p += deltaM;
+}
 
 // Every edit stores the scenario before and after: scenarios are small, and a snapshot makes
 // undo exact whatever the edit touched.
@@ -105,10 +140,43 @@ EntityRef ScenarioDocument::addEntity(EntityKind kind, const Vec2 &positionM)
     case EntityKind::Target:
         append(s.targets, tr("Add target"));
         break;
+    case EntityKind::NoFlyZone:
+    case EntityKind::KeepIn: {
+        Zone zone;
+        zone.circle = ZoneCircle{positionM, 5000.0};
+        s = withZoneAdded(kind, zone, &ref);
+        text = zoneAdditionText(kind);
+        break;
+    }
     }
     edit(s, text);
     setSelection({ref});
     return ref;
+}
+
+Scenario ScenarioDocument::withZoneAdded(EntityKind kind, const Zone &shape, EntityRef *added) const
+{
+    Scenario s = m_scenario;
+    Zone zone = shape;
+    if (kind == EntityKind::KeepIn) {
+        zone.name = s.airspace.keepIn ? s.airspace.keepIn->name : uniqueName(kind).toStdString();
+        s.airspace.keepIn = zone;
+        if (added)
+            *added = {EntityKind::KeepIn, 0};
+    } else {
+        zone.name = uniqueName(EntityKind::NoFlyZone).toStdString();
+        s.airspace.noFly.push_back(zone);
+        if (added)
+            *added = {EntityKind::NoFlyZone, static_cast<int>(s.airspace.noFly.size()) - 1};
+    }
+    return s;
+}
+
+QString ScenarioDocument::zoneAdditionText(EntityKind kind) const
+{
+    if (kind != EntityKind::KeepIn)
+        return tr("Add no-fly zone");
+    return m_scenario.airspace.keepIn ? tr("Replace keep-in area") : tr("Add keep-in area");
 }
 
 bool ScenarioDocument::removeEntities(const QList<EntityRef> &requested)
@@ -128,6 +196,9 @@ bool ScenarioDocument::removeEntities(const QList<EntityRef> &requested)
     removeFrom(s.transmitters, EntityKind::Transmitter);
     removeFrom(s.receivers, EntityKind::Receiver);
     removeFrom(s.targets, EntityKind::Target);
+    removeFrom(s.airspace.noFly, EntityKind::NoFlyZone);
+    if (entities.contains(EntityRef{EntityKind::KeepIn, 0}))
+        s.airspace.keepIn.reset();
     if (s.transmitters.empty() || s.receivers.empty() || s.targets.empty())
         return false;
     m_selection.clear();
@@ -137,6 +208,11 @@ bool ScenarioDocument::removeEntities(const QList<EntityRef> &requested)
 }
 
 void ScenarioDocument::moveEntities(const QList<EntityRef> &entities, const Vec2 &deltaM, int mergeKey)
+{
+    edit(withMoved(entities, deltaM), moveText(entities), mergeKey);
+}
+
+Scenario ScenarioDocument::withMoved(const QList<EntityRef> &entities, const Vec2 &deltaM) const
 {
     Scenario s = m_scenario;
     for (const EntityRef &e : entities) {
@@ -150,10 +226,23 @@ void ScenarioDocument::moveEntities(const QList<EntityRef> &entities, const Vec2
         case EntityKind::Target:
             s.targets[e.index].positionM += deltaM;
             break;
+        case EntityKind::NoFlyZone:
+            translateZone(s.airspace.noFly[e.index], deltaM);
+            break;
+        case EntityKind::KeepIn:
+            translateZone(*s.airspace.keepIn, deltaM);
+            break;
         }
     }
-    edit(s, entities.size() == 1 ? tr("Move %1").arg(nameOf(entities.front())) : tr("Move %n items", "", int(entities.size())),
-         mergeKey);
+    return s;
+}
+
+QString ScenarioDocument::moveText(const QList<EntityRef> &entities) const
+{
+    if (entities.isEmpty())
+        return tr("Move");
+    return entities.size() == 1 ? tr("Move %1").arg(nameOf(entities.front()))
+                                : tr("Move %n items", "", int(entities.size()));
 }
 
 void ScenarioDocument::setCourse(const EntityRef &entity, double headingDeg, double speedMps, int mergeKey)
@@ -178,6 +267,9 @@ Vec2 ScenarioDocument::positionOf(const EntityRef &entity) const
         return m_scenario.transmitters[entity.index].positionM;
     case EntityKind::Receiver:
         return m_scenario.receivers[entity.index].positionM;
+    case EntityKind::NoFlyZone:
+    case EntityKind::KeepIn:
+        return zoneCentre(*zoneOf(entity));
     case EntityKind::Target:
         break;
     }
@@ -191,6 +283,9 @@ QString ScenarioDocument::nameOf(const EntityRef &entity) const
         return QString::fromStdString(m_scenario.transmitters[entity.index].name);
     case EntityKind::Receiver:
         return QString::fromStdString(m_scenario.receivers[entity.index].name);
+    case EntityKind::NoFlyZone:
+    case EntityKind::KeepIn:
+        return QString::fromStdString(zoneOf(entity)->name);
     case EntityKind::Target:
         break;
     }
@@ -204,23 +299,56 @@ int ScenarioDocument::count(EntityKind kind) const
         return static_cast<int>(m_scenario.transmitters.size());
     case EntityKind::Receiver:
         return static_cast<int>(m_scenario.receivers.size());
+    case EntityKind::NoFlyZone:
+        return static_cast<int>(m_scenario.airspace.noFly.size());
+    case EntityKind::KeepIn:
+        return m_scenario.airspace.keepIn ? 1 : 0;
     case EntityKind::Target:
         break;
     }
     return static_cast<int>(m_scenario.targets.size());
 }
 
+const Zone *ScenarioDocument::zoneOf(const EntityRef &entity) const
+{
+    if (entity.kind == EntityKind::NoFlyZone && entity.index >= 0 && entity.index < count(entity.kind))
+        return &m_scenario.airspace.noFly[static_cast<std::size_t>(entity.index)];
+    if (entity.kind == EntityKind::KeepIn && entity.index == 0 && m_scenario.airspace.keepIn)
+        return &*m_scenario.airspace.keepIn;
+    return nullptr;
+}
+
 QString ScenarioDocument::uniqueName(EntityKind kind) const
 {
-    const QString stem = kind == EntityKind::Transmitter ? QStringLiteral("Tx %1")
-        : kind == EntityKind::Receiver                   ? QStringLiteral("UAV %1")
-                                                         : QStringLiteral("Target %1");
+    QString stem;
+    switch (kind) {
+    case EntityKind::Transmitter:
+        stem = QStringLiteral("Tx %1");
+        break;
+    case EntityKind::Receiver:
+        stem = QStringLiteral("UAV %1");
+        break;
+    case EntityKind::Target:
+        stem = QStringLiteral("Target %1");
+        break;
+    case EntityKind::NoFlyZone:
+        stem = QStringLiteral("No-fly %1");
+        break;
+    case EntityKind::KeepIn:
+        stem = QStringLiteral("Keep-in %1");
+        break;
+    }
     auto taken = [this](const std::string &name) {
         auto in = [&name](const auto &list) {
             return std::any_of(list.begin(), list.end(), [&name](const auto &e) { return e.name == name; });
         };
-        return in(m_scenario.transmitters) || in(m_scenario.receivers) || in(m_scenario.targets);
+        const std::optional<Zone> &keepIn = m_scenario.airspace.keepIn;
+        return in(m_scenario.transmitters) || in(m_scenario.receivers) || in(m_scenario.targets) ||
+               in(m_scenario.airspace.noFly) || (keepIn && keepIn->name == name);
     };
+    // There is one keep-in area: plainly "Keep-in" (numbered only if a no-fly zone has that name).
+    if (kind == EntityKind::KeepIn && !taken("Keep-in"))
+        return QStringLiteral("Keep-in");
     for (int n = count(kind) + 1;; ++n) {
         const std::string name = stem.arg(n).toStdString();
         if (!taken(name))

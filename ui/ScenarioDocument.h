@@ -11,14 +11,25 @@
 
 namespace msts::ui {
 
-enum class EntityKind { Transmitter, Receiver, Target };
+// The platforms, and the airspace's zones (a no-fly zone by its index in airspace.noFly; the
+// keep-in area, of which there is at most one, as index 0).
+enum class EntityKind { Transmitter, Receiver, Target, NoFlyZone, KeepIn };
 
-// One transmitter, receiver or target, by kind and index in its scenario list.
+inline bool isZone(EntityKind kind) { return kind == EntityKind::NoFlyZone || kind == EntityKind::KeepIn; }
+
+// One transmitter, receiver, target or zone, by kind and index in its scenario list.
 struct EntityRef {
     EntityKind kind = EntityKind::Receiver;
     int index = 0;
     friend bool operator==(const EntityRef &, const EntityRef &) = default;
 };
+
+// Where a zone is said to be (its tree entry, "centre on map"): a circle's centre, a polygon's
+// area centroid (the mean of its vertices when it has no area).
+Vec2 zoneCentre(const Zone &zone);
+
+// A zone moved by deltaM: its centre, or every vertex.
+void translateZone(Zone &zone, const Vec2 &deltaM);
 
 class ScenarioDocument : public QObject {
     Q_OBJECT
@@ -40,12 +51,22 @@ public:
     // scenario()). mergeKey != 0 merges consecutive edits with the same key into one command
     // (a drag, typing in a spin box).
     void edit(const Scenario &edited, const QString &text, int mergeKey = 0);
-    // Adds an entity with the paper's defaults at a position, with a fresh unique name; selects it.
+    // Adds an entity with the paper's defaults at a position (a zone: a 5 km circle around it), with
+    // a fresh unique name; selects it.
     EntityRef addEntity(EntityKind kind, const Vec2 &positionM);
-    // Removes the entities (refused, returning false, when a list would become empty: FORMATS.md
-    // requires one of each).
+    // Removes the entities (refused, returning false, when a platform list would become empty:
+    // FORMATS.md requires one of each; zones may all go).
     bool removeEntities(const QList<EntityRef> &entities);
+    // Platforms move their start; zones move whole (centre or every vertex).
     void moveEntities(const QList<EntityRef> &entities, const Vec2 &deltaM, int mergeKey = 0);
+    // What moveEntities pushes, for a caller that validates it first (the map).
+    Scenario withMoved(const QList<EntityRef> &entities, const Vec2 &deltaM) const;
+    QString moveText(const QList<EntityRef> &entities) const; // "Move UAV 1", "Move 3 items"
+    // The scenario with `shape` added as a no-fly zone, or as the keep-in area (replacing the one
+    // there, whose name it then takes), named afresh otherwise; `added` receives its reference.
+    // Not pushed: the map validates it first, then edit()s it with zoneAdditionText().
+    Scenario withZoneAdded(EntityKind kind, const Zone &shape, EntityRef *added) const;
+    QString zoneAdditionText(EntityKind kind) const; // "Add no-fly zone", "Replace keep-in area"
     // A receiver's heading and speed, or a target's course and speed.
     void setCourse(const EntityRef &entity, double headingDeg, double speedMps, int mergeKey = 0);
 
@@ -53,7 +74,9 @@ public:
     Vec2 positionOf(const EntityRef &entity) const;
     QString nameOf(const EntityRef &entity) const;
     int count(EntityKind kind) const;
-    QString uniqueName(EntityKind kind) const; // "UAV 3", "Tx 2", "Target 2"
+    QString uniqueName(EntityKind kind) const; // "UAV 3", "Tx 2", "Target 2", "No-fly 1", "Keep-in"
+    // The zone of a NoFlyZone or KeepIn reference (nullptr for a platform or out of range).
+    const Zone *zoneOf(const EntityRef &entity) const;
 
     // --- Selection (not part of the undo history) ---
     const QList<EntityRef> &selection() const { return m_selection; }
@@ -64,7 +87,7 @@ public:
     void finishEditBurst() { ++m_burst; }
 
     // Merge keys for edits that arrive in bursts.
-    enum MergeKey { NoMerge = 0, MoveMerge = 1, CourseMerge = 2, PropertyMerge = 3 };
+    enum MergeKey { NoMerge = 0, MoveMerge = 1, CourseMerge = 2, PropertyMerge = 3, ZoneShapeMerge = 4 };
 
 signals:
     // After any change of the scenario: an edit, an undo or redo, a reset.

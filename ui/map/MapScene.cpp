@@ -7,6 +7,9 @@
 #include "RunDisplay.h"
 #include "RunHistory.h"
 #include "TrackOverlay.h"
+#include "ZoneDrawing.h"
+#include "ZoneItems.h"
+#include "panels/ValidationMessage.h"
 
 #include <QGraphicsSceneContextMenuEvent>
 #include <QGraphicsSceneMouseEvent>
@@ -50,6 +53,12 @@ EntityKind kindOf(MapScene::Tool tool)
         return EntityKind::Transmitter;
     case MapScene::Tool::PlaceTarget:
         return EntityKind::Target;
+    case MapScene::Tool::DrawNoFlyCircle:
+    case MapScene::Tool::DrawNoFlyPolygon:
+        return EntityKind::NoFlyZone;
+    case MapScene::Tool::DrawKeepInCircle:
+    case MapScene::Tool::DrawKeepInPolygon:
+        return EntityKind::KeepIn;
     case MapScene::Tool::PlaceReceiver:
     case MapScene::Tool::Select:
         break;
@@ -57,11 +66,23 @@ EntityKind kindOf(MapScene::Tool tool)
     return EntityKind::Receiver;
 }
 
+bool drawsZone(MapScene::Tool tool) { return isZone(kindOf(tool)); }
+
+bool drawsCircle(MapScene::Tool tool)
+{
+    return tool == MapScene::Tool::DrawNoFlyCircle || tool == MapScene::Tool::DrawKeepInCircle;
+}
+
+// Vertices closer than this to the previous one are a second click on it (a slow double-click).
+constexpr double kMinVertexSpacingPx = 3.0;
+// A circle pressed and released within this many pixels was a click, not a radius.
+constexpr double kMinCircleRadiusPx = 3.0;
+
 } // namespace
 
 MapScene::MapScene(ScenarioDocument *document, QObject *parent)
     : QGraphicsScene(parent), m_document(document), m_overlay(std::make_unique<map::TrackOverlay>(this)),
-      m_plannedPaths(std::make_unique<map::PlannedPaths>(this))
+      m_plannedPaths(std::make_unique<map::PlannedPaths>(this)), m_drawing(std::make_unique<map::ZoneDrawing>(this))
 {
     setSceneRect(-kSceneHalfExtentM, -kSceneHalfExtentM, 2 * kSceneHalfExtentM, 2 * kSceneHalfExtentM);
     // Few items, many of them changing every frame during a run: no BSP index.
@@ -87,8 +108,16 @@ void MapScene::setTool(Tool tool)
 {
     if (tool == m_tool)
         return;
+    m_drawing->cancel();
     m_tool = tool;
     emit toolChanged(tool);
+}
+
+void MapScene::setMetresPerPixel(double metresPerPixel)
+{
+    m_metresPerPixel = metresPerPixel;
+    for (map::ZoneItem *item : zoneItems())
+        item->setMetresPerPixel(metresPerPixel);
 }
 
 // --- Items ---
@@ -100,6 +129,12 @@ std::vector<PlatformItem *> &MapScene::itemsOf(EntityKind kind)
         return m_transmitters;
     case EntityKind::Receiver:
         return m_receivers;
+    case EntityKind::NoFlyZone:
+    case EntityKind::KeepIn: {
+        static std::vector<PlatformItem *> none; // zones have ZoneItems
+        none.clear();
+        return none;
+    }
     case EntityKind::Target:
         break;
     }
@@ -115,6 +150,53 @@ PlatformItem *MapScene::platformItem(const EntityRef &entity) const
 {
     const auto &items = itemsOf(entity.kind);
     return entity.index >= 0 && entity.index < static_cast<int>(items.size()) ? items[entity.index] : nullptr;
+}
+
+map::ZoneItem *MapScene::zoneItem(const EntityRef &zone) const
+{
+    if (zone.kind == EntityKind::KeepIn)
+        return zone.index == 0 ? m_keepIn : nullptr;
+    if (zone.kind == EntityKind::NoFlyZone && zone.index >= 0 && zone.index < static_cast<int>(m_noFlyZones.size()))
+        return m_noFlyZones[static_cast<std::size_t>(zone.index)];
+    return nullptr;
+}
+
+std::vector<map::ZoneItem *> MapScene::zoneItems() const
+{
+    std::vector<map::ZoneItem *> items = m_noFlyZones;
+    if (m_keepIn)
+        items.push_back(m_keepIn);
+    return items;
+}
+
+void MapScene::syncZoneItems()
+{
+    const Airspace &airspace = m_document->scenario().airspace;
+    auto make = [this](const EntityRef &ref) {
+        auto *item = new map::ZoneItem(ref);
+        item->setEditor(this);
+        item->setMetresPerPixel(m_metresPerPixel);
+        item->setPixelScale(m_pixelScale);
+        addItem(item);
+        return item;
+    };
+    // Reused by index, as the platforms.
+    while (m_noFlyZones.size() > airspace.noFly.size()) {
+        delete m_noFlyZones.back();
+        m_noFlyZones.pop_back();
+    }
+    while (m_noFlyZones.size() < airspace.noFly.size())
+        m_noFlyZones.push_back(make({EntityKind::NoFlyZone, static_cast<int>(m_noFlyZones.size())}));
+    for (std::size_t i = 0; i < airspace.noFly.size(); ++i)
+        m_noFlyZones[i]->setZone(airspace.noFly[i]);
+    if (!airspace.keepIn && m_keepIn) {
+        delete m_keepIn;
+        m_keepIn = nullptr;
+    } else if (airspace.keepIn) {
+        if (!m_keepIn)
+            m_keepIn = make({EntityKind::KeepIn, 0});
+        m_keepIn->setZone(*airspace.keepIn);
+    }
 }
 
 void MapScene::syncItems()
@@ -143,6 +225,7 @@ void MapScene::syncItems()
     resize(m_transmitters, s.transmitters.size(), [](int i) { return new map::TransmitterItem(i); });
     resize(m_receivers, s.receivers.size(), [](int i) { return new map::ReceiverItem(i); });
     resize(m_targets, s.targets.size(), [](int i) { return new map::TargetItem(i); });
+    syncZoneItems();
     m_syncingSelection = false;
     updateEditableState();
     updatePlatformDisplays();
@@ -243,6 +326,10 @@ QRectF MapScene::contentBounds() const
             const QRectF point(item->pos() - QPointF(0.5, 0.5), QSizeF(1.0, 1.0));
             r = r.isNull() ? point : r.united(point);
         }
+    for (const map::ZoneItem *item : zoneItems()) {
+        const QRectF zone = map::zonePath(item->zone()).boundingRect();
+        r = r.isNull() ? zone : r.united(zone);
+    }
     return r;
 }
 
@@ -270,6 +357,9 @@ QList<EntityRef> MapScene::selectedEntities() const
         for (const PlatformItem *item : *list)
             if (item->isSelected())
                 refs.push_back(item->entity());
+    for (const map::ZoneItem *item : zoneItems())
+        if (item->isSelected())
+            refs.push_back(item->entity());
     return refs;
 }
 
@@ -291,6 +381,8 @@ void MapScene::syncSelectionFromDocument()
     for (auto *list : {&m_transmitters, &m_receivers, &m_targets})
         for (PlatformItem *item : *list)
             item->setSelected(selection.contains(item->entity()));
+    for (map::ZoneItem *item : zoneItems())
+        item->setSelected(selection.contains(item->entity()));
     m_syncingSelection = false;
 }
 
@@ -308,12 +400,55 @@ void MapScene::placeAt(EntityKind kind, const QPointF &scenePos, double metresPe
     m_document->addEntity(kind, roundToPixel(map::toEastNorth(scenePos), metresPerPixel));
 }
 
-void MapScene::moveSelectionBy(const Vec2 &deltaM)
+bool MapScene::commitEdit(const Scenario &edited, const QString &text, int mergeKey)
+{
+    if (!m_document)
+        return false;
+    if (const QStringList errors = panels::newValidationErrors(m_document->scenario(), edited); !errors.isEmpty()) {
+        emit statusMessage(tr("%1: not applied. %2").arg(text, errors.join(QLatin1Char(' '))));
+        return false;
+    }
+    m_document->edit(edited, text, mergeKey);
+    return true;
+}
+
+bool MapScene::moveSelectionBy(const Vec2 &deltaM)
 {
     const QList<EntityRef> refs = selectedEntities();
-    if (refs.isEmpty() || !isEditable() || !m_document)
+    if (refs.isEmpty() || !m_document)
+        return false;
+    // Zones are where the scenario has them even during a run; platforms are not.
+    const bool platforms = std::any_of(refs.begin(), refs.end(), [](const EntityRef &e) { return !isZone(e.kind); });
+    if (platforms && !isEditable())
+        return false;
+    return commitEdit(m_document->withMoved(refs, deltaM), m_document->moveText(refs), ScenarioDocument::MoveMerge);
+}
+
+bool MapScene::reshapeZone(const EntityRef &zone, const Zone &shape)
+{
+    if (!m_document || !m_document->zoneOf(zone))
+        return false;
+    Scenario s = m_document->scenario();
+    if (zone.kind == EntityKind::KeepIn)
+        s.airspace.keepIn = shape;
+    else
+        s.airspace.noFly[static_cast<std::size_t>(zone.index)] = shape;
+    return commitEdit(s, tr("Reshape %1").arg(m_document->nameOf(zone)), ScenarioDocument::ZoneShapeMerge);
+}
+
+void MapScene::showZoneMenu(const EntityRef &zone, const QPoint &screenPos)
+{
+    if (!m_document || !m_document->zoneOf(zone))
         return;
-    m_document->moveEntities(refs, deltaM, ScenarioDocument::MoveMerge);
+    if (!m_document->selection().contains(zone))
+        m_document->setSelection({zone});
+    QMenu menu;
+    const QList<EntityRef> refs = m_document->selection();
+    QAction *remove = menu.addAction(refs.size() == 1 ? tr("Delete %1").arg(m_document->nameOf(zone))
+                                                      : tr("Delete %n items", "", int(refs.size())));
+    remove->setShortcut(QKeySequence::Delete); // shown only: the view handles the key
+    connect(remove, &QAction::triggered, this, &MapScene::deleteSelection);
+    menu.exec(screenPos);
 }
 
 void MapScene::setCourseOf(const EntityRef &entity, double headingDeg, std::optional<double> speedMps)
@@ -369,10 +504,112 @@ void MapScene::setHeadingOf(const QList<EntityRef> &entities, double headingDeg)
         m_document->edit(s, tr("Set heading of %n items", "", changed));
 }
 
+// --- Drawing zones ---
+
+bool MapScene::isDrawingZone() const { return m_drawing->isActive(); }
+
+void MapScene::afterZoneTool(bool keepTool)
+{
+    if (!keepTool)
+        setTool(Tool::Select);
+}
+
+bool MapScene::addDrawnZone(const Zone &shape)
+{
+    if (!m_document)
+        return false;
+    const EntityKind kind = kindOf(m_tool);
+    const bool replacing = kind == EntityKind::KeepIn && m_document->count(EntityKind::KeepIn) > 0;
+    EntityRef added;
+    const Scenario s = m_document->withZoneAdded(kind, shape, &added);
+    if (!commitEdit(s, m_document->zoneAdditionText(kind)))
+        return false;
+    m_document->setSelection({added});
+    if (replacing)
+        emit statusMessage(tr("The new keep-in area replaced the old one (Undo brings it back)."));
+    return true;
+}
+
+void MapScene::closeZoneDraft()
+{
+    if (m_tool != Tool::DrawNoFlyPolygon && m_tool != Tool::DrawKeepInPolygon)
+        return;
+    const std::optional<Zone> polygon = m_drawing->polygon();
+    if (!polygon) {
+        emit statusMessage(tr("A polygon needs at least 3 vertices: click %n more, or press Esc to cancel.", "",
+                              3 - m_drawing->vertexCount()));
+        return;
+    }
+    // A refused polygon (its edges cross, it covers a UAV) stays drawn to be corrected.
+    if (addDrawnZone(*polygon)) {
+        m_drawing->cancel();
+        afterZoneTool(false);
+    }
+}
+
+bool MapScene::removeLastDraftVertex() { return m_drawing->removeLastVertex(); }
+
+bool MapScene::drawPress(QGraphicsSceneMouseEvent *event)
+{
+    if (!drawsZone(m_tool) || event->button() != Qt::LeftButton)
+        return false;
+    const double mpp = metresPerPixelOf(event->widget());
+    const Vec2 at = roundToPixel(map::toEastNorth(event->scenePos()), mpp);
+    if (drawsCircle(m_tool))
+        m_drawing->startCircle(at);
+    else
+        m_drawing->addVertex(at, kMinVertexSpacingPx * mpp);
+    event->accept();
+    return true;
+}
+
+bool MapScene::drawMove(QGraphicsSceneMouseEvent *event)
+{
+    if (!drawsZone(m_tool))
+        return false;
+    const Vec2 at = map::toEastNorth(event->scenePos());
+    if (m_drawing->isDrawingCircle() && (event->buttons() & Qt::LeftButton)) {
+        m_drawing->dragCircle(at);
+        emit statusMessage(tr("Radius %1 km").arg(m_drawing->circleRadiusM() / 1000.0, 0, 'f', 2));
+    } else {
+        m_drawing->moveCursor(at);
+    }
+    event->accept();
+    return true;
+}
+
+bool MapScene::drawRelease(QGraphicsSceneMouseEvent *event)
+{
+    if (!drawsZone(m_tool) || event->button() != Qt::LeftButton)
+        return false;
+    event->accept();
+    if (!m_drawing->isDrawingCircle())
+        return true; // a polygon's vertex was added on the press
+    const double mpp = metresPerPixelOf(event->widget());
+    m_drawing->dragCircle(map::toEastNorth(event->scenePos()));
+    std::optional<Zone> circle = m_drawing->finishCircle();
+    if (!circle || circle->circle->radiusM < kMinCircleRadiusPx * mpp) {
+        emit statusMessage(tr("Press at the circle's centre and drag to its edge."));
+        return true;
+    }
+    // Clean numbers in the file, within a pixel of the drag, as a placed platform's position.
+    const double step = std::pow(10.0, std::floor(std::log10(std::max(mpp, 1e-3))));
+    circle->circle->radiusM = std::round(circle->circle->radiusM / step) * step;
+    if (addDrawnZone(*circle))
+        afterZoneTool(event->modifiers() & Qt::ShiftModifier);
+    return true;
+}
+
 // --- Mouse ---
 
 void MapScene::mousePressEvent(QGraphicsSceneMouseEvent *event)
 {
+    if (drawPress(event))
+        return;
+    if (drawsZone(m_tool)) { // another button in a draw tool: nothing to select or place
+        QGraphicsScene::mousePressEvent(event);
+        return;
+    }
     if (m_tool != Tool::Select && event->button() == Qt::LeftButton) {
         placeAt(kindOf(m_tool), event->scenePos(), metresPerPixelOf(event->widget()));
         if (!(event->modifiers() & Qt::ShiftModifier))
@@ -383,8 +620,41 @@ void MapScene::mousePressEvent(QGraphicsSceneMouseEvent *event)
     QGraphicsScene::mousePressEvent(event);
 }
 
+void MapScene::mouseMoveEvent(QGraphicsSceneMouseEvent *event)
+{
+    if (!drawMove(event))
+        QGraphicsScene::mouseMoveEvent(event);
+}
+
+void MapScene::mouseReleaseEvent(QGraphicsSceneMouseEvent *event)
+{
+    if (!drawRelease(event))
+        QGraphicsScene::mouseReleaseEvent(event);
+}
+
 void MapScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent *event)
 {
+    if (drawsZone(m_tool) && event->button() == Qt::LeftButton) {
+        // A circle's second press starts it again. A polygon's last vertex is where the
+        // double-click is: its first press made it already, unless none came (a synthetic
+        // double-click), and addVertex ignores a second one there.
+        if (drawsCircle(m_tool)) {
+            drawPress(event);
+        } else {
+            const double mpp = metresPerPixelOf(event->widget());
+            m_drawing->addVertex(roundToPixel(map::toEastNorth(event->scenePos()), mpp), kMinVertexSpacingPx * mpp);
+            const bool keep = event->modifiers() & Qt::ShiftModifier;
+            const std::optional<Zone> polygon = m_drawing->polygon();
+            if (!polygon) {
+                closeZoneDraft(); // says what is missing
+            } else if (addDrawnZone(*polygon)) {
+                m_drawing->cancel();
+                afterZoneTool(keep);
+            }
+        }
+        event->accept();
+        return;
+    }
     if (m_tool != Tool::Select && event->button() == Qt::LeftButton) {
         mousePressEvent(event);
         return;
@@ -463,6 +733,8 @@ void MapScene::beginExport(double scale)
     for (auto *list : {&m_transmitters, &m_receivers, &m_targets})
         for (PlatformItem *item : *list)
             item->setTransform(t);
+    for (map::ZoneItem *item : zoneItems())
+        item->setPixelScale(scale);
     m_overlay->setPixelScale(scale);
 }
 
@@ -473,6 +745,8 @@ void MapScene::endExport()
     for (auto *list : {&m_transmitters, &m_receivers, &m_targets})
         for (PlatformItem *item : *list)
             item->setTransform(QTransform());
+    for (map::ZoneItem *item : zoneItems())
+        item->setPixelScale(1.0);
     m_overlay->setPixelScale(1.0);
 }
 

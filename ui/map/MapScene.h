@@ -1,11 +1,12 @@
 #pragma once
-// The map canvas's scene: one item per transmitter, UAV and target of the ScenarioDocument, the
-// run overlays (TrackOverlay) while a run is shown, and the edit mode. It owns no scenario data:
+// The map canvas's scene: one item per transmitter, UAV, target and zone of the ScenarioDocument,
+// the run overlays (TrackOverlay) while a run is shown, and the edit mode. It owns no scenario data:
 // every edit goes through the document (and so its undo stack), and the items follow the
 // document's scenarioChanged. Selection is synced both ways with document->selection().
 // Scene units are metres, scene y = -north (MapCoordinates.h).
 #include "ScenarioDocument.h"
 #include "map/PlatformEditor.h"
+#include "map/ZoneEditor.h"
 
 #include <QGraphicsScene>
 #include <QList>
@@ -25,13 +26,27 @@ namespace map {
 class PlannedPaths;
 class PlatformItem;
 class TrackOverlay;
+class ZoneDrawing;
+class ZoneItem;
 } // namespace map
 
-class MapScene : public QGraphicsScene, public map::PlatformEditor {
+class MapScene : public QGraphicsScene, public map::PlatformEditor, public map::ZoneEditor {
     Q_OBJECT
 
 public:
-    enum class Tool { Select, PlaceTransmitter, PlaceReceiver, PlaceTarget };
+    // The draw tools make zones: a circle is pressed at its centre and dragged to its radius; a
+    // polygon's vertices are clicked, and a double-click or Enter closes it (Esc cancels). A
+    // second keep-in area replaces the first (one undoable edit, and the status bar says so).
+    enum class Tool {
+        Select,
+        PlaceTransmitter,
+        PlaceReceiver,
+        PlaceTarget,
+        DrawNoFlyCircle,
+        DrawNoFlyPolygon,
+        DrawKeepInCircle,
+        DrawKeepInPolygon
+    };
     Q_ENUM(Tool)
 
     explicit MapScene(ScenarioDocument *document, QObject *parent = nullptr);
@@ -44,9 +59,21 @@ public:
     static Vec2 eastNorthFor(const QPointF &scenePoint);
 
     // A click in a place tool adds the entity there and returns to Select (Shift+click keeps the
-    // tool, to place several).
+    // tool, to place several; so does Shift on a zone's last click or release). Another tool
+    // cancels a zone being drawn.
     void setTool(Tool tool);
     Tool tool() const { return m_tool; }
+
+    // --- Drawing zones (the draw tools) ---
+    bool isDrawingZone() const;
+    // Enter: closes the polygon being drawn (said in the status bar with fewer than 3 vertices).
+    void closeZoneDraft();
+    // Backspace: forgets the polygon's last vertex; false when there was none.
+    bool removeLastDraftVertex();
+    const map::ZoneDrawing &zoneDrawing() const { return *m_drawing; }
+
+    // The view's zoom, for the zones' outlines (they take clicks a few pixels either side).
+    void setMetresPerPixel(double metresPerPixel);
 
     // nullptr: no run overlays. The history is not owned; it must outlive its use here.
     void setRunHistory(const RunHistory *history);
@@ -67,8 +94,10 @@ public:
     void setShowRangeEllipses(bool show);
     bool showRangeEllipses() const { return m_showRangeEllipses; }
 
-    // The item of an entity (nullptr if out of range).
+    // The item of an entity (nullptr if out of range, or not of that kind).
     map::PlatformItem *platformItem(const EntityRef &entity) const;
+    map::ZoneItem *zoneItem(const EntityRef &zone) const;
+    std::vector<map::ZoneItem *> zoneItems() const;
     // Every platform, target and track on the map, in scene coordinates (empty rect if nothing).
     QRectF contentBounds() const;
     // Up to perTrack points of each run track, scene coordinates.
@@ -85,8 +114,10 @@ public:
     // `item` is not null, else on empty space (Add ... here, Fit all). The caller owns the menu.
     QMenu *createContextMenu(const QPointF &scenePos, map::PlatformItem *item);
 
-    // --- map::PlatformEditor: what the items ask for ---
-    void moveSelectionBy(const Vec2 &deltaM) override;
+    // --- map::PlatformEditor and map::ZoneEditor: what the items ask for ---
+    bool moveSelectionBy(const Vec2 &deltaM) override;
+    bool reshapeZone(const EntityRef &zone, const Zone &shape) override;
+    void showZoneMenu(const EntityRef &zone, const QPoint &screenPos) override;
     void setCourseOf(const EntityRef &entity, double headingDeg, std::optional<double> speedMps = {}) override;
     void endEditBurst() override;
     void refuseDrag() override; // say why nothing moves
@@ -108,6 +139,8 @@ signals:
 
 protected:
     void mousePressEvent(QGraphicsSceneMouseEvent *event) override;
+    void mouseMoveEvent(QGraphicsSceneMouseEvent *event) override;
+    void mouseReleaseEvent(QGraphicsSceneMouseEvent *event) override;
     void mouseDoubleClickEvent(QGraphicsSceneMouseEvent *event) override;
     void contextMenuEvent(QGraphicsSceneContextMenuEvent *event) override;
 
@@ -120,6 +153,17 @@ private:
     void updateRangeEllipses();
     void updatePlannedPaths();
     void placeAt(EntityKind kind, const QPointF &scenePos, double metresPerPixel);
+    void syncZoneItems();
+    // The draw tools' mouse: true when the event was theirs.
+    bool drawPress(QGraphicsSceneMouseEvent *event);
+    bool drawMove(QGraphicsSceneMouseEvent *event);
+    bool drawRelease(QGraphicsSceneMouseEvent *event);
+    // Adds the drawn zone as one undoable edit; false (said why) when the document refuses it.
+    bool addDrawnZone(const Zone &shape);
+    void afterZoneTool(bool keepTool); // back to Select unless Shift was held
+    // Validates `edited` (the edits it adds to the document's errors) and pushes it; otherwise
+    // says why in the status bar and leaves the document unchanged.
+    bool commitEdit(const Scenario &edited, const QString &text, int mergeKey = ScenarioDocument::NoMerge);
 
     QList<EntityRef> selectedEntities() const;
     std::vector<map::PlatformItem *> &itemsOf(EntityKind kind);
@@ -138,9 +182,13 @@ private:
     std::vector<map::PlatformItem *> m_transmitters;
     std::vector<map::PlatformItem *> m_receivers;
     std::vector<map::PlatformItem *> m_targets;
+    std::vector<map::ZoneItem *> m_noFlyZones;
+    map::ZoneItem *m_keepIn = nullptr;
+    double m_metresPerPixel = 100.0;
 
     std::unique_ptr<map::TrackOverlay> m_overlay;
     std::unique_ptr<map::PlannedPaths> m_plannedPaths;
+    std::unique_ptr<map::ZoneDrawing> m_drawing;
 };
 
 } // namespace msts::ui

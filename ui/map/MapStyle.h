@@ -19,16 +19,25 @@ inline constexpr int TrackPath = QGraphicsItem::UserType + 10;
 inline constexpr int CovarianceEllipse = QGraphicsItem::UserType + 11;
 inline constexpr int RangeEllipse = QGraphicsItem::UserType + 12;
 inline constexpr int Marker = QGraphicsItem::UserType + 13;
+inline constexpr int Zone = QGraphicsItem::UserType + 20;
+inline constexpr int ZoneHandle = QGraphicsItem::UserType + 21;
+inline constexpr int ZoneLabel = QGraphicsItem::UserType + 22;
 } // namespace itemtype
 
 // Stacking order, bottom to top.
 namespace zorder {
+// The airspace lies over the heat map (-10) and under everything else (the bistatic lines are at
+// -2); a selected zone over the others, to reach its handles. The zone being drawn goes on top.
+inline constexpr double KeepIn = -4.0;
+inline constexpr double NoFlyZone = -3.5;
+inline constexpr double SelectedZone = -3.0;
 inline constexpr double RangeEllipse = 1.0;
 inline constexpr double Track = 2.0;
 inline constexpr double Covariance = 3.0;
 inline constexpr double Marker = 4.0;
 inline constexpr double Platform = 10.0;
 inline constexpr double SelectedPlatform = 11.0;
+inline constexpr double ZoneDraft = 20.0;
 } // namespace zorder
 
 namespace style {
@@ -47,6 +56,11 @@ inline QColor selection() { return {0x1a, 0x73, 0xe8}; }
 inline QColor diverged() { return {0xc6, 0x28, 0x28}; }
 inline QColor overconfident() { return {0xb3, 0x5c, 0x00}; }
 inline QColor transmitter() { return {0x37, 0x47, 0x4f}; }
+// The airspace: no-fly zones a tinted, hatched red; the keep-in area a dashed green outline.
+inline QColor noFly() { return {0xc6, 0x28, 0x28}; }
+inline QColor noFlyTint() { return {0xe5, 0x39, 0x35, 34}; }
+inline QColor noFlyHatch() { return {0xc6, 0x28, 0x28, 80}; }
+inline QColor keepIn() { return {0x2e, 0x7d, 0x32}; }
 
 // UAVs and targets keep their colours of the charts (charts/Palette.h): one palette for the app.
 inline QColor receiverColor(int index)

@@ -65,6 +65,7 @@ void MapView::setScale(double pixelsPerMetre)
 {
     const double s = std::clamp(pixelsPerMetre, kMinPixelsPerMetre, kMaxPixelsPerMetre);
     setTransform(QTransform::fromScale(s, s)); // uniform, no flip: MapCoordinates.h
+    m_scene->setMetresPerPixel(1.0 / s);
 }
 
 void MapView::zoomAt(const QPointF &viewportPos, double factor)
@@ -376,11 +377,23 @@ void MapView::keyPressEvent(QKeyEvent *event)
     case Qt::Key_Minus:
         zoomBy(1.0 / 1.25);
         return;
-    case Qt::Key_Delete:
     case Qt::Key_Backspace:
+        if (m_scene->isDrawingZone()) { // while drawing a polygon: forget its last vertex
+            m_scene->removeLastDraftVertex();
+            return;
+        }
+        [[fallthrough]];
+    case Qt::Key_Delete:
         m_scene->deleteSelection();
         return;
-    case Qt::Key_Escape:
+    case Qt::Key_Return:
+    case Qt::Key_Enter:
+        if (m_scene->isDrawingZone()) {
+            m_scene->closeZoneDraft();
+            return;
+        }
+        break;
+    case Qt::Key_Escape: // also cancels a zone being drawn
         if (m_scene->tool() != MapScene::Tool::Select)
             m_scene->setTool(MapScene::Tool::Select);
         else

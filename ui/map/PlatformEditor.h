@@ -21,7 +21,9 @@ public:
     // Export rendering: items hide their hover and selection marks and the handles' knobs.
     virtual bool isExporting() const = 0;
     // One step of a drag of the selection (merged into one undo step with the next).
-    virtual void moveSelectionBy(const Vec2 &deltaM) = 0;
+    // False when the step was refused (say, it would put a UAV in a no-fly zone): the item retries
+    // from where the document is at the next mouse move.
+    virtual bool moveSelectionBy(const Vec2 &deltaM) = 0;
     // One step of a heading-handle drag; no speed: keep the entity's.
     virtual void setCourseOf(const EntityRef &entity, double headingDeg, std::optional<double> speedMps) = 0;
     virtual void endEditBurst() = 0; // mouse release: the drag is one undo step

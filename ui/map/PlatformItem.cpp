@@ -195,12 +195,12 @@ void PlatformItem::mouseMoveEvent(QGraphicsSceneMouseEvent *event)
         if (!isSelected()) // Ctrl+drag of an unselected item
             setSelected(true);
     }
-    // The whole displacement since the press, less what was already sent: no drift.
+    // The whole displacement since the press, less what was already applied: no drift, and a
+    // refused step is tried again from the same place.
     const QPointF total = event->scenePos() - event->buttonDownScenePos(Qt::LeftButton);
     const QPointF step = total - m_appliedDragM;
-    m_appliedDragM = total;
-    if (!step.isNull())
-        m_editor->moveSelectionBy(sceneDeltaToEastNorth(step));
+    if (!step.isNull() && m_editor->moveSelectionBy(sceneDeltaToEastNorth(step)))
+        m_appliedDragM = total;
 }
 
 void PlatformItem::mouseReleaseEvent(QGraphicsSceneMouseEvent *event)

@@ -1,5 +1,6 @@
 #include "PolicyPanel.h"
 
+#include "AirspacePanel.h"
 #include "FilterPanel.h"
 #include "HeadingPolicyPanel.h"
 #include "MeasurementPanel.h"
@@ -34,6 +35,7 @@ PolicyPanel::PolicyPanel(ScenarioDocument *document, QWidget *parent)
     layout->addWidget(new panels::TimePanel(m_binder, &labels));
     layout->addWidget(new panels::MeasurementPanel(m_binder, &labels));
     layout->addWidget(new panels::FilterPanel(m_binder, &labels));
+    layout->addWidget(new panels::AirspacePanel(m_binder, &labels));
     layout->addWidget(new panels::ScenarioInfoPanel(m_binder, &labels));
     layout->addStretch(1);
     panels::alignLabelColumns(labels);

@@ -1,8 +1,9 @@
 #pragma once
 // The scenario-wide settings: the heading policy and its parameters (only those that apply to
 // the chosen policy are enabled), time, measurements, the radar environment, the filter, the
-// divergence threshold, and the scenario's name and description. Same validation and undo rules
-// as the property editor: every change is validated first and is one undo step ("Set policy").
+// airspace's least separation, the divergence threshold, and the scenario's name and description.
+// Same validation and undo rules as the property editor: every change is validated first and is
+// one undo step ("Set policy").
 #include "ScenarioDocument.h"
 
 #include <QWidget>

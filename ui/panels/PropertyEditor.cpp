@@ -18,6 +18,10 @@ QString kindName(EntityKind kind)
         return PropertyEditor::tr("Transmitter");
     case EntityKind::Receiver:
         return PropertyEditor::tr("UAV receiver");
+    case EntityKind::NoFlyZone:
+        return PropertyEditor::tr("No-fly zone");
+    case EntityKind::KeepIn:
+        return PropertyEditor::tr("Keep-in area");
     case EntityKind::Target:
         break;
     }
@@ -44,12 +48,13 @@ PropertyEditor::PropertyEditor(ScenarioDocument *document, QWidget *parent)
     m_transmitterBinder = new panels::ScenarioBinder(document, m_message, this);
     m_receiverBinder = new panels::ScenarioBinder(document, m_message, this);
     m_targetBinder = new panels::ScenarioBinder(document, m_message, this);
-    for (panels::ScenarioBinder *b : {m_transmitterBinder, m_receiverBinder, m_targetBinder})
+    m_zoneBinder = new panels::ScenarioBinder(document, m_message, this);
+    for (panels::ScenarioBinder *b : {m_transmitterBinder, m_receiverBinder, m_targetBinder, m_zoneBinder})
         b->setSubject([this] { return m_entity ? m_document->nameOf(*m_entity) : QString(); });
 
     m_pages = new QStackedWidget;
-    m_hint = new QLabel(tr("Nothing selected.\n\nSelect a transmitter, a UAV or a target in the Scenario "
-                           "tree or on the map to edit its properties."));
+    m_hint = new QLabel(tr("Nothing selected.\n\nSelect a transmitter, a UAV, a target or a zone in the "
+                           "Scenario tree or on the map to edit its properties."));
     m_hint->setObjectName(QStringLiteral("propertyHint"));
     m_multi = new QLabel;
     m_multi->setObjectName(QStringLiteral("propertyMulti"));
@@ -65,7 +70,9 @@ PropertyEditor::PropertyEditor(ScenarioDocument *document, QWidget *parent)
     m_targetPage = panels::buildTargetPage(m_targetBinder, [this](Scenario &s) { return target(s); });
     m_pages->addWidget(m_transmitterPage);
     m_pages->addWidget(m_receiverPage);
+    m_zonePage = panels::buildZonePage(m_zoneBinder, [this](Scenario &s) { return zone(s); });
     m_pages->addWidget(m_targetPage);
+    m_pages->addWidget(m_zonePage);
     layout->addWidget(m_pages, 1);
     layout->addWidget(m_message);
 
@@ -95,6 +102,17 @@ Target *PropertyEditor::target(Scenario &s) const
     return &s.targets[m_entity->index];
 }
 
+Zone *PropertyEditor::zone(Scenario &s) const
+{
+    if (!m_entity)
+        return nullptr;
+    if (m_entity->kind == EntityKind::NoFlyZone && m_entity->index < int(s.airspace.noFly.size()))
+        return &s.airspace.noFly[static_cast<std::size_t>(m_entity->index)];
+    if (m_entity->kind == EntityKind::KeepIn && s.airspace.keepIn)
+        return &*s.airspace.keepIn;
+    return nullptr;
+}
+
 void PropertyEditor::refresh()
 {
     const QList<EntityRef> &selection = m_document->selection();
@@ -111,7 +129,7 @@ void PropertyEditor::refresh()
             m_pages->setCurrentWidget(m_hint);
             return;
         }
-        int counts[3] = {0, 0, 0};
+        int counts[5] = {0, 0, 0, 0, 0}; // by EntityKind
         QStringList names;
         for (const EntityRef &e : selection) {
             ++counts[static_cast<int>(e.kind)];
@@ -126,6 +144,10 @@ void PropertyEditor::refresh()
             parts << counted(n, tr("1 UAV receiver"), tr("%1 UAV receivers"));
         if (const int n = counts[static_cast<int>(EntityKind::Target)])
             parts << counted(n, tr("1 target"), tr("%1 targets"));
+        if (const int n = counts[static_cast<int>(EntityKind::NoFlyZone)])
+            parts << counted(n, tr("1 no-fly zone"), tr("%1 no-fly zones"));
+        if (counts[static_cast<int>(EntityKind::KeepIn)])
+            parts << tr("the keep-in area");
         m_title->setText(tr("<b>%1 items selected</b>").arg(selection.size()));
         m_multi->setText(tr("%1: %2.\n\nSelect a single item to edit its properties. On the map, the "
                             "selected items can be moved together.")
@@ -149,6 +171,11 @@ void PropertyEditor::refresh()
     case EntityKind::Target:
         m_pages->setCurrentWidget(m_targetPage);
         m_targetBinder->refresh(subjectChanged);
+        break;
+    case EntityKind::NoFlyZone:
+    case EntityKind::KeepIn:
+        m_pages->setCurrentWidget(m_zonePage);
+        m_zoneBinder->refresh(subjectChanged);
         break;
     }
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Edits the selected transmitter, UAV receiver or target: every field of FORMATS.md, with units
+// Edits the selected transmitter, UAV receiver, target or zone: every field of FORMATS.md, with units
 // and ranges. Each change is validated (validateScenario) on an edited copy of the scenario and
 // becomes one undo step ("Set speed of UAV 1"); a refused value stays in its field, highlighted,
 // with the reason under the form, and the document is unchanged. Changes from the document (undo,
@@ -34,6 +34,7 @@ private:
     Transmitter *transmitter(Scenario &s) const;
     Receiver *receiver(Scenario &s) const;
     Target *target(Scenario &s) const;
+    Zone *zone(Scenario &s) const;
 
     ScenarioDocument *m_document;
     QLabel *m_title = nullptr;
@@ -43,10 +44,12 @@ private:
     QWidget *m_transmitterPage = nullptr;
     QWidget *m_receiverPage = nullptr;
     QWidget *m_targetPage = nullptr;
+    QWidget *m_zonePage = nullptr;
     panels::ValidationMessage *m_message = nullptr;
     panels::ScenarioBinder *m_transmitterBinder = nullptr;
     panels::ScenarioBinder *m_receiverBinder = nullptr;
     panels::ScenarioBinder *m_targetBinder = nullptr;
+    panels::ScenarioBinder *m_zoneBinder = nullptr;
     std::optional<EntityRef> m_entity;
 };
 

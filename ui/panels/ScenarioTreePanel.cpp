@@ -27,7 +27,9 @@ constexpr int kKindRole = Qt::UserRole;
 constexpr int kIndexRole = Qt::UserRole + 1;
 constexpr int kIsEntityRole = Qt::UserRole + 2;
 
+// The platforms' groups, in tree order; the Airspace group (the zones) comes after them.
 constexpr std::array<EntityKind, 3> kKinds{EntityKind::Transmitter, EntityKind::Receiver, EntityKind::Target};
+constexpr int kAirspaceGroup = -1; // the Airspace group's kKindRole
 
 QString groupTitle(EntityKind kind, int count)
 {
@@ -36,6 +38,9 @@ QString groupTitle(EntityKind kind, int count)
         return ScenarioTreePanel::tr("Transmitters (%1)").arg(count);
     case EntityKind::Receiver:
         return ScenarioTreePanel::tr("Receivers (%1)").arg(count);
+    case EntityKind::NoFlyZone:
+    case EntityKind::KeepIn:
+        return ScenarioTreePanel::tr("Airspace (%1)").arg(count);
     case EntityKind::Target:
         break;
     }
@@ -49,16 +54,52 @@ QString kindNoun(EntityKind kind)
         return ScenarioTreePanel::tr("transmitter");
     case EntityKind::Receiver:
         return ScenarioTreePanel::tr("UAV receiver");
+    case EntityKind::NoFlyZone:
+        return ScenarioTreePanel::tr("no-fly zone");
+    case EntityKind::KeepIn:
+        return ScenarioTreePanel::tr("keep-in area");
     case EntityKind::Target:
         break;
     }
     return ScenarioTreePanel::tr("target");
 }
 
+// A zone as the map draws it, small: a tinted, hatched red square for a no-fly zone, a dashed
+// green outline for the keep-in area.
+QIcon zoneIcon(EntityKind kind)
+{
+    QPixmap pixmap(16, 16);
+    pixmap.fill(Qt::transparent);
+    QPainter p(&pixmap);
+    p.setRenderHint(QPainter::Antialiasing);
+    const QRectF square(2.5, 2.5, 11, 11);
+    if (kind == EntityKind::KeepIn) {
+        QPen dashed(map::style::keepIn(), 1.6, Qt::CustomDashLine);
+        dashed.setDashPattern({2.0, 1.2});
+        p.setPen(dashed);
+        p.drawRect(square);
+        return QIcon(pixmap);
+    }
+    p.setPen(Qt::NoPen);
+    p.setBrush(map::style::noFlyTint());
+    p.drawRect(square);
+    p.setClipRect(square);
+    p.setPen(QPen(map::style::noFlyHatch(), 1.0));
+    for (double c = 0.0; c < 32.0; c += 4.0)
+        p.drawLine(QPointF(c - 16.0, 16.0), QPointF(c, 0.0));
+    p.setClipping(false);
+    p.setPen(QPen(map::style::noFly(), 1.2));
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(square);
+    return QIcon(pixmap);
+}
+
 // The map's colours (map/MapStyle.h) on a small symbol: a triangle for a transmitter, a disc
 // for a UAV, a diamond for a target; a static receiver is drawn hollow.
 QIcon entityIcon(EntityKind kind, int index, bool hollow)
 {
+    if (isZone(kind))
+        return zoneIcon(kind);
     const int size = 16;
     QPixmap pixmap(size, size);
     pixmap.fill(Qt::transparent);
@@ -87,6 +128,9 @@ QIcon entityIcon(EntityKind kind, int index, bool hollow)
         path.lineTo(1.5, 8);
         path.closeSubpath();
         break;
+    case EntityKind::NoFlyZone:
+    case EntityKind::KeepIn:
+        break; // zoneIcon
     }
     p.drawPath(path);
     return QIcon(pixmap);
@@ -95,6 +139,19 @@ QIcon entityIcon(EntityKind kind, int index, bool hollow)
 QString kilometres(double metres)
 {
     return QString::number(metres / 1000.0, 'f', 2);
+}
+
+QString zoneToolTip(const Zone &zone, EntityKind kind)
+{
+    const QString name = QString::fromStdString(zone.name);
+    const Vec2 c = zoneCentre(zone);
+    if (zone.circle)
+        return ScenarioTreePanel::tr("%1, %2: a circle of radius %3 km around (%4, %5) km")
+            .arg(name, kindNoun(kind), kilometres(zone.circle->radiusM), kilometres(c.x()), kilometres(c.y()));
+    return ScenarioTreePanel::tr("%1, %2: a polygon of %3 vertices around (%4, %5) km")
+        .arg(name, kindNoun(kind))
+        .arg(zone.polygonM.size())
+        .arg(kilometres(c.x()), kilometres(c.y()));
 }
 
 } // namespace
@@ -115,7 +172,7 @@ ScenarioTreePanel::ScenarioTreePanel(ScenarioDocument *document, QWidget *parent
     m_tree->setUniformRowHeights(true);
     m_tree->setContextMenuPolicy(Qt::CustomContextMenu);
     m_tree->setExpandsOnDoubleClick(true);
-    m_tree->setToolTip(tr("The scenario's transmitters, UAV receivers and targets. Select to edit "
+    m_tree->setToolTip(tr("The scenario's transmitters, UAV receivers, targets and airspace. Select to edit "
                           "them in Properties (Ctrl/Shift for several); double-click to centre the map."));
     layout->addWidget(m_tree, 1);
 
@@ -129,6 +186,16 @@ ScenarioTreePanel::ScenarioTreePanel(ScenarioDocument *document, QWidget *parent
         group->setFont(0, bold);
         group->setExpanded(true);
     }
+    auto *airspace = new QTreeWidgetItem(m_tree);
+    airspace->setFlags(Qt::ItemIsEnabled);
+    airspace->setData(0, kKindRole, kAirspaceGroup);
+    airspace->setData(0, kIsEntityRole, false);
+    QFont bold = airspace->font(0);
+    bold.setBold(true);
+    airspace->setFont(0, bold);
+    airspace->setToolTip(0, tr("No-fly zones the UAVs stay out of, and the keep-in area they stay inside. Draw "
+                               "them with the map's No-fly and Keep-in tools."));
+    airspace->setExpanded(true);
 
     auto *buttons = new QHBoxLayout;
     buttons->setSpacing(4);
@@ -170,8 +237,7 @@ ScenarioTreePanel::ScenarioTreePanel(ScenarioDocument *document, QWidget *parent
     connect(m_tree, &QTreeWidget::itemSelectionChanged, this, &ScenarioTreePanel::selectionChangedInTree);
     connect(m_tree, &QTreeWidget::itemDoubleClicked, this, [this](QTreeWidgetItem *item) {
         if (item && item->data(0, kIsEntityRole).toBool())
-            emit entityActivated(
-                {static_cast<EntityKind>(item->data(0, kKindRole).toInt()), item->data(0, kIndexRole).toInt()});
+            emit entityActivated(refOf(item));
     });
     connect(m_tree, &QTreeWidget::customContextMenuRequested, this, &ScenarioTreePanel::showContextMenu);
     connect(m_document, &ScenarioDocument::scenarioChanged, this, &ScenarioTreePanel::rebuild);
@@ -182,8 +248,9 @@ ScenarioTreePanel::ScenarioTreePanel(ScenarioDocument *document, QWidget *parent
 
 QTreeWidgetItem *ScenarioTreePanel::groupItem(EntityKind kind) const
 {
+    const int role = isZone(kind) ? kAirspaceGroup : static_cast<int>(kind);
     for (int i = 0; i < m_tree->topLevelItemCount(); ++i)
-        if (m_tree->topLevelItem(i)->data(0, kKindRole).toInt() == static_cast<int>(kind))
+        if (m_tree->topLevelItem(i)->data(0, kKindRole).toInt() == role)
             return m_tree->topLevelItem(i);
     return nullptr;
 }
@@ -191,7 +258,63 @@ QTreeWidgetItem *ScenarioTreePanel::groupItem(EntityKind kind) const
 QTreeWidgetItem *ScenarioTreePanel::entityItem(const EntityRef &entity) const
 {
     QTreeWidgetItem *group = groupItem(entity.kind);
-    return group && entity.index >= 0 && entity.index < group->childCount() ? group->child(entity.index) : nullptr;
+    if (!group)
+        return nullptr;
+    for (int i = 0; i < group->childCount(); ++i) {
+        QTreeWidgetItem *item = group->child(i);
+        if (item->data(0, kIsEntityRole).toBool() && refOf(item) == entity)
+            return item;
+    }
+    return nullptr;
+}
+
+EntityRef ScenarioTreePanel::refOf(const QTreeWidgetItem *item)
+{
+    return {static_cast<EntityKind>(item->data(0, kKindRole).toInt()), item->data(0, kIndexRole).toInt()};
+}
+
+void ScenarioTreePanel::rebuildAirspace()
+{
+    const Airspace &airspace = m_document->scenario().airspace;
+    QList<EntityRef> zones;
+    for (int i = 0; i < static_cast<int>(airspace.noFly.size()); ++i)
+        zones.push_back({EntityKind::NoFlyZone, i});
+    if (airspace.keepIn)
+        zones.push_back({EntityKind::KeepIn, 0});
+    QTreeWidgetItem *group = groupItem(EntityKind::NoFlyZone);
+    group->setText(0, groupTitle(EntityKind::NoFlyZone, static_cast<int>(zones.size())));
+    // With no zone, one greyed line says how to make one (the group would look broken empty).
+    const int rows = std::max(1, static_cast<int>(zones.size()));
+    while (group->childCount() > rows)
+        delete group->takeChild(group->childCount() - 1);
+    while (group->childCount() < rows)
+        new QTreeWidgetItem(group);
+    if (zones.isEmpty()) {
+        QTreeWidgetItem *hint = group->child(0);
+        hint->setFlags(Qt::NoItemFlags);
+        hint->setData(0, kIsEntityRole, false);
+        hint->setIcon(0, QIcon());
+        hint->setText(0, tr("none: draw with the map's No-fly and Keep-in tools"));
+        hint->setToolTip(0, group->toolTip(0));
+        return;
+    }
+    for (int row = 0; row < rows; ++row) {
+        QTreeWidgetItem *item = group->child(row);
+        const EntityRef ref = zones[row];
+        const bool kindChanged =
+            item->data(0, kKindRole).toInt() != static_cast<int>(ref.kind) || !item->data(0, kIsEntityRole).toBool();
+        item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+        item->setData(0, kKindRole, static_cast<int>(ref.kind));
+        item->setData(0, kIndexRole, ref.index);
+        item->setData(0, kIsEntityRole, true);
+        const Zone &zone = *m_document->zoneOf(ref);
+        const QString name = QString::fromStdString(zone.name);
+        if (item->text(0) != name)
+            item->setText(0, name);
+        item->setToolTip(0, zoneToolTip(zone, ref.kind));
+        if (kindChanged || item->icon(0).isNull())
+            item->setIcon(0, entityIcon(ref.kind, ref.index, false));
+    }
 }
 
 void ScenarioTreePanel::rebuild()
@@ -234,6 +357,7 @@ void ScenarioTreePanel::rebuild()
             }
         }
     }
+    rebuildAirspace();
     applyDocumentSelection();
 }
 
@@ -270,11 +394,11 @@ void ScenarioTreePanel::selectionChangedInTree()
     if (m_syncing)
         return;
     QList<EntityRef> selection; // in tree order (kind, then index), whatever the click order
-    for (EntityKind kind : kKinds) {
-        QTreeWidgetItem *group = groupItem(kind);
+    for (int g = 0; g < m_tree->topLevelItemCount(); ++g) {
+        const QTreeWidgetItem *group = m_tree->topLevelItem(g);
         for (int i = 0; i < group->childCount(); ++i)
-            if (group->child(i)->isSelected())
-                selection.push_back({kind, i});
+            if (group->child(i)->isSelected() && group->child(i)->data(0, kIsEntityRole).toBool())
+                selection.push_back(refOf(group->child(i)));
     }
     m_note->hide();
     const QScopedValueRollback guard(m_syncing, true);
@@ -361,6 +485,13 @@ void ScenarioTreePanel::addEntity(EntityKind kind)
     case EntityKind::Target:
         s.targets.push_back(placed(Target{}));
         break;
+    case EntityKind::NoFlyZone:
+    case EntityKind::KeepIn: {
+        Zone zone; // as addEntity makes it
+        zone.circle = ZoneCircle{position, 5000.0};
+        s = m_document->withZoneAdded(kind, zone, nullptr);
+        break;
+    }
     }
     if (const QStringList errors = panels::newValidationErrors(m_document->scenario(), s); !errors.isEmpty()) {
         showNote(tr("Cannot add a %1: %2").arg(kindNoun(kind), errors.join(QLatin1Char(' '))));
@@ -394,8 +525,7 @@ void ScenarioTreePanel::showContextMenu(const QPoint &position)
     QTreeWidgetItem *item = m_tree->itemAt(position);
     QMenu menu(this);
     if (item && item->data(0, kIsEntityRole).toBool()) {
-        const EntityRef ref{static_cast<EntityKind>(item->data(0, kKindRole).toInt()),
-                            item->data(0, kIndexRole).toInt()};
+        const EntityRef ref = refOf(item);
         if (!m_document->selection().contains(ref))
             m_document->setSelection({ref});
         menu.addAction(tr("Center on map"), this, [this, ref] { emit entityActivated(ref); });

@@ -1,7 +1,8 @@
 #pragma once
-// The scenario's entities as a tree: Transmitters, Receivers (UAVs) and Targets, by name. The
-// tree's selection is the document's selection (both ways, multi-selection allowed); Add and
-// Delete (buttons, context menu, the Delete key) go through the document's undo stack.
+// The scenario's entities as a tree: Transmitters, Receivers (UAVs), Targets and the Airspace (the
+// no-fly zones, then the keep-in area), by name. The tree's selection is the document's selection (both ways,
+// multi-selection allowed); Add and Delete (buttons, context menu, the Delete key) go through the document's undo
+// stack.
 #include "ScenarioDocument.h"
 
 #include <QWidget>
@@ -36,6 +37,8 @@ signals:
 
 private:
     void rebuild();
+    void rebuildAirspace();
+    static EntityRef refOf(const QTreeWidgetItem *item);
     void syncSelectionFromDocument();
     void applyDocumentSelection();
     void selectionChangedInTree();

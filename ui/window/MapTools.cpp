@@ -30,12 +30,54 @@ MapTools::MapTools(MapScene *scene, MapView *view, QObject *parent)
     m_transmitterTool = tool(tr("+ Transmitter"), QStringLiteral("T"), MapScene::Tool::PlaceTransmitter, tr("Click on the map to place a transmitter"));
     m_receiverTool = tool(tr("+ UAV"), QStringLiteral("U"), MapScene::Tool::PlaceReceiver, tr("Click on the map to place a UAV receiver"));
     m_targetTool = tool(tr("+ Target"), QStringLiteral("G"), MapScene::Tool::PlaceTarget, tr("Click on the map to place a target"));
+    // The menu says what each draws; the toolbar, short of room, shows a symbol.
+    auto zoneTool = [&tool](const QString &text, const QString &iconText, const QString &key, MapScene::Tool t,
+                            const QString &tip) {
+        QAction *a = tool(text, key, t, tip);
+        a->setIconText(iconText);
+        return a;
+    };
+    m_noFlyCircleTool =
+        zoneTool(tr("Draw No-fly Circle"), tr("No-fly \u25cb"), QStringLiteral("C"), MapScene::Tool::DrawNoFlyCircle,
+                 tr("Draw a no-fly circle: press at its centre, drag to its edge"));
+    m_noFlyPolygonTool =
+        zoneTool(tr("Draw No-fly Polygon"), tr("No-fly \u2b20"), QStringLiteral("P"), MapScene::Tool::DrawNoFlyPolygon,
+                 tr("Draw a no-fly polygon: click its vertices; double-click or Enter closes it, "
+                    "Backspace forgets the last vertex, Esc cancels"));
+    m_keepInCircleTool =
+        zoneTool(tr("Draw Keep-in Circle"), tr("Keep-in \u25cb"), QStringLiteral("K"), MapScene::Tool::DrawKeepInCircle,
+                 tr("Draw the keep-in area as a circle (it replaces the one there, if any)"));
+    m_keepInPolygonTool = zoneTool(tr("Draw Keep-in Polygon"), tr("Keep-in \u2b20"), QStringLiteral("Shift+K"),
+                                   MapScene::Tool::DrawKeepInPolygon,
+                                   tr("Draw the keep-in area as a polygon (it replaces the one there, if any)"));
     m_selectTool->setChecked(true);
     connect(m_scene, &MapScene::toolChanged, this, [this](MapScene::Tool t) {
-        QAction *a = t == MapScene::Tool::Select ? m_selectTool
-            : t == MapScene::Tool::PlaceTransmitter ? m_transmitterTool
-            : t == MapScene::Tool::PlaceReceiver    ? m_receiverTool
-                                                    : m_targetTool;
+        QAction *a = m_selectTool;
+        switch (t) {
+        case MapScene::Tool::Select:
+            break;
+        case MapScene::Tool::PlaceTransmitter:
+            a = m_transmitterTool;
+            break;
+        case MapScene::Tool::PlaceReceiver:
+            a = m_receiverTool;
+            break;
+        case MapScene::Tool::PlaceTarget:
+            a = m_targetTool;
+            break;
+        case MapScene::Tool::DrawNoFlyCircle:
+            a = m_noFlyCircleTool;
+            break;
+        case MapScene::Tool::DrawNoFlyPolygon:
+            a = m_noFlyPolygonTool;
+            break;
+        case MapScene::Tool::DrawKeepInCircle:
+            a = m_keepInCircleTool;
+            break;
+        case MapScene::Tool::DrawKeepInPolygon:
+            a = m_keepInPolygonTool;
+            break;
+        }
         a->setChecked(true);
     });
 
@@ -58,6 +100,8 @@ void MapTools::addTo(QToolBar *bar)
 {
     bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
     bar->addActions(toolActions());
+    bar->addSeparator();
+    bar->addActions(zoneToolActions());
     bar->addSeparator();
     bar->addAction(m_fitAction);
     bar->addWidget(new QLabel(tr("  Ellipse ")));

@@ -1,6 +1,7 @@
 #pragma once
-// The main window's map tools: the edit modes (select, place a transmitter, a UAV, a target), Fit
-// All, following the run, the range ellipses and the size of the covariance ellipse.
+// The main window's map tools: the edit modes (select, place a transmitter, a UAV, a target, draw
+// a no-fly zone or the keep-in area as a circle or a polygon), Fit All, following the run, the
+// range ellipses and the size of the covariance ellipse.
 #include <QList>
 #include <QObject>
 
@@ -23,6 +24,10 @@ public:
     MapTools(MapScene *scene, MapView *view, QObject *parent = nullptr);
 
     QList<QAction *> toolActions() const { return {m_selectTool, m_transmitterTool, m_receiverTool, m_targetTool}; }
+    QList<QAction *> zoneToolActions() const
+    {
+        return {m_noFlyCircleTool, m_noFlyPolygonTool, m_keepInCircleTool, m_keepInPolygonTool};
+    }
     QAction *fitAction() const { return m_fitAction; }
     QAction *followAction() const { return m_followAction; }
     QAction *rangeEllipsesAction() const { return m_rangeEllipsesAction; }
@@ -39,6 +44,10 @@ private:
     QAction *m_transmitterTool = nullptr;
     QAction *m_receiverTool = nullptr;
     QAction *m_targetTool = nullptr;
+    QAction *m_noFlyCircleTool = nullptr;
+    QAction *m_noFlyPolygonTool = nullptr;
+    QAction *m_keepInCircleTool = nullptr;
+    QAction *m_keepInPolygonTool = nullptr;
     QAction *m_fitAction = nullptr;
     QAction *m_followAction = nullptr;
     QAction *m_rangeEllipsesAction = nullptr;

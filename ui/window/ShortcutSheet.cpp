@@ -60,6 +60,9 @@ QString shortcutSheetHtml(const QMainWindow *window)
     html += row(tr("Drag the heading arrow"), tr("Set the heading; with Shift, the speed too"));
     html += row(tr("Shift-drag on the empty map"), tr("Select several"));
     html += row(tr("Delete"), tr("Delete the selection"));
+    html += row(tr("Drawing a polygon: double-click, Enter"), tr("Close it"));
+    html += row(tr("Drawing a polygon: Backspace"), tr("Forget the last vertex"));
+    html += row(tr("Esc"), tr("Cancel the zone being drawn; back to Select"));
     html += row(tr("Ctrl+Z in a field"), tr("Commit the field, then undo"));
     return html + QStringLiteral("</table>");
 }
