@@ -115,7 +115,7 @@ void TestUiPanels::treeListsEntitiesInThreeGroups()
     ScenarioTreePanel panel(m_document.get());
     auto *tree = field<QTreeWidget>(&panel, "scenarioTree");
     QVERIFY(tree);
-    QCOMPARE(tree->topLevelItemCount(), 3);
+    QCOMPARE(tree->topLevelItemCount(), 4); // and the Airspace
     QCOMPARE(tree->topLevelItem(0)->text(0), QStringLiteral("Transmitters (1)"));
     QCOMPARE(tree->topLevelItem(1)->text(0), QStringLiteral("Receivers (2)"));
     QCOMPARE(tree->topLevelItem(2)->text(0), QStringLiteral("Targets (1)"));
