@@ -24,15 +24,22 @@ constexpr double kLabelPadY = 1.0;
 constexpr double kKeepInLabelGapPx = 5.0; // below the keep-in area's top
 constexpr int kDragThresholdPx = 3;
 
-// The keep-in label's anchor: the zone's northernmost point (the label hangs below it, inside).
+// The keep-in label's anchor: the circle's northernmost point, or the midpoint of the polygon's
+// highest edge (a rectangle's top edge, not its corner), the label hanging below it, inside.
 Vec2 topOf(const Zone &zone)
 {
     if (zone.circle)
         return zone.circle->centreM + Vec2(0.0, zone.circle->radiusM);
-    if (zone.polygonM.empty())
+    const std::vector<Vec2> &v = zone.polygonM;
+    if (v.empty())
         return Vec2::Zero();
-    return *std::max_element(zone.polygonM.begin(), zone.polygonM.end(),
-                             [](const Vec2 &a, const Vec2 &b) { return a.y() < b.y(); });
+    Vec2 best = v.front();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const Vec2 mid = (v[i] + v[(i + 1) % v.size()]) / 2.0;
+        if (mid.y() > best.y() || i == 0)
+            best = mid;
+    }
+    return best;
 }
 
 QFont zoneLabelFont()
