@@ -10,6 +10,7 @@
 
 #include <QPointF>
 
+#include <algorithm>
 #include <cmath>
 
 namespace msts::ui::map {
@@ -35,6 +36,22 @@ inline double headingDegOf(const QPointF &sceneDirectionVector)
 inline double headingDegOf(const Vec2 &eastNorthVelocity)
 {
     return headingDegForOutput(std::atan2(eastNorthVelocity.y(), eastNorthVelocity.x()));
+}
+
+// Clicked positions and lengths rounded to a power of ten no coarser than one pixel: clean
+// numbers in the scenario file, still within a pixel of the click.
+inline double pixelRoundingStepM(double metresPerPixel)
+{
+    return std::pow(10.0, std::floor(std::log10(std::max(metresPerPixel, 1e-3))));
+}
+inline double roundToPixel(double metres, double metresPerPixel)
+{
+    const double step = pixelRoundingStepM(metresPerPixel);
+    return std::round(metres / step) * step;
+}
+inline Vec2 roundToPixel(const Vec2 &positionM, double metresPerPixel)
+{
+    return {roundToPixel(positionM.x(), metresPerPixel), roundToPixel(positionM.y(), metresPerPixel)};
 }
 
 } // namespace msts::ui::map

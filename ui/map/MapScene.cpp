@@ -1,5 +1,6 @@
 #include "MapScene.h"
 
+#include "AirspaceItems.h"
 #include "HeadingHandle.h"
 #include "MapCoordinates.h"
 #include "PlannedPaths.h"
@@ -38,14 +39,6 @@ double metresPerPixelOf(const QWidget *viewport)
     return 1.0 / view->transform().m11();
 }
 
-// Rounds a clicked position to a power of ten no coarser than one pixel: clean numbers in the
-// scenario file, still within a pixel of the click.
-Vec2 roundToPixel(const Vec2 &positionM, double metresPerPixel)
-{
-    const double step = std::pow(10.0, std::floor(std::log10(std::max(metresPerPixel, 1e-3))));
-    return {std::round(positionM.x() / step) * step, std::round(positionM.y() / step) * step};
-}
-
 EntityKind kindOf(MapScene::Tool tool)
 {
     switch (tool) {
@@ -73,16 +66,17 @@ bool drawsCircle(MapScene::Tool tool)
     return tool == MapScene::Tool::DrawNoFlyCircle || tool == MapScene::Tool::DrawKeepInCircle;
 }
 
-// Vertices closer than this to the previous one are a second click on it (a slow double-click).
-constexpr double kMinVertexSpacingPx = 3.0;
-// A circle pressed and released within this many pixels was a click, not a radius.
-constexpr double kMinCircleRadiusPx = 3.0;
+map::DrawShape drawShape(MapScene::Tool tool)
+{
+    return drawsCircle(tool) ? map::DrawShape::Circle : map::DrawShape::Polygon;
+}
 
 } // namespace
 
 MapScene::MapScene(ScenarioDocument *document, QObject *parent)
     : QGraphicsScene(parent), m_document(document), m_overlay(std::make_unique<map::TrackOverlay>(this)),
-      m_plannedPaths(std::make_unique<map::PlannedPaths>(this)), m_drawing(std::make_unique<map::ZoneDrawing>(this))
+      m_plannedPaths(std::make_unique<map::PlannedPaths>(this)),
+      m_airspace(std::make_unique<map::AirspaceItems>(this, this)), m_drawing(std::make_unique<map::ZoneDrawing>(this))
 {
     setSceneRect(-kSceneHalfExtentM, -kSceneHalfExtentM, 2 * kSceneHalfExtentM, 2 * kSceneHalfExtentM);
     // Few items, many of them changing every frame during a run: no BSP index.
@@ -113,12 +107,7 @@ void MapScene::setTool(Tool tool)
     emit toolChanged(tool);
 }
 
-void MapScene::setMetresPerPixel(double metresPerPixel)
-{
-    m_metresPerPixel = metresPerPixel;
-    for (map::ZoneItem *item : zoneItems())
-        item->setMetresPerPixel(metresPerPixel);
-}
+void MapScene::setMetresPerPixel(double metresPerPixel) { m_airspace->setMetresPerPixel(metresPerPixel); }
 
 // --- Items ---
 
@@ -152,52 +141,9 @@ PlatformItem *MapScene::platformItem(const EntityRef &entity) const
     return entity.index >= 0 && entity.index < static_cast<int>(items.size()) ? items[entity.index] : nullptr;
 }
 
-map::ZoneItem *MapScene::zoneItem(const EntityRef &zone) const
-{
-    if (zone.kind == EntityKind::KeepIn)
-        return zone.index == 0 ? m_keepIn : nullptr;
-    if (zone.kind == EntityKind::NoFlyZone && zone.index >= 0 && zone.index < static_cast<int>(m_noFlyZones.size()))
-        return m_noFlyZones[static_cast<std::size_t>(zone.index)];
-    return nullptr;
-}
+map::ZoneItem *MapScene::zoneItem(const EntityRef &zone) const { return m_airspace->item(zone); }
 
-std::vector<map::ZoneItem *> MapScene::zoneItems() const
-{
-    std::vector<map::ZoneItem *> items = m_noFlyZones;
-    if (m_keepIn)
-        items.push_back(m_keepIn);
-    return items;
-}
-
-void MapScene::syncZoneItems()
-{
-    const Airspace &airspace = m_document->scenario().airspace;
-    auto make = [this](const EntityRef &ref) {
-        auto *item = new map::ZoneItem(ref);
-        item->setEditor(this);
-        item->setMetresPerPixel(m_metresPerPixel);
-        item->setPixelScale(m_pixelScale);
-        addItem(item);
-        return item;
-    };
-    // Reused by index, as the platforms.
-    while (m_noFlyZones.size() > airspace.noFly.size()) {
-        delete m_noFlyZones.back();
-        m_noFlyZones.pop_back();
-    }
-    while (m_noFlyZones.size() < airspace.noFly.size())
-        m_noFlyZones.push_back(make({EntityKind::NoFlyZone, static_cast<int>(m_noFlyZones.size())}));
-    for (std::size_t i = 0; i < airspace.noFly.size(); ++i)
-        m_noFlyZones[i]->setZone(airspace.noFly[i]);
-    if (!airspace.keepIn && m_keepIn) {
-        delete m_keepIn;
-        m_keepIn = nullptr;
-    } else if (airspace.keepIn) {
-        if (!m_keepIn)
-            m_keepIn = make({EntityKind::KeepIn, 0});
-        m_keepIn->setZone(*airspace.keepIn);
-    }
-}
+std::vector<map::ZoneItem *> MapScene::zoneItems() const { return m_airspace->items(); }
 
 void MapScene::syncItems()
 {
@@ -225,7 +171,7 @@ void MapScene::syncItems()
     resize(m_transmitters, s.transmitters.size(), [](int i) { return new map::TransmitterItem(i); });
     resize(m_receivers, s.receivers.size(), [](int i) { return new map::ReceiverItem(i); });
     resize(m_targets, s.targets.size(), [](int i) { return new map::TargetItem(i); });
-    syncZoneItems();
+    m_airspace->sync(s.airspace);
     m_syncingSelection = false;
     updateEditableState();
     updatePlatformDisplays();
@@ -326,10 +272,8 @@ QRectF MapScene::contentBounds() const
             const QRectF point(item->pos() - QPointF(0.5, 0.5), QSizeF(1.0, 1.0));
             r = r.isNull() ? point : r.united(point);
         }
-    for (const map::ZoneItem *item : zoneItems()) {
-        const QRectF zone = map::zonePath(item->zone()).boundingRect();
-        r = r.isNull() ? zone : r.united(zone);
-    }
+    if (const QRectF zones = m_airspace->bounds(); !zones.isNull())
+        r = r.isNull() ? zones : r.united(zones);
     return r;
 }
 
@@ -397,7 +341,7 @@ void MapScene::placeAt(EntityKind kind, const QPointF &scenePos, double metresPe
 {
     if (!m_document)
         return;
-    m_document->addEntity(kind, roundToPixel(map::toEastNorth(scenePos), metresPerPixel));
+    m_document->addEntity(kind, map::roundToPixel(map::toEastNorth(scenePos), metresPerPixel));
 }
 
 bool MapScene::commitEdit(const Scenario &edited, const QString &text, int mergeKey)
@@ -508,12 +452,6 @@ void MapScene::setHeadingOf(const QList<EntityRef> &entities, double headingDeg)
 
 bool MapScene::isDrawingZone() const { return m_drawing->isActive(); }
 
-void MapScene::afterZoneTool(bool keepTool)
-{
-    if (!keepTool)
-        setTool(Tool::Select);
-}
-
 bool MapScene::addDrawnZone(const Zone &shape)
 {
     if (!m_document)
@@ -530,84 +468,40 @@ bool MapScene::addDrawnZone(const Zone &shape)
     return true;
 }
 
+void MapScene::finishDrawStep(const map::DrawStep &step, bool keepTool)
+{
+    if (!step.message.isEmpty())
+        emit statusMessage(step.message);
+    // A refused zone (a polygon's edges cross, it covers a UAV) said why; a polygon stays drawn to
+    // be corrected.
+    if (!step.shape || !addDrawnZone(*step.shape))
+        return;
+    m_drawing->cancel();
+    if (!keepTool)
+        setTool(Tool::Select);
+}
+
 void MapScene::closeZoneDraft()
 {
-    if (m_tool != Tool::DrawNoFlyPolygon && m_tool != Tool::DrawKeepInPolygon)
-        return;
-    const std::optional<Zone> polygon = m_drawing->polygon();
-    if (!polygon) {
-        emit statusMessage(tr("A polygon needs at least 3 vertices: click %n more, or press Esc to cancel.", "",
-                              3 - m_drawing->vertexCount()));
-        return;
-    }
-    // A refused polygon (its edges cross, it covers a UAV) stays drawn to be corrected.
-    if (addDrawnZone(*polygon)) {
-        m_drawing->cancel();
-        afterZoneTool(false);
-    }
+    if (drawsZone(m_tool) && !drawsCircle(m_tool))
+        finishDrawStep(m_drawing->close(), false);
 }
 
 bool MapScene::removeLastDraftVertex() { return m_drawing->removeLastVertex(); }
-
-bool MapScene::drawPress(QGraphicsSceneMouseEvent *event)
-{
-    if (!drawsZone(m_tool) || event->button() != Qt::LeftButton)
-        return false;
-    const double mpp = metresPerPixelOf(event->widget());
-    const Vec2 at = roundToPixel(map::toEastNorth(event->scenePos()), mpp);
-    if (drawsCircle(m_tool))
-        m_drawing->startCircle(at);
-    else
-        m_drawing->addVertex(at, kMinVertexSpacingPx * mpp);
-    event->accept();
-    return true;
-}
-
-bool MapScene::drawMove(QGraphicsSceneMouseEvent *event)
-{
-    if (!drawsZone(m_tool))
-        return false;
-    const Vec2 at = map::toEastNorth(event->scenePos());
-    if (m_drawing->isDrawingCircle() && (event->buttons() & Qt::LeftButton)) {
-        m_drawing->dragCircle(at);
-        emit statusMessage(tr("Radius %1 km").arg(m_drawing->circleRadiusM() / 1000.0, 0, 'f', 2));
-    } else {
-        m_drawing->moveCursor(at);
-    }
-    event->accept();
-    return true;
-}
-
-bool MapScene::drawRelease(QGraphicsSceneMouseEvent *event)
-{
-    if (!drawsZone(m_tool) || event->button() != Qt::LeftButton)
-        return false;
-    event->accept();
-    if (!m_drawing->isDrawingCircle())
-        return true; // a polygon's vertex was added on the press
-    const double mpp = metresPerPixelOf(event->widget());
-    m_drawing->dragCircle(map::toEastNorth(event->scenePos()));
-    std::optional<Zone> circle = m_drawing->finishCircle();
-    if (!circle || circle->circle->radiusM < kMinCircleRadiusPx * mpp) {
-        emit statusMessage(tr("Press at the circle's centre and drag to its edge."));
-        return true;
-    }
-    // Clean numbers in the file, within a pixel of the drag, as a placed platform's position.
-    const double step = std::pow(10.0, std::floor(std::log10(std::max(mpp, 1e-3))));
-    circle->circle->radiusM = std::round(circle->circle->radiusM / step) * step;
-    if (addDrawnZone(*circle))
-        afterZoneTool(event->modifiers() & Qt::ShiftModifier);
-    return true;
-}
 
 // --- Mouse ---
 
 void MapScene::mousePressEvent(QGraphicsSceneMouseEvent *event)
 {
-    if (drawPress(event))
-        return;
-    if (drawsZone(m_tool)) { // another button in a draw tool: nothing to select or place
-        QGraphicsScene::mousePressEvent(event);
+    if (drawsZone(m_tool)) { // nothing to select or place; another button does what it does
+        if (event->button() == Qt::LeftButton) {
+            finishDrawStep(m_drawing->press(drawShape(m_tool), map::toEastNorth(event->scenePos()),
+                                            metresPerPixelOf(event->widget())),
+                           true);
+            event->accept();
+        } else {
+            QGraphicsScene::mousePressEvent(event);
+        }
         return;
     }
     if (m_tool != Tool::Select && event->button() == Qt::LeftButton) {
@@ -622,36 +516,32 @@ void MapScene::mousePressEvent(QGraphicsSceneMouseEvent *event)
 
 void MapScene::mouseMoveEvent(QGraphicsSceneMouseEvent *event)
 {
-    if (!drawMove(event))
+    if (!drawsZone(m_tool)) {
         QGraphicsScene::mouseMoveEvent(event);
+        return;
+    }
+    finishDrawStep(m_drawing->move(map::toEastNorth(event->scenePos()), event->buttons() & Qt::LeftButton), true);
+    event->accept();
 }
 
 void MapScene::mouseReleaseEvent(QGraphicsSceneMouseEvent *event)
 {
-    if (!drawRelease(event))
+    if (!drawsZone(m_tool) || event->button() != Qt::LeftButton) {
         QGraphicsScene::mouseReleaseEvent(event);
+        return;
+    }
+    finishDrawStep(
+        m_drawing->release(drawShape(m_tool), map::toEastNorth(event->scenePos()), metresPerPixelOf(event->widget())),
+        event->modifiers() & Qt::ShiftModifier);
+    event->accept();
 }
 
 void MapScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent *event)
 {
     if (drawsZone(m_tool) && event->button() == Qt::LeftButton) {
-        // A circle's second press starts it again. A polygon's last vertex is where the
-        // double-click is: its first press made it already, unless none came (a synthetic
-        // double-click), and addVertex ignores a second one there.
-        if (drawsCircle(m_tool)) {
-            drawPress(event);
-        } else {
-            const double mpp = metresPerPixelOf(event->widget());
-            m_drawing->addVertex(roundToPixel(map::toEastNorth(event->scenePos()), mpp), kMinVertexSpacingPx * mpp);
-            const bool keep = event->modifiers() & Qt::ShiftModifier;
-            const std::optional<Zone> polygon = m_drawing->polygon();
-            if (!polygon) {
-                closeZoneDraft(); // says what is missing
-            } else if (addDrawnZone(*polygon)) {
-                m_drawing->cancel();
-                afterZoneTool(keep);
-            }
-        }
+        finishDrawStep(m_drawing->doubleClick(drawShape(m_tool), map::toEastNorth(event->scenePos()),
+                                              metresPerPixelOf(event->widget())),
+                       event->modifiers() & Qt::ShiftModifier);
         event->accept();
         return;
     }
@@ -733,8 +623,7 @@ void MapScene::beginExport(double scale)
     for (auto *list : {&m_transmitters, &m_receivers, &m_targets})
         for (PlatformItem *item : *list)
             item->setTransform(t);
-    for (map::ZoneItem *item : zoneItems())
-        item->setPixelScale(scale);
+    m_airspace->setPixelScale(scale);
     m_overlay->setPixelScale(scale);
 }
 
@@ -745,8 +634,7 @@ void MapScene::endExport()
     for (auto *list : {&m_transmitters, &m_receivers, &m_targets})
         for (PlatformItem *item : *list)
             item->setTransform(QTransform());
-    for (map::ZoneItem *item : zoneItems())
-        item->setPixelScale(1.0);
+    m_airspace->setPixelScale(1.0);
     m_overlay->setPixelScale(1.0);
 }
 

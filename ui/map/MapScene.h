@@ -25,6 +25,8 @@ class RunHistory;
 namespace map {
 class PlannedPaths;
 class PlatformItem;
+class AirspaceItems;
+struct DrawStep;
 class TrackOverlay;
 class ZoneDrawing;
 class ZoneItem;
@@ -153,14 +155,10 @@ private:
     void updateRangeEllipses();
     void updatePlannedPaths();
     void placeAt(EntityKind kind, const QPointF &scenePos, double metresPerPixel);
-    void syncZoneItems();
-    // The draw tools' mouse: true when the event was theirs.
-    bool drawPress(QGraphicsSceneMouseEvent *event);
-    bool drawMove(QGraphicsSceneMouseEvent *event);
-    bool drawRelease(QGraphicsSceneMouseEvent *event);
-    // Adds the drawn zone as one undoable edit; false (said why) when the document refuses it.
+    // Says the step's words; adds its finished zone as one undoable edit (false, said why, when
+    // the document refuses it), and then returns to Select unless keepTool (Shift was held).
+    void finishDrawStep(const map::DrawStep &step, bool keepTool);
     bool addDrawnZone(const Zone &shape);
-    void afterZoneTool(bool keepTool); // back to Select unless Shift was held
     // Validates `edited` (the edits it adds to the document's errors) and pushes it; otherwise
     // says why in the status bar and leaves the document unchanged.
     bool commitEdit(const Scenario &edited, const QString &text, int mergeKey = ScenarioDocument::NoMerge);
@@ -182,12 +180,10 @@ private:
     std::vector<map::PlatformItem *> m_transmitters;
     std::vector<map::PlatformItem *> m_receivers;
     std::vector<map::PlatformItem *> m_targets;
-    std::vector<map::ZoneItem *> m_noFlyZones;
-    map::ZoneItem *m_keepIn = nullptr;
-    double m_metresPerPixel = 100.0;
 
     std::unique_ptr<map::TrackOverlay> m_overlay;
     std::unique_ptr<map::PlannedPaths> m_plannedPaths;
+    std::unique_ptr<map::AirspaceItems> m_airspace;
     std::unique_ptr<map::ZoneDrawing> m_drawing;
 };
 

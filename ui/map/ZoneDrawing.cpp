@@ -5,9 +5,16 @@
 
 #include <QGraphicsPathItem>
 #include <QGraphicsScene>
+#include <QObject>
 #include <QPen>
 
 namespace msts::ui::map {
+namespace {
+
+constexpr double kMinVertexSpacingPx = 3.0; // closer to the last vertex: the same click
+constexpr double kMinCircleRadiusPx = 3.0;  // a shorter drag was a click, not a radius
+
+} // namespace
 
 ZoneDrawing::ZoneDrawing(QGraphicsScene *scene) : m_scene(scene) {}
 
@@ -27,47 +34,76 @@ void ZoneDrawing::cancel()
     updateDraft();
 }
 
-void ZoneDrawing::startCircle(const Vec2 &centreM)
+DrawStep ZoneDrawing::press(DrawShape shape, const Vec2 &atM, double metresPerPixel)
 {
-    cancel();
-    m_circleCentre = centreM;
-    updateDraft();
-}
-
-void ZoneDrawing::dragCircle(const Vec2 &edgeM)
-{
-    if (!m_circleCentre)
-        return;
-    m_radiusM = (edgeM - *m_circleCentre).norm();
-    updateDraft();
-}
-
-std::optional<Zone> ZoneDrawing::finishCircle()
-{
-    std::optional<Zone> zone;
-    if (m_circleCentre) {
-        zone = Zone{};
-        zone->circle = ZoneCircle{*m_circleCentre, m_radiusM};
+    const Vec2 at = roundToPixel(atM, metresPerPixel);
+    if (shape == DrawShape::Circle) {
+        cancel();
+        m_circleCentre = at;
+    } else {
+        addVertex(at, metresPerPixel);
     }
-    cancel();
-    return zone;
+    updateDraft();
+    return {};
 }
 
-void ZoneDrawing::addVertex(const Vec2 &vertexM, double minSpacingM)
+DrawStep ZoneDrawing::move(const Vec2 &atM, bool leftButtonHeld)
 {
-    if (!m_vertices.empty() && (vertexM - m_vertices.back()).norm() < minSpacingM)
+    if (m_circleCentre && leftButtonHeld) {
+        m_radiusM = (atM - *m_circleCentre).norm();
+        updateDraft();
+        return {std::nullopt, QObject::tr("Radius %1 km").arg(m_radiusM / 1000.0, 0, 'f', 2)};
+    }
+    if (!m_vertices.empty()) {
+        m_cursor = atM;
+        updateDraft();
+    }
+    return {};
+}
+
+DrawStep ZoneDrawing::release(DrawShape shape, const Vec2 &atM, double metresPerPixel)
+{
+    if (shape != DrawShape::Circle || !m_circleCentre)
+        return {}; // a polygon's vertex was added on the press
+    const double radiusM = roundToPixel((atM - *m_circleCentre).norm(), metresPerPixel);
+    const Vec2 centre = *m_circleCentre;
+    cancel();
+    if (radiusM < kMinCircleRadiusPx * metresPerPixel)
+        return {std::nullopt, QObject::tr("Press at the circle's centre and drag to its edge.")};
+    Zone zone;
+    zone.circle = ZoneCircle{centre, radiusM};
+    return {zone, {}};
+}
+
+DrawStep ZoneDrawing::doubleClick(DrawShape shape, const Vec2 &atM, double metresPerPixel)
+{
+    // A circle's second press starts it again. A polygon's last vertex is where the double-click
+    // is: its first press made it already, unless none came (a synthetic double-click), and
+    // addVertex ignores a second one there.
+    if (shape == DrawShape::Circle)
+        return press(shape, atM, metresPerPixel);
+    addVertex(roundToPixel(atM, metresPerPixel), metresPerPixel);
+    updateDraft();
+    return close();
+}
+
+DrawStep ZoneDrawing::close() const
+{
+    if (m_vertices.size() < 3)
+        return {std::nullopt, QObject::tr("A polygon needs at least 3 vertices: click %n more, or press Esc to cancel.",
+                                          "", 3 - static_cast<int>(m_vertices.size()))};
+    Zone zone;
+    zone.polygonM = m_vertices;
+    return {zone, {}};
+}
+
+void ZoneDrawing::addVertex(const Vec2 &vertexM, double metresPerPixel)
+{
+    // A vertex on the last one is a second click on it (a slow double-click).
+    if (!m_vertices.empty() && (vertexM - m_vertices.back()).norm() < kMinVertexSpacingPx * metresPerPixel)
         return;
     m_vertices.push_back(vertexM);
     m_cursor = vertexM;
-    updateDraft();
-}
-
-void ZoneDrawing::moveCursor(const Vec2 &cursorM)
-{
-    if (m_vertices.empty())
-        return;
-    m_cursor = cursorM;
-    updateDraft();
 }
 
 bool ZoneDrawing::removeLastVertex()
@@ -77,15 +113,6 @@ bool ZoneDrawing::removeLastVertex()
     m_vertices.pop_back();
     updateDraft();
     return true;
-}
-
-std::optional<Zone> ZoneDrawing::polygon() const
-{
-    if (m_vertices.size() < 3)
-        return std::nullopt;
-    Zone zone;
-    zone.polygonM = m_vertices;
-    return zone;
 }
 
 void ZoneDrawing::updateDraft()
