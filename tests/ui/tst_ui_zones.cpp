@@ -3,6 +3,7 @@
 // in the scenario tree and in the property editor; the zones in an exported map. Every outcome is
 // read from the document's Scenario, and expected positions from the view's pixel -> plane
 // mapping. Runs offscreen.
+#include "MainWindow.h"
 #include "MapTestSupport.h"
 #include "MatrixCompare.h"
 
@@ -18,13 +19,18 @@
 #include "policy/PolicyRegistry.h"
 #include "scenario/ScenarioIo.h"
 
+#include <QAction>
 #include <QDoubleSpinBox>
 #include <QImage>
+#include <QMenu>
 #include <QPainter>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QTableWidget>
 #include <QTest>
+#include <QToolBar>
+#include <QToolButton>
 #include <QTreeWidget>
 
 #include <cmath>
@@ -87,6 +93,7 @@ class TestUiZones : public QObject {
     Q_OBJECT
 
 private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); } // no user settings read or written
     void circleToolMakesTheDraggedCircle();
     void polygonToolCloses_data();
     void polygonToolCloses();
@@ -104,6 +111,7 @@ private slots:
     void propertiesEditTheRadius();
     void propertiesEditAVertexAndAddOne();
     void exportedMapShowsTheZones();
+    void zoneToolsShareOneToolbarButton();
 };
 
 void TestUiZones::circleToolMakesTheDraggedCircle()
@@ -534,6 +542,36 @@ void TestUiZones::exportedMapShowsTheZones()
     // The radius handle of the selected circle is not drawn: its pixel is the zone's outline or tint.
     const QColor knob = pixel(Vec2(34000.0, 30000.0));
     QVERIFY2(knob != QColor(Qt::white), qPrintable(knob.name()));
+}
+
+// The four zone tools sit on one toolbar button showing the last one chosen (by its menu or its
+// shortcut), and the map toolbar still fits a 900 px window.
+void TestUiZones::zoneToolsShareOneToolbarButton()
+{
+    MainWindow window;
+    window.resize(900, 560);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QCoreApplication::processEvents();
+    auto *scene = window.findChild<MapScene *>();
+    auto *bar = window.findChild<QToolBar *>(QStringLiteral("mapToolBar"));
+    auto *button = window.findChild<QToolButton *>(QStringLiteral("zoneToolButton"));
+    QVERIFY(scene && bar && button);
+    QVERIFY2(bar->width() >= bar->sizeHint().width() - 1,
+             qPrintable(QStringLiteral("%1 px of %2").arg(bar->width()).arg(bar->sizeHint().width())));
+    QVERIFY(button->isVisible());
+    QCOMPARE(button->menu()->actions().size(), 4);
+
+    QAction *keepInPolygon = button->menu()->actions().at(3);
+    QCOMPARE(keepInPolygon->text(), QStringLiteral("Draw Keep-in Polygon"));
+    keepInPolygon->trigger();
+    QCOMPARE(scene->tool(), MapScene::Tool::DrawKeepInPolygon);
+    QCOMPARE(button->defaultAction(), keepInPolygon);
+    QVERIFY(button->isChecked());
+    scene->setTool(MapScene::Tool::DrawNoFlyCircle); // as the C key does
+    QCOMPARE(button->defaultAction(), button->menu()->actions().at(0));
+    scene->setTool(MapScene::Tool::Select);
+    QVERIFY(!button->isChecked());
 }
 
 QTEST_MAIN(TestUiZones)

@@ -8,7 +8,9 @@
 #include <QActionGroup>
 #include <QComboBox>
 #include <QLabel>
+#include <QMenu>
 #include <QToolBar>
+#include <QToolButton>
 
 namespace msts::ui::window {
 
@@ -79,6 +81,8 @@ MapTools::MapTools(MapScene *scene, MapView *view, QObject *parent)
             break;
         }
         a->setChecked(true);
+        if (m_zoneButton && zoneToolActions().contains(a)) // chosen by its shortcut
+            m_zoneButton->setDefaultAction(a);
     });
 
     m_fitAction = new QAction(tr("&Fit All"), this);
@@ -100,8 +104,18 @@ void MapTools::addTo(QToolBar *bar)
 {
     bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
     bar->addActions(toolActions());
-    bar->addSeparator();
-    bar->addActions(zoneToolActions());
+    // The four zone tools on one button, as the last one chosen (the arrow offers the others):
+    // four buttons made the map toolbar overflow a 900 px window.
+    m_zoneButton = new QToolButton;
+    m_zoneButton->setObjectName(QStringLiteral("zoneToolButton"));
+    m_zoneButton->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    m_zoneButton->setPopupMode(QToolButton::MenuButtonPopup);
+    auto *menu = new QMenu(m_zoneButton);
+    menu->addActions(zoneToolActions());
+    m_zoneButton->setMenu(menu);
+    m_zoneButton->setDefaultAction(m_noFlyCircleTool);
+    connect(m_zoneButton, &QToolButton::triggered, m_zoneButton, &QToolButton::setDefaultAction);
+    bar->addWidget(m_zoneButton);
     bar->addSeparator();
     bar->addAction(m_fitAction);
     bar->addWidget(new QLabel(tr("  Ellipse ")));

@@ -8,6 +8,7 @@
 class QAction;
 class QComboBox;
 class QToolBar;
+class QToolButton;
 
 namespace msts::ui {
 class MapScene;
@@ -31,7 +32,7 @@ public:
     QAction *fitAction() const { return m_fitAction; }
     QAction *followAction() const { return m_followAction; }
     QAction *rangeEllipsesAction() const { return m_rangeEllipsesAction; }
-    // The tools, Fit All and the ellipse size.
+    // The tools (the zone tools on one button with a menu), Fit All and the ellipse size.
     void addTo(QToolBar *bar);
 
     // With "Follow the Run" on: MapView::followRun.
@@ -52,6 +53,7 @@ private:
     QAction *m_followAction = nullptr;
     QAction *m_rangeEllipsesAction = nullptr;
     QComboBox *m_sigmaCombo = nullptr;
+    QToolButton *m_zoneButton = nullptr; // the zone tools on the toolbar (addTo)
 };
 
 } // namespace msts::ui::window
