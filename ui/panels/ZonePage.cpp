@@ -24,8 +24,7 @@ namespace {
 
 QString tr(const char *text) { return PropertyEditor::tr(text); }
 
-// Until the schema has airspace zones: positions as the other pages show them (km, within
-// +-10 000 km), the radius in (0, 1e7] m.
+// The vertex table's editor: positions as the other pages show them, in km (kShownKm's limit).
 constexpr double kLimitKm = 1e4;
 
 // Metres from a value shown in km with 3 decimals: whole millimetres, as a typed 12.346 km is
@@ -98,10 +97,9 @@ void makePolygon(Zone &zone)
 QGroupBox *identitySection(ScenarioBinder *b, const std::function<Zone *(Scenario &)> &lookup, QList<QLabel *> *labels)
 {
     FormSection identity(tr("Zone"), labels);
-    auto *name = identity.row(
-        QStringLiteral("zone.name"), tr("Name"), new QLineEdit,
-        fieldToolTip(tr("Name"), QStringLiteral("name"), tr("The zone's name, shown on the map."),
-                     tr("not empty, unique among the zones; applied when you press Return or leave the field")));
+    auto *name = identity.row(QStringLiteral("zone.name"), tr("Name"), new QLineEdit,
+                              schemaToolTip(tr("Name"), field(SchemaObject::Zone, "name"), {},
+                                            tr("Applied when you press Return or leave the field.")));
     b->bindText(name, tr("name"), member(lookup, &Zone::name));
     auto *shape = identity.row(QStringLiteral("zone.shape"), tr("Shape"), new ChoiceBox,
                                fieldToolTip(tr("Shape"), QStringLiteral("circle / polygon_m"),
@@ -128,13 +126,12 @@ QGroupBox *circleSection(ScenarioBinder *b, const std::function<Zone *(Scenario 
     FormSection circle(tr("Circle"), labels);
     for (int axis = 0; axis < 2; ++axis) {
         const QString name = axis == 0 ? QStringLiteral("x") : QStringLiteral("y");
-        auto *box = circle.row(QStringLiteral("zone.circle.centre_m.%1").arg(name), tr("Centre %1").arg(name),
-                               makeNumber(-kLimitKm, kLimitKm, 3, tr("km")),
-                               fieldToolTip(tr("Centre %1").arg(name), QStringLiteral("circle.centre_m[%1]").arg(axis),
-                                            tr("%1 coordinate of the circle's centre, shown in km (the file stores "
-                                               "metres).")
-                                                .arg(axis == 0 ? tr("East") : tr("North")),
-                                            tr("%1 in [-10 000, 10 000] km").arg(name)));
+        auto *box = circle.row(
+            QStringLiteral("zone.circle.centre_m.%1").arg(name), tr("Centre %1").arg(name),
+            makeNumber(field(SchemaObject::ZoneCircle, "centre_m"), 3, kShownKm),
+            schemaToolTip(
+                tr("Centre %1").arg(name), field(SchemaObject::ZoneCircle, "centre_m"), kShownKm,
+                tr("This is its %1 coordinate (x east, y north), shown in km; the file stores metres.").arg(name)));
         b->bindNumber(
             box, tr("centre %1").arg(name),
             [lookup, axis](Scenario &s) -> double * {
@@ -143,10 +140,10 @@ QGroupBox *circleSection(ScenarioBinder *b, const std::function<Zone *(Scenario 
             },
             3);
     }
-    auto *radius = circle.row(
-        QStringLiteral("zone.circle.radius_m"), tr("Radius"), makeNumber(0.001, kLimitKm, 3, tr("km"), 0.5),
-        fieldToolTip(tr("Radius"), QStringLiteral("circle.radius_m"),
-                     tr("The circle's radius, shown in km (the file stores metres)."), tr("(0, 10 000] km")));
+    auto *radius = circle.row(QStringLiteral("zone.circle.radius_m"), tr("Radius"),
+                              makeNumber(field(SchemaObject::ZoneCircle, "radius_m"), 3, kShownKm, 0.5),
+                              schemaToolTip(tr("Radius"), field(SchemaObject::ZoneCircle, "radius_m"), kShownKm,
+                                            tr("Shown in km; the file stores metres.")));
     b->bindNumber(
         radius, tr("radius"),
         [lookup](Scenario &s) -> double * {
@@ -165,8 +162,8 @@ QGroupBox *verticesSection(ScenarioBinder *b, const std::function<Zone *(Scenari
     table->setObjectName(QStringLiteral("zone.polygon_m"));
     table->setHorizontalHeaderLabels({tr("x (km)"), tr("y (km)")});
     table->setItemDelegate(new KilometreDelegate(table));
-    table->setToolTip(tr("polygon_m: the polygon's vertices in order (either way round), x east and y north, shown "
-                         "in km; 3 to 10 000 of them, its edges not crossing"));
+    table->setToolTip(schemaToolTip(tr("Vertices"), field(SchemaObject::Zone, "polygon_m"), {},
+                                    tr("x east and y north, shown in km; the file stores metres.")));
     table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     table->setMinimumHeight(120);
     layout->addWidget(table);
