@@ -111,6 +111,7 @@ private slots:
     void propertiesEditTheRadius();
     void propertiesEditAVertexAndAddOne();
     void exportedMapShowsTheZones();
+    void drawnZonesSurviveSaveAndLoad();
     void zoneToolsShareOneToolbarButton();
 };
 
@@ -417,8 +418,23 @@ void TestUiZones::zoneOverAUavIsRefusedInWords()
     drag(f.viewport(), f.viewportPoint(Vec2(10000.0, 20000.0)), QPoint(30, 0));
     QVERIFY(f.document.scenario() == before);
     QVERIFY(!messages.isEmpty());
-    QVERIFY2(messages.last().first().toString().contains(QStringLiteral("not applied")),
-             qPrintable(messages.last().first().toString()));
+    const QString said = messages.last().first().toString();
+    QVERIFY2(said.contains(QStringLiteral("not applied")) && said.contains(QStringLiteral("UAV 1")), qPrintable(said));
+
+    QCOMPARE(f.scene->tool(), MapScene::Tool::DrawNoFlyCircle); // to draw it again elsewhere
+
+    // A zone dragged onto a UAV stops short of it: each refused step is retried, none applied.
+    f.scene->setTool(MapScene::Tool::Select);
+    f.document.reset(scenarioWithZones());
+    const Vec2 start = f.document.scenario().airspace.noFly[0].circle->centreM;
+    const QPoint from = f.viewportPoint(start);
+    drag(f.viewport(), from, f.viewportPoint(Vec2(10000.0, 20000.0)) - from, 20);
+    const Vec2 stopped = f.document.scenario().airspace.noFly[0].circle->centreM;
+    QVERIFY2(stopped != start, "the drag moved the zone part of the way");
+    QVERIFY2((stopped - Vec2(10000.0, 20000.0)).norm() > 4000.0,
+             qPrintable(QStringLiteral("stopped at %1, %2").arg(stopped.x()).arg(stopped.y())));
+    QVERIFY(validateScenario(f.document.scenario(), policyNames()).empty());
+    QCOMPARE(f.document.undoStack()->count(), 1);
 }
 
 void TestUiZones::treeListsTheZonesAndSelectsThemOnTheMap()
@@ -542,6 +558,29 @@ void TestUiZones::exportedMapShowsTheZones()
     // The radius handle of the selected circle is not drawn: its pixel is the zone's outline or tint.
     const QColor knob = pixel(Vec2(34000.0, 30000.0));
     QVERIFY2(knob != QColor(Qt::white), qPrintable(knob.name()));
+}
+
+// What the map draws is what the file keeps: zones drawn with the tools, saved as the app saves
+// (serializeScenario) and read back, are the same zones.
+void TestUiZones::drawnZonesSurviveSaveAndLoad()
+{
+    MapFixture f;
+    f.scene->setTool(MapScene::Tool::DrawNoFlyCircle);
+    drag(f.viewport(), f.viewportPoint(Vec2(30000.0, 30000.0)), QPoint(40, 0));
+    f.scene->setTool(MapScene::Tool::DrawNoFlyPolygon);
+    for (const Vec2 &p : {Vec2(-30000.0, 30000.0), Vec2(-15000.0, 35000.0), Vec2(-12000.0, 20000.0)})
+        QTest::mouseClick(f.viewport(), Qt::LeftButton, {}, f.viewportPoint(p));
+    QTest::keyClick(f.view.get(), Qt::Key_Return);
+    f.scene->setTool(MapScene::Tool::DrawKeepInCircle);
+    drag(f.viewport(), f.viewportPoint(Vec2(10000.0, 25000.0)), QPoint(400, 0));
+    const Airspace drawn = f.document.scenario().airspace;
+    QCOMPARE(int(drawn.noFly.size()), 2);
+    QVERIFY(drawn.keepIn);
+
+    const ScenarioLoadResult read =
+        parseScenario(serializeScenario(f.document.scenario()), "drawn.msts.json", policyNames());
+    QVERIFY2(read.ok(), read.errors.empty() ? "no scenario" : read.errors.front().message.c_str());
+    QVERIFY(read.scenario->airspace == drawn);
 }
 
 // The four zone tools sit on one toolbar button showing the last one chosen (by its menu or its
