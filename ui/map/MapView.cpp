@@ -150,9 +150,10 @@ bool MapView::userHoldsTheMap() const
 {
     if (!underMouse())
         return false;
+    // A zone is no reason to hold still: it is often most of the map, and stays where it is.
     const QGraphicsItem *hovered = itemAt(viewport()->mapFromGlobal(QCursor::pos()));
     return QApplication::mouseButtons() != Qt::NoButton ||
-           (hovered && (hovered->flags() & QGraphicsItem::ItemIsSelectable));
+           (hovered && (hovered->flags() & QGraphicsItem::ItemIsSelectable) && hovered->type() != map::itemtype::Zone);
 }
 
 void MapView::resizeEvent(QResizeEvent *event)
