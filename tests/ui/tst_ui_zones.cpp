@@ -20,6 +20,7 @@
 #include "scenario/ScenarioIo.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QImage>
 #include <QMenu>
@@ -498,6 +499,21 @@ void TestUiZones::propertiesEditTheRadius()
     QVERIFY(separation);
     separation->setValue(500.0);
     QCOMPARE(document.scenario().airspace.minSeparationM, 500.0);
+
+    // The shape: the circle becomes the 12-gon inscribed in it, its vertex table shown.
+    auto *shape = editor.findChild<QComboBox *>(QStringLiteral("zone.shape"));
+    QVERIFY(shape);
+    shape->setCurrentIndex(shape->findData(QStringLiteral("polygon")));
+    const Zone &polygon = document.scenario().airspace.noFly[0];
+    QVERIFY(!polygon.circle);
+    QCOMPARE(int(polygon.polygonM.size()), 12);
+    for (const Vec2 &p : polygon.polygonM)
+        QVERIFY2(std::abs((p - Vec2(30000.0, 30000.0)).norm() - 4000.0) <= 1.0,
+                 qPrintable(QStringLiteral("vertex %1, %2").arg(p.x()).arg(p.y())));
+    QVERIFY(editor.findChild<QTableWidget *>(QStringLiteral("zone.polygon_m"))->isVisible());
+    QVERIFY(!radius->isVisible());
+    document.undoStack()->undo();
+    QVERIFY(document.scenario().airspace.noFly[0].circle);
 }
 
 void TestUiZones::propertiesEditAVertexAndAddOne()
