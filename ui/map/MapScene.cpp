@@ -1,5 +1,6 @@
 #include "MapScene.h"
 
+#include "AirspaceItems.h"
 #include "HeadingHandle.h"
 #include "MapCoordinates.h"
 #include "PlannedPaths.h"
@@ -7,6 +8,9 @@
 #include "RunDisplay.h"
 #include "RunHistory.h"
 #include "TrackOverlay.h"
+#include "ZoneDrawing.h"
+#include "ZoneItems.h"
+#include "panels/ValidationMessage.h"
 
 #include <QGraphicsSceneContextMenuEvent>
 #include <QGraphicsSceneMouseEvent>
@@ -35,14 +39,6 @@ double metresPerPixelOf(const QWidget *viewport)
     return 1.0 / view->transform().m11();
 }
 
-// Rounds a clicked position to a power of ten no coarser than one pixel: clean numbers in the
-// scenario file, still within a pixel of the click.
-Vec2 roundToPixel(const Vec2 &positionM, double metresPerPixel)
-{
-    const double step = std::pow(10.0, std::floor(std::log10(std::max(metresPerPixel, 1e-3))));
-    return {std::round(positionM.x() / step) * step, std::round(positionM.y() / step) * step};
-}
-
 EntityKind kindOf(MapScene::Tool tool)
 {
     switch (tool) {
@@ -50,6 +46,12 @@ EntityKind kindOf(MapScene::Tool tool)
         return EntityKind::Transmitter;
     case MapScene::Tool::PlaceTarget:
         return EntityKind::Target;
+    case MapScene::Tool::DrawNoFlyCircle:
+    case MapScene::Tool::DrawNoFlyPolygon:
+        return EntityKind::NoFlyZone;
+    case MapScene::Tool::DrawKeepInCircle:
+    case MapScene::Tool::DrawKeepInPolygon:
+        return EntityKind::KeepIn;
     case MapScene::Tool::PlaceReceiver:
     case MapScene::Tool::Select:
         break;
@@ -57,11 +59,24 @@ EntityKind kindOf(MapScene::Tool tool)
     return EntityKind::Receiver;
 }
 
+bool drawsZone(MapScene::Tool tool) { return isZone(kindOf(tool)); }
+
+bool drawsCircle(MapScene::Tool tool)
+{
+    return tool == MapScene::Tool::DrawNoFlyCircle || tool == MapScene::Tool::DrawKeepInCircle;
+}
+
+map::DrawShape drawShape(MapScene::Tool tool)
+{
+    return drawsCircle(tool) ? map::DrawShape::Circle : map::DrawShape::Polygon;
+}
+
 } // namespace
 
 MapScene::MapScene(ScenarioDocument *document, QObject *parent)
     : QGraphicsScene(parent), m_document(document), m_overlay(std::make_unique<map::TrackOverlay>(this)),
-      m_plannedPaths(std::make_unique<map::PlannedPaths>(this))
+      m_plannedPaths(std::make_unique<map::PlannedPaths>(this)),
+      m_airspace(std::make_unique<map::AirspaceItems>(this, this)), m_drawing(std::make_unique<map::ZoneDrawing>(this))
 {
     setSceneRect(-kSceneHalfExtentM, -kSceneHalfExtentM, 2 * kSceneHalfExtentM, 2 * kSceneHalfExtentM);
     // Few items, many of them changing every frame during a run: no BSP index.
@@ -87,9 +102,12 @@ void MapScene::setTool(Tool tool)
 {
     if (tool == m_tool)
         return;
+    m_drawing->cancel();
     m_tool = tool;
     emit toolChanged(tool);
 }
+
+void MapScene::setMetresPerPixel(double metresPerPixel) { m_airspace->setMetresPerPixel(metresPerPixel); }
 
 // --- Items ---
 
@@ -100,6 +118,12 @@ std::vector<PlatformItem *> &MapScene::itemsOf(EntityKind kind)
         return m_transmitters;
     case EntityKind::Receiver:
         return m_receivers;
+    case EntityKind::NoFlyZone:
+    case EntityKind::KeepIn: {
+        static std::vector<PlatformItem *> none; // zones have ZoneItems
+        none.clear();
+        return none;
+    }
     case EntityKind::Target:
         break;
     }
@@ -116,6 +140,10 @@ PlatformItem *MapScene::platformItem(const EntityRef &entity) const
     const auto &items = itemsOf(entity.kind);
     return entity.index >= 0 && entity.index < static_cast<int>(items.size()) ? items[entity.index] : nullptr;
 }
+
+map::ZoneItem *MapScene::zoneItem(const EntityRef &zone) const { return m_airspace->item(zone); }
+
+std::vector<map::ZoneItem *> MapScene::zoneItems() const { return m_airspace->items(); }
 
 void MapScene::syncItems()
 {
@@ -143,6 +171,7 @@ void MapScene::syncItems()
     resize(m_transmitters, s.transmitters.size(), [](int i) { return new map::TransmitterItem(i); });
     resize(m_receivers, s.receivers.size(), [](int i) { return new map::ReceiverItem(i); });
     resize(m_targets, s.targets.size(), [](int i) { return new map::TargetItem(i); });
+    m_airspace->sync(s.airspace);
     m_syncingSelection = false;
     updateEditableState();
     updatePlatformDisplays();
@@ -243,6 +272,8 @@ QRectF MapScene::contentBounds() const
             const QRectF point(item->pos() - QPointF(0.5, 0.5), QSizeF(1.0, 1.0));
             r = r.isNull() ? point : r.united(point);
         }
+    if (const QRectF zones = m_airspace->bounds(); !zones.isNull())
+        r = r.isNull() ? zones : r.united(zones);
     return r;
 }
 
@@ -270,6 +301,9 @@ QList<EntityRef> MapScene::selectedEntities() const
         for (const PlatformItem *item : *list)
             if (item->isSelected())
                 refs.push_back(item->entity());
+    for (const map::ZoneItem *item : zoneItems())
+        if (item->isSelected())
+            refs.push_back(item->entity());
     return refs;
 }
 
@@ -291,6 +325,8 @@ void MapScene::syncSelectionFromDocument()
     for (auto *list : {&m_transmitters, &m_receivers, &m_targets})
         for (PlatformItem *item : *list)
             item->setSelected(selection.contains(item->entity()));
+    for (map::ZoneItem *item : zoneItems())
+        item->setSelected(selection.contains(item->entity()));
     m_syncingSelection = false;
 }
 
@@ -305,15 +341,58 @@ void MapScene::placeAt(EntityKind kind, const QPointF &scenePos, double metresPe
 {
     if (!m_document)
         return;
-    m_document->addEntity(kind, roundToPixel(map::toEastNorth(scenePos), metresPerPixel));
+    m_document->addEntity(kind, map::roundToPixel(map::toEastNorth(scenePos), metresPerPixel));
 }
 
-void MapScene::moveSelectionBy(const Vec2 &deltaM)
+bool MapScene::commitEdit(const Scenario &edited, const QString &text, int mergeKey)
+{
+    if (!m_document)
+        return false;
+    if (const QStringList errors = panels::newValidationErrors(m_document->scenario(), edited); !errors.isEmpty()) {
+        emit statusMessage(tr("%1: not applied. %2").arg(text, errors.join(QLatin1Char(' '))));
+        return false;
+    }
+    m_document->edit(edited, text, mergeKey);
+    return true;
+}
+
+bool MapScene::moveSelectionBy(const Vec2 &deltaM)
 {
     const QList<EntityRef> refs = selectedEntities();
-    if (refs.isEmpty() || !isEditable() || !m_document)
+    if (refs.isEmpty() || !m_document)
+        return false;
+    // Zones are where the scenario has them even during a run; platforms are not.
+    const bool platforms = std::any_of(refs.begin(), refs.end(), [](const EntityRef &e) { return !isZone(e.kind); });
+    if (platforms && !isEditable())
+        return false;
+    return commitEdit(m_document->withMoved(refs, deltaM), m_document->moveText(refs), ScenarioDocument::MoveMerge);
+}
+
+bool MapScene::reshapeZone(const EntityRef &zone, const Zone &shape)
+{
+    if (!m_document || !m_document->zoneOf(zone))
+        return false;
+    Scenario s = m_document->scenario();
+    if (zone.kind == EntityKind::KeepIn)
+        s.airspace.keepIn = shape;
+    else
+        s.airspace.noFly[static_cast<std::size_t>(zone.index)] = shape;
+    return commitEdit(s, tr("Reshape %1").arg(m_document->nameOf(zone)), ScenarioDocument::ZoneShapeMerge);
+}
+
+void MapScene::showZoneMenu(const EntityRef &zone, const QPoint &screenPos)
+{
+    if (!m_document || !m_document->zoneOf(zone))
         return;
-    m_document->moveEntities(refs, deltaM, ScenarioDocument::MoveMerge);
+    if (!m_document->selection().contains(zone))
+        m_document->setSelection({zone});
+    QMenu menu;
+    const QList<EntityRef> refs = m_document->selection();
+    QAction *remove = menu.addAction(refs.size() == 1 ? tr("Delete %1").arg(m_document->nameOf(zone))
+                                                      : tr("Delete %n items", "", int(refs.size())));
+    remove->setShortcut(QKeySequence::Delete); // shown only: the view handles the key
+    connect(remove, &QAction::triggered, this, &MapScene::deleteSelection);
+    menu.exec(screenPos);
 }
 
 void MapScene::setCourseOf(const EntityRef &entity, double headingDeg, std::optional<double> speedMps)
@@ -369,10 +448,62 @@ void MapScene::setHeadingOf(const QList<EntityRef> &entities, double headingDeg)
         m_document->edit(s, tr("Set heading of %n items", "", changed));
 }
 
+// --- Drawing zones ---
+
+bool MapScene::isDrawingZone() const { return m_drawing->isActive(); }
+
+bool MapScene::addDrawnZone(const Zone &shape)
+{
+    if (!m_document)
+        return false;
+    const EntityKind kind = kindOf(m_tool);
+    const bool replacing = kind == EntityKind::KeepIn && m_document->count(EntityKind::KeepIn) > 0;
+    EntityRef added;
+    const Scenario s = m_document->withZoneAdded(kind, shape, &added);
+    if (!commitEdit(s, m_document->zoneAdditionText(kind)))
+        return false;
+    m_document->setSelection({added});
+    if (replacing)
+        emit statusMessage(tr("The new keep-in area replaced the old one (Undo brings it back)."));
+    return true;
+}
+
+void MapScene::finishDrawStep(const map::DrawStep &step, bool keepTool)
+{
+    if (!step.message.isEmpty())
+        emit statusMessage(step.message);
+    // A refused zone (a polygon's edges cross, it covers a UAV) said why; a polygon stays drawn to
+    // be corrected.
+    if (!step.shape || !addDrawnZone(*step.shape))
+        return;
+    m_drawing->cancel();
+    if (!keepTool)
+        setTool(Tool::Select);
+}
+
+void MapScene::closeZoneDraft()
+{
+    if (drawsZone(m_tool) && !drawsCircle(m_tool))
+        finishDrawStep(m_drawing->close(), false);
+}
+
+bool MapScene::removeLastDraftVertex() { return m_drawing->removeLastVertex(); }
+
 // --- Mouse ---
 
 void MapScene::mousePressEvent(QGraphicsSceneMouseEvent *event)
 {
+    if (drawsZone(m_tool)) { // nothing to select or place; another button does what it does
+        if (event->button() == Qt::LeftButton) {
+            finishDrawStep(m_drawing->press(drawShape(m_tool), map::toEastNorth(event->scenePos()),
+                                            metresPerPixelOf(event->widget())),
+                           true);
+            event->accept();
+        } else {
+            QGraphicsScene::mousePressEvent(event);
+        }
+        return;
+    }
     if (m_tool != Tool::Select && event->button() == Qt::LeftButton) {
         placeAt(kindOf(m_tool), event->scenePos(), metresPerPixelOf(event->widget()));
         if (!(event->modifiers() & Qt::ShiftModifier))
@@ -383,8 +514,37 @@ void MapScene::mousePressEvent(QGraphicsSceneMouseEvent *event)
     QGraphicsScene::mousePressEvent(event);
 }
 
+void MapScene::mouseMoveEvent(QGraphicsSceneMouseEvent *event)
+{
+    if (!drawsZone(m_tool)) {
+        QGraphicsScene::mouseMoveEvent(event);
+        return;
+    }
+    finishDrawStep(m_drawing->move(map::toEastNorth(event->scenePos()), event->buttons() & Qt::LeftButton), true);
+    event->accept();
+}
+
+void MapScene::mouseReleaseEvent(QGraphicsSceneMouseEvent *event)
+{
+    if (!drawsZone(m_tool) || event->button() != Qt::LeftButton) {
+        QGraphicsScene::mouseReleaseEvent(event);
+        return;
+    }
+    finishDrawStep(
+        m_drawing->release(drawShape(m_tool), map::toEastNorth(event->scenePos()), metresPerPixelOf(event->widget())),
+        event->modifiers() & Qt::ShiftModifier);
+    event->accept();
+}
+
 void MapScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent *event)
 {
+    if (drawsZone(m_tool) && event->button() == Qt::LeftButton) {
+        finishDrawStep(m_drawing->doubleClick(drawShape(m_tool), map::toEastNorth(event->scenePos()),
+                                              metresPerPixelOf(event->widget())),
+                       event->modifiers() & Qt::ShiftModifier);
+        event->accept();
+        return;
+    }
     if (m_tool != Tool::Select && event->button() == Qt::LeftButton) {
         mousePressEvent(event);
         return;
@@ -463,6 +623,7 @@ void MapScene::beginExport(double scale)
     for (auto *list : {&m_transmitters, &m_receivers, &m_targets})
         for (PlatformItem *item : *list)
             item->setTransform(t);
+    m_airspace->setPixelScale(scale);
     m_overlay->setPixelScale(scale);
 }
 
@@ -473,6 +634,7 @@ void MapScene::endExport()
     for (auto *list : {&m_transmitters, &m_receivers, &m_targets})
         for (PlatformItem *item : *list)
             item->setTransform(QTransform());
+    m_airspace->setPixelScale(1.0);
     m_overlay->setPixelScale(1.0);
 }
 

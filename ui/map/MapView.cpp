@@ -65,6 +65,7 @@ void MapView::setScale(double pixelsPerMetre)
 {
     const double s = std::clamp(pixelsPerMetre, kMinPixelsPerMetre, kMaxPixelsPerMetre);
     setTransform(QTransform::fromScale(s, s)); // uniform, no flip: MapCoordinates.h
+    m_scene->setMetresPerPixel(1.0 / s);
 }
 
 void MapView::zoomAt(const QPointF &viewportPos, double factor)
@@ -149,9 +150,10 @@ bool MapView::userHoldsTheMap() const
 {
     if (!underMouse())
         return false;
+    // A zone is no reason to hold still: it is often most of the map, and stays where it is.
     const QGraphicsItem *hovered = itemAt(viewport()->mapFromGlobal(QCursor::pos()));
     return QApplication::mouseButtons() != Qt::NoButton ||
-           (hovered && (hovered->flags() & QGraphicsItem::ItemIsSelectable));
+           (hovered && (hovered->flags() & QGraphicsItem::ItemIsSelectable) && hovered->type() != map::itemtype::Zone);
 }
 
 void MapView::resizeEvent(QResizeEvent *event)
@@ -376,11 +378,23 @@ void MapView::keyPressEvent(QKeyEvent *event)
     case Qt::Key_Minus:
         zoomBy(1.0 / 1.25);
         return;
-    case Qt::Key_Delete:
     case Qt::Key_Backspace:
+        if (m_scene->isDrawingZone()) { // while drawing a polygon: forget its last vertex
+            m_scene->removeLastDraftVertex();
+            return;
+        }
+        [[fallthrough]];
+    case Qt::Key_Delete:
         m_scene->deleteSelection();
         return;
-    case Qt::Key_Escape:
+    case Qt::Key_Return:
+    case Qt::Key_Enter:
+        if (m_scene->isDrawingZone()) {
+            m_scene->closeZoneDraft();
+            return;
+        }
+        break;
+    case Qt::Key_Escape: // also cancels a zone being drawn
         if (m_scene->tool() != MapScene::Tool::Select)
             m_scene->setTool(MapScene::Tool::Select);
         else
