@@ -79,19 +79,23 @@ std::string reportText(const BenchReport &report, const BenchSettings &settings)
                               "%d repeats, budget %g s per policy\n",
                               report.label.c_str(), report.transmitters, report.receivers, report.targets,
                               report.recordedSteps, settings.repeat, settings.budgetS);
-    text += format("%-8s %-13s %6s %13s %13s\n", "policy", "solver", "steps", "median us", "p95 us");
+    text += format("%-8s %-26s %6s %13s %13s\n", "policy", "solver", "steps", "median us", "p95 us");
     for (const PolicyBenchRow &row : report.rows) {
         if (!row.note.empty())
-            text += format("%-8s %-13s %s\n", row.policy.c_str(), row.solver.c_str(), row.note.c_str());
+            text += format("%-8s %-26s %s\n", row.policy.c_str(), row.solver.c_str(), row.note.c_str());
         else
-            text += format("%-8s %-13s %6d %13.2f %13.2f\n", row.policy.c_str(), row.solver.c_str(),
-                           row.timing.steps, row.timing.medianUs, row.timing.p95Us);
+            text += format("%-8s %-26s %6d %13.2f %13.2f\n", row.policy.c_str(), row.solver.c_str(), row.timing.steps,
+                           row.timing.medianUs, row.timing.p95Us);
     }
-    text += format("%-8s %-13s %6d %13.3f %13.3f   (Ekf::update, %d channels)\n", "ekf", "update",
+    text += format("%-8s %-26s %6d %13.3f %13.3f   (Ekf::update, %d channels)\n", "ekf", "update",
                    report.ekfUpdate.steps, report.ekfUpdate.medianUs, report.ekfUpdate.p95Us, report.ekfChannels);
     text += format("whole run (Simulation::step with mia): %.0f steps/s\n", report.wholeRunStepsPerS);
     text += "ratio MII grid / MIA: " + ratioText(report.miiGridOverMia) + "\n";
     text += "ratio ECM grid / ECM quasi-Newton: " + ratioText(report.ecmGridOverQuasiNewton) + "\n";
+    if (report.miaAirspaceOverNone || report.miiGridAirspaceOverNone) {
+        text += "ratio MIA with / without airspace: " + ratioText(report.miaAirspaceOverNone) + "\n";
+        text += "ratio MII grid with / without airspace: " + ratioText(report.miiGridAirspaceOverNone) + "\n";
+    }
     if (report.ecmCompared > 0)
         text += format("ECM quasi-Newton cost within 1%% of the grid's: %d of %d steps (%.1f%%)\n", report.ecmWithin,
                        report.ecmCompared, 100.0 * report.ecmWithin / report.ecmCompared);

@@ -249,6 +249,22 @@ BenchReport benchScenario(const Scenario &input, const std::string &label, const
     const std::string grid(scenariofile::nameOf(SolverKind::Grid));
     const std::string quasiNewton(scenariofile::nameOf(SolverKind::QuasiNewton));
     report.miiGridOverMia = ratio(report, "mii", grid, "mia", "-");
+    if (scenario.airspace != Airspace{}) {
+        // The same contexts without the airspace (MODEL.md 11): what the constraints cost.
+        std::vector<PolicyContext> open = contexts;
+        for (PolicyContext &context : open)
+            context.airspace = nullptr;
+        Scenario withoutAirspace = scenario;
+        withoutAirspace.airspace = Airspace{};
+        for (const PolicyUnderTest &p : {PolicyUnderTest{"mii", SolverKind::Grid, true}, PolicyUnderTest{"mia"}}) {
+            PolicyBenchRow row = timePolicy(withoutAirspace, p, open, settings, unused);
+            unused.clear();
+            row.solver += " (no airspace)";
+            report.rows.push_back(row);
+        }
+        report.miaAirspaceOverNone = ratio(report, "mia", "-", "mia", "- (no airspace)");
+        report.miiGridAirspaceOverNone = ratio(report, "mii", grid, "mii", grid + " (no airspace)");
+    }
     report.ecmGridOverQuasiNewton = ratio(report, "ecm", grid, "ecm", quasiNewton);
     return report;
 }

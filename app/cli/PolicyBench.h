@@ -44,6 +44,10 @@ struct BenchReport {
     double wholeRunStepsPerS = 0.0; // Simulation::step with MIA
     std::optional<double> miiGridOverMia;
     std::optional<double> ecmGridOverQuasiNewton;
+    // With an airspace in the scenario: MIA and the MII grid timed again on the same contexts with
+    // the airspace taken away (rows marked "no airspace"), and the ratios with / without.
+    std::optional<double> miaAirspaceOverNone;
+    std::optional<double> miiGridAirspaceOverNone;
     int ecmCompared = 0; // steps where both ECM solvers were measured
     int ecmWithin = 0;   // ... and the quasi-Newton cost was within 1% of the grid's
 };
