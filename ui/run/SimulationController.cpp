@@ -128,6 +128,8 @@ void SimulationController::reset()
     m_stepsPerSecond = 0.0;
     m_computeUs.clear();
     m_computeNext = 0;
+    m_constraintFallbacks = 0;
+    m_lastFallbackStep = 0;
     m_dirty = true; // the views show step 0 at the next frame
     setState(State::Idle);
     startFrames();
@@ -164,6 +166,10 @@ void SimulationController::drain()
         // A batch of a replaced run was dropped above; the history refuses any other record whose
         // shape is not the current scenario's, and then it is not counted either.
         if (m_history.append(record) && record.step > 0) {
+            if (record.constraintFallbacks > 0) {
+                m_constraintFallbacks += record.constraintFallbacks;
+                m_lastFallbackStep = record.step;
+            }
             if (m_computeUs.size() < static_cast<std::size_t>(kComputeWindow)) {
                 m_computeUs.push_back(record.computeUs);
             } else {

@@ -78,6 +78,10 @@ public:
     double stepsPerSecond() const { return m_stepsPerSecond; }
     double meanComputeUs() const;
     static constexpr int kComputeWindow = 256;
+    // Receiver-steps of this run so far whose step had no feasible heading (MODEL.md 11.2), and
+    // the last step with one (0: none).
+    std::int64_t constraintFallbacks() const { return m_constraintFallbacks; }
+    int lastFallbackStep() const { return m_lastFallbackStep; }
 
     // Multiplier of real time: at 1x one step of dt seconds takes dt seconds of wall time; 0 = as
     // fast as possible. Negative values count as 0.
@@ -127,6 +131,8 @@ private:
     std::deque<std::pair<qint64, int>> m_rateSamples;
     double m_stepsPerSecond = 0.0;
     std::vector<double> m_computeUs; // ring buffer of the last kComputeWindow steps
+    std::int64_t m_constraintFallbacks = 0;
+    int m_lastFallbackStep = 0;
     std::size_t m_computeNext = 0;
 };
 

@@ -100,9 +100,16 @@ void RunStatusBar::refresh()
             .arg(formatRunTime(m_controller->simTimeS()), formatRunTime(m_document->scenario().time.durationS)));
     const bool live = m_controller->state() == SimulationController::State::Running;
     m_rateLabel->setText(live ? tr("%1 steps/s").arg(m_controller->stepsPerSecond(), 0, 'f', 0) : QString());
-    m_computeLabel->setText(m_controller->currentStep() > 0
-                                ? tr("policy %1 µs/step").arg(m_controller->meanComputeUs(), 0, 'f', 1)
-                                : QString());
+    QString compute = m_controller->currentStep() > 0
+                          ? tr("policy %1 µs/step").arg(m_controller->meanComputeUs(), 0, 'f', 1)
+                          : QString();
+    // A step with no feasible heading (MODEL.md 11.2) must not pass unseen: a correct policy on a
+    // sane scenario has none.
+    if (m_controller->constraintFallbacks() > 0)
+        compute += tr(" · %n constraint fallback(s), last at step %1", nullptr,
+                      static_cast<int>(m_controller->constraintFallbacks()))
+                       .arg(m_controller->lastFallbackStep());
+    m_computeLabel->setText(compute);
     const RunHistory &h = m_controller->history();
     if (h.isEmpty() || h.latest().tracks.empty() || h.lastStep() == 0 ||
         h.health().size() != h.latest().tracks.size()) {
