@@ -8,6 +8,7 @@
 #include "output/RunToFolder.h"
 #include "sim/Simulation.h"
 
+#include <cmath>
 #include <exception>
 
 namespace msts::cli {
@@ -42,9 +43,19 @@ void printSummary(const RunOutcome &outcome, const Simulation &sim, const RunSum
     const RunCounters &c = sim.counters();
     text += format("policy compute time: %.1f us per step (mean)\n", summary.meanComputeUs());
     text += format("counters: excluded channels %lld, prior fallbacks %lld, rejected updates %lld, "
-                   "invalid headings %lld\n",
+                   "invalid headings %lld, constraint fallbacks %lld\n",
                    static_cast<long long>(c.excludedChannels), static_cast<long long>(c.priorFallbacks),
-                   static_cast<long long>(c.rejectedUpdates), static_cast<long long>(c.invalidHeadings));
+                   static_cast<long long>(c.rejectedUpdates), static_cast<long long>(c.invalidHeadings),
+                   static_cast<long long>(c.constraintFallbacks));
+    if (s.airspace != Airspace{}) { // what the run.json fields say (MODEL.md 11)
+        text += "airspace:";
+        if (!s.airspace.noFly.empty() && std::isfinite(c.minZoneClearanceM))
+            text += format(" least zone clearance %.2f m%s", c.minZoneClearanceM,
+                           std::isfinite(c.minSeparationSeenM) ? "," : "");
+        if (std::isfinite(c.minSeparationSeenM))
+            text += format(" least separation %.1f m (required %g m)", c.minSeparationSeenM, s.airspace.minSeparationM);
+        text += "\n";
+    }
     text += nonFiniteWarning(outcome.nonFiniteByColumn);
     text += format("wall time: %.2f s\n", outcome.wallTimeS);
     printOut(text);

@@ -75,16 +75,13 @@ struct ZoneConstraintData {
 double zoneConstraint(const std::vector<double> &x, std::vector<double> &grad, void *data)
 {
     const auto *d = static_cast<const ZoneConstraintData *>(data);
-    const ReceiverKinematics &r = d->context->receivers[d->receiver];
-    const double heading = x[d->variable];
-    const double length = d->context->stepS * r.speedMps;
-    Vec2 gradient;
-    const double margin = d->sign * signedDistance(*d->zone, r.positionM + length * unitVector(heading), &gradient);
+    double dTheta = 0.0;
+    const double value = zoneStepConstraint(*d->context, d->receiver, *d->zone, d->sign, x[d->variable], &dTheta);
     if (!grad.empty()) {
         std::fill(grad.begin(), grad.end(), 0.0);
-        grad[d->variable] = -d->sign * gradient.dot(length * Vec2(-std::sin(heading), std::cos(heading)));
+        grad[d->variable] = dTheta;
     }
-    return -margin;
+    return value;
 }
 
 // The separation of free receivers i and j: |r_i,k - r_j,k| >= s.
@@ -97,24 +94,16 @@ struct SeparationConstraintData {
 double separationConstraint(const std::vector<double> &x, std::vector<double> &grad, void *data)
 {
     const auto *d = static_cast<const SeparationConstraintData *>(data);
-    Vec2 end[2];
-    Vec2 dEnd[2];
-    for (int k = 0; k < 2; ++k) {
-        const ReceiverKinematics &r = d->context->receivers[d->receivers[k]];
-        const double heading = x[d->variables[k]];
-        const double length = d->context->stepS * r.speedMps;
-        end[k] = r.positionM + length * unitVector(heading);
-        dEnd[k] = length * Vec2(-std::sin(heading), std::cos(heading));
-    }
-    const Vec2 offset = end[0] - end[1];
-    const double distance = offset.norm();
+    double dFirst = 0.0;
+    double dSecond = 0.0;
+    const double value = separationStepConstraint(*d->context, d->receivers[0], d->receivers[1], x[d->variables[0]],
+                                                  x[d->variables[1]], &dFirst, &dSecond);
     if (!grad.empty()) {
         std::fill(grad.begin(), grad.end(), 0.0);
-        const Vec2 unit = distance > 0.0 ? Vec2(offset / distance) : Vec2(1.0, 0.0);
-        grad[d->variables[0]] = -unit.dot(dEnd[0]);
-        grad[d->variables[1]] = unit.dot(dEnd[1]);
+        grad[d->variables[0]] = dFirst;
+        grad[d->variables[1]] = dSecond;
     }
-    return d->context->minSeparationM() - distance;
+    return value;
 }
 
 // Moves a heading that is not feasible (the standoff, the zones) to the nearest point of the
@@ -152,6 +141,41 @@ bool projectOntoFeasible(const PolicyContext &context, int receiver, double &hea
 }
 
 } // namespace
+
+double zoneStepConstraint(const PolicyContext &context, int receiver, const Zone &zone, double sign, double headingRad,
+                          double *dTheta)
+{
+    const ReceiverKinematics &r = context.receivers[receiver];
+    const double length = context.stepS * r.speedMps;
+    Vec2 gradient;
+    const double margin = sign * signedDistance(zone, r.positionM + length * unitVector(headingRad), &gradient);
+    if (dTheta)
+        *dTheta = -sign * gradient.dot(length * Vec2(-std::sin(headingRad), std::cos(headingRad)));
+    return -margin;
+}
+
+double separationStepConstraint(const PolicyContext &context, int first, int second, double firstHeadingRad,
+                                double secondHeadingRad, double *dFirst, double *dSecond)
+{
+    Vec2 end[2];
+    Vec2 dEnd[2];
+    const int ids[2] = {first, second};
+    const double headings[2] = {firstHeadingRad, secondHeadingRad};
+    for (int k = 0; k < 2; ++k) {
+        const ReceiverKinematics &r = context.receivers[ids[k]];
+        const double length = context.stepS * r.speedMps;
+        end[k] = r.positionM + length * unitVector(headings[k]);
+        dEnd[k] = length * Vec2(-std::sin(headings[k]), std::cos(headings[k]));
+    }
+    const Vec2 offset = end[0] - end[1];
+    const double distance = offset.norm();
+    const Vec2 unit = distance > 0.0 ? Vec2(offset / distance) : Vec2(1.0, 0.0);
+    if (dFirst)
+        *dFirst = -unit.dot(dEnd[0]);
+    if (dSecond)
+        *dSecond = unit.dot(dEnd[1]);
+    return context.minSeparationM() - distance;
+}
 
 HeadingProblem makeHeadingProblem(const PolicyContext &context)
 {

@@ -37,6 +37,15 @@ std::vector<double> coordinateCoarsePass(const PolicyContext &context, const Hea
                                          const HeadingCost &cost, const std::vector<double> &start,
                                          int pointsPerReceiver, bool *finite = nullptr);
 
+// The solver's airspace constraints c(theta) <= 0 (MODEL.md 11.2), with their derivatives:
+// zone's at receiver i's step end (sign +1 for a no-fly zone, -1 for the keep-in area: minus the
+// signed distance, or the signed distance), and the separation of two receivers' step ends
+// (min_separation_m minus their distance).
+double zoneStepConstraint(const PolicyContext &context, int receiver, const Zone &zone, double sign, double headingRad,
+                          double *dTheta = nullptr);
+double separationStepConstraint(const PolicyContext &context, int first, int second, double firstHeadingRad,
+                                double secondHeadingRad, double *dFirst = nullptr, double *dSecond = nullptr);
+
 // Minimises cost from every start (full heading vectors) and returns the best point found among
 // the results and the starts that is inside the turn boxes and keeps the standoff; the held
 // receivers stay held. Never NaN.

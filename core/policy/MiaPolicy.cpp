@@ -100,7 +100,7 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
         if (context.constrained() || (separation && !placed.empty())) {
             m_arcs = context.feasibleIntervals(i, placed); // MODEL.md 7.6, 11.2
             if (m_arcs.empty()) {
-                decision.headingsRad[i] = context.farthestHeading(i); // the fallback
+                decision.headingsRad[i] = context.farthestHeading(i, placed); // the fallback
                 if (separation)
                     placed.push_back(context.receiverAt(i, decision.headingsRad[i]).positionM);
                 continue;

@@ -187,12 +187,21 @@ double PolicyContext::standoffMargin(int receiver, double headingRad, double *dM
     return best - standoffM;
 }
 
-double PolicyContext::farthestHeading(int receiver) const
+double PolicyContext::farthestHeading(int receiver, std::span<const Vec2> separatedFrom) const
 {
     // The margin is smooth and has few extrema over the box: a fine scan, then a golden-section
     // polish around the best sample.
     const NearbyZones near = hasZones() ? zonesNear(receiver) : NearbyZones{};
-    const auto margin = [&](double h) { return constraintMargin(receiver, h, nullptr, &near); };
+    const double separation = minSeparationM();
+    const auto margin = [&](double h) {
+        double m = constraintMargin(receiver, h, nullptr, &near);
+        if (separation > 0.0 && !separatedFrom.empty()) {
+            const Vec2 end = receiverAt(receiver, h).positionM;
+            for (const Vec2 &other : separatedFrom)
+                m = std::min(m, (end - other).norm() - separation);
+        }
+        return m;
+    };
     const HeadingInterval box = turnBox(receiver);
     constexpr int kSamples = 181;
     double bestHeading = box.loRad;

@@ -126,13 +126,19 @@ public:
     // order; the whole box when nothing constrains the receiver; empty when no heading is. With
     // separatedFrom, also at least min_separation_m from each of those positions at step k.
     std::vector<HeadingInterval> feasibleIntervals(int receiver, std::span<const Vec2> separatedFrom = {}) const;
-    // The heading of the box that maximises constraintMargin: what a receiver takes when no
-    // heading is feasible (with only the standoff: the farthest from the predicted targets).
-    double farthestHeading(int receiver) const;
+    // The heading of the box that maximises constraintMargin (and, with separatedFrom, the
+    // distance to those positions less min_separation_m): what a receiver takes when no heading
+    // is feasible (with only the standoff: the farthest from the predicted targets).
+    double farthestHeading(int receiver, std::span<const Vec2> separatedFrom = {}) const;
     // Whether the step ends of the mobile receivers at these headings keep min_separation_m.
     bool separated(const std::vector<double> &headingsRad) const;
 
   private:
+    // The sub-intervals of `within` where `holds` is true: a scan of each with samples spacingRad
+    // apart, every change refined by bisection to the side where it holds.
+    template <typename Holds>
+    std::vector<HeadingInterval> scanIntervals(const std::vector<HeadingInterval> &within, double spacingRad,
+                                               Holds holds) const;
     // The headings of the box within `distance` of `point` at step k, as intervals (closed form).
     // all: every heading is; false return: none is.
     bool headingsNear(int receiver, const Vec2 &point, double distance, std::vector<HeadingInterval> &near,

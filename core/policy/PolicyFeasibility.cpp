@@ -156,6 +156,40 @@ bool PolicyContext::headingsNear(int receiver, const Vec2 &point, double distanc
     return true;
 }
 
+template <typename Holds>
+std::vector<HeadingInterval> PolicyContext::scanIntervals(const std::vector<HeadingInterval> &within, double spacingRad,
+                                                          Holds holds) const
+{
+    std::vector<HeadingInterval> result;
+    for (const HeadingInterval &box : within) {
+        const auto boundary = [&](double outside, double inside) { // the feasible end of the change
+            for (int it = 0; it < kBisections; ++it) {
+                const double middle = 0.5 * (outside + inside);
+                (holds(middle) ? inside : outside) = middle;
+            }
+            return inside;
+        };
+        // Samples spacingRad apart (the whole turn box gets kScanSamples), at least 3.
+        const int samples = std::max(3, static_cast<int>(std::ceil((box.hiRad - box.loRad) / spacingRad)) + 1);
+        double previousHeading = box.loRad;
+        bool previousHolds = false;
+        double start = 0.0;
+        for (int s = 0; s < samples; ++s) {
+            const double h = s == samples - 1 ? box.hiRad : box.loRad + (box.hiRad - box.loRad) * s / (samples - 1);
+            const bool ok = holds(h);
+            if (ok && !previousHolds)
+                start = s == 0 ? h : boundary(previousHeading, h);
+            if (!ok && previousHolds)
+                result.push_back({start, boundary(h, previousHeading)});
+            previousHeading = h;
+            previousHolds = ok;
+        }
+        if (previousHolds)
+            result.push_back({start, box.hiRad});
+    }
+    return result;
+}
+
 std::vector<HeadingInterval> PolicyContext::feasibleIntervals(int receiver, std::span<const Vec2> separatedFrom) const
 {
     const HeadingInterval box = turnBox(receiver);
@@ -173,49 +207,13 @@ std::vector<HeadingInterval> PolicyContext::feasibleIntervals(int receiver, std:
             if (headingsNear(receiver, other, minSeparationM(), forbidden, all) && all)
                 return {};
     std::vector<HeadingInterval> feasible = subtract({box}, forbidden);
+    const double spacing = std::max(1e-12, (box.hiRad - box.loRad) / (kScanSamples - 1));
 
     const NearbyZones near = zonesNear(receiver);
-    if (near.empty() || feasible.empty())
-        return feasible;
-    // The zones: a scan of the box, each change of feasibility refined by bisection; the
-    // closed-form intervals above are intersected with the result.
-    const auto clear = [&](double h) { return stepClearOfZones(receiver, h, near); };
-    const auto boundary = [&](double outside, double inside) { // the feasible end of the change
-        for (int it = 0; it < kBisections; ++it) {
-            const double middle = 0.5 * (outside + inside);
-            (clear(middle) ? inside : outside) = middle;
-        }
-        return inside;
-    };
-    std::vector<HeadingInterval> zoneFeasible;
-    double previousHeading = box.loRad;
-    bool previousClear = false;
-    double start = 0.0;
-    for (int s = 0; s < kScanSamples; ++s) {
-        const double h =
-            s == kScanSamples - 1 ? box.hiRad : box.loRad + (box.hiRad - box.loRad) * s / (kScanSamples - 1);
-        const bool ok = clear(h);
-        if (ok && !previousClear)
-            start = s == 0 ? h : boundary(previousHeading, h);
-        if (!ok && previousClear)
-            zoneFeasible.push_back({start, boundary(h, previousHeading)});
-        previousHeading = h;
-        previousClear = ok;
-    }
-    if (previousClear)
-        zoneFeasible.push_back({start, box.hiRad});
-    // Intersect the two sets (both sorted, disjoint).
-    std::vector<HeadingInterval> both;
-    for (const HeadingInterval &a : feasible)
-        for (const HeadingInterval &b : zoneFeasible) {
-            const double lo = std::max(a.loRad, b.loRad);
-            const double hi = std::min(a.hiRad, b.hiRad);
-            if (lo <= hi)
-                both.push_back({lo, hi});
-        }
-    std::sort(both.begin(), both.end(),
-              [](const HeadingInterval &a, const HeadingInterval &b) { return a.loRad < b.loRad; });
-    return both;
+    if (!near.empty() && !feasible.empty())
+        feasible = scanIntervals(feasible, spacing, [&](double h) { return stepClearOfZones(receiver, h, near); });
+
+    return feasible;
 }
 
 bool PolicyContext::separated(const std::vector<double> &headingsRad) const

@@ -39,7 +39,7 @@ HeadingDecision RandomPolicy::decide(const PolicyContext &context)
         double total = 0.0;
         for (const HeadingInterval &a : arcs)
             total += a.hiRad - a.loRad;
-        double heading = context.farthestHeading(i); // the fallback, when no heading is feasible
+        double heading = context.farthestHeading(i, placed); // the fallback, when no heading is feasible
         if (!arcs.empty()) {
             double along = u * total;
             heading = arcs.back().hiRad;

@@ -7,6 +7,7 @@
 // (No "empty airspace is unchanged" test: there is no reference independent of the program
 // itself to compare the records with.)
 #include "TestSupport.h"
+#include "policy/HeadingQuasiNewton.h"
 #include "policy/PolicyRegistry.h"
 #include "scenario/ScenarioValidator.h"
 #include "sim/Simulation.h"
@@ -305,6 +306,7 @@ private slots:
     void greedyIsNotTrapped_data();
     void greedyIsNotTrapped();
     void constraintMarginDerivative();
+    void solverConstraintGradients();
 };
 
 void TestPolicyAirspace::policiesNeverEnterZones_data()
@@ -376,15 +378,17 @@ void TestPolicyAirspace::policiesNeverEnterZones()
     const QString why = counts + QStringLiteral("; first violation: ") + firstRun;
     QVERIFY2(total.zoneEntries == 0, qPrintable(QStringLiteral("%1 zone entries; ").arg(total.zoneEntries) + why));
     QVERIFY2(total.keepInExits == 0, qPrintable(QStringLiteral("%1 keep-in exits; ").arg(total.keepInExits) + why));
-    // Known core bug (reported, not fixed here): the random policy places the receivers in scenario
-    // order, each avoiding those already placed (MODEL.md 11.2), with no look-ahead on separation, so
-    // a receiver whose turn box cannot take it away from the one placed before it has no separated
-    // heading: layout 3, scenario seed 1053, run 2 comes to 974.5 m of a 1000 m separation at step
-    // 63, 4 receiver-steps below it in that run, each counted as a constraint fallback.
-    QEXPECT_FAIL("random", "random policy: separation lost with no separated heading (core bug)", Continue);
+    // Known core limitation (reported, not fixed): the random policy places the receivers in
+    // scenario order, each avoiding those already placed (MODEL.md 11.2), with no recursive
+    // feasibility for the separation, so two receivers closing on each other near a zone can leave
+    // the second no separated heading: layout 3, scenario seed 1053, run 2 comes to 895 m of a
+    // 1000 m separation at step 64, each such receiver-step counted as a constraint fallback. A
+    // one-step look-ahead (each receiver leaving the later ones a feasible separated heading) was
+    // tried and did not remove it.
+    QEXPECT_FAIL("random", "random policy: separation lost with no separated heading (known)", Continue);
     QVERIFY2(total.separationBreaks == 0,
              qPrintable(QStringLiteral("%1 separation breaks; ").arg(total.separationBreaks) + why));
-    QEXPECT_FAIL("random", "random policy: the separation losses above are counted as fallbacks (core bug)", Continue);
+    QEXPECT_FAIL("random", "random policy: the separation losses above are counted as fallbacks (known)", Continue);
     QVERIFY2(total.fallbacks == 0, qPrintable(QStringLiteral("%1 fallbacks; ").arg(total.fallbacks) + why));
 }
 
@@ -554,6 +558,60 @@ void TestPolicyAirspace::constraintMarginDerivative()
           trials, checked, byCircle, byPolygon, byKeepIn, skippedSwitch, skippedKink, skippedFar, worst);
     QVERIFY(checked >= trials / 2);
     QVERIFY(byCircle >= 100 && byPolygon >= 100 && byKeepIn >= 100);
+}
+
+// The quasi-Newton solver's zone and separation constraints (HeadingQuasiNewton.h) against central
+// differences: the gradients SLSQP is given.
+void TestPolicyAirspace::solverConstraintGradients()
+{
+    std::mt19937_64 rng(777);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    const double h = 1e-7;
+    int zoneChecks = 0;
+    int separationChecks = 0;
+    double worst = 0.0;
+    for (int n = 0; n < 1000; ++n) {
+        Scenario s = test::paperScenario();
+        s.receivers[0].headingDeg = 360.0 * u01(rng) - 180.0;
+        s.receivers[1].positionM = s.receivers[0].positionM + (200.0 + 1500.0 * u01(rng)) * unitVector(2 * kPi * u01(rng));
+        s.receivers[1].headingDeg = 360.0 * u01(rng) - 180.0;
+        s.airspace.minSeparationM = 1000.0;
+        const Vec2 centre = s.receivers[0].positionM + (1500.0 + 1000.0 * u01(rng)) * unitVector(2 * kPi * u01(rng));
+        const Zone zone = n % 2 ? circleZone("C", centre, 1000.0 + 500.0 * u01(rng))
+                                : randomNoFlyZone(rng, "Z", centre, 1000.0 + 500.0 * u01(rng));
+        const PolicyContext c = test::policyContext(s, Mat4::Identity());
+        const HeadingInterval box0 = c.turnBox(0);
+        const HeadingInterval box1 = c.turnBox(1);
+        const double t0 = box0.loRad + (box0.hiRad - box0.loRad) * u01(rng);
+        const double t1 = box1.loRad + (box1.hiRad - box1.loRad) * u01(rng);
+        for (const double sign : {1.0, -1.0}) {
+            double d = 0.0;
+            zoneStepConstraint(c, 0, zone, sign, t0, &d);
+            const double plus = zoneStepConstraint(c, 0, zone, sign, t0 + h);
+            const double minus = zoneStepConstraint(c, 0, zone, sign, t0 - h);
+            const double mid = zoneStepConstraint(c, 0, zone, sign, t0);
+            if (std::abs((plus - mid) - (mid - minus)) > 1e-2 * h) // a kink (a medial axis): no derivative
+                continue;
+            const double error = std::abs((plus - minus) / (2.0 * h) - d);
+            worst = std::max(worst, error);
+            QVERIFY2(error <= 1e-3 + 1e-5 * std::abs(d), qPrintable(QStringLiteral("zone trial %1").arg(n)));
+            ++zoneChecks;
+        }
+        double d0 = 0.0;
+        double d1 = 0.0;
+        separationStepConstraint(c, 0, 1, t0, t1, &d0, &d1);
+        const double c0 = (separationStepConstraint(c, 0, 1, t0 + h, t1) - separationStepConstraint(c, 0, 1, t0 - h, t1)) /
+                          (2.0 * h);
+        const double c1 = (separationStepConstraint(c, 0, 1, t0, t1 + h) - separationStepConstraint(c, 0, 1, t0, t1 - h)) /
+                          (2.0 * h);
+        worst = std::max({worst, std::abs(c0 - d0), std::abs(c1 - d1)});
+        QVERIFY2(std::abs(c0 - d0) <= 1e-3 && std::abs(c1 - d1) <= 1e-3,
+                 qPrintable(QStringLiteral("separation trial %1: %2 vs %3, %4 vs %5").arg(n).arg(d0).arg(c0).arg(d1).arg(c1)));
+        ++separationChecks;
+    }
+    qInfo("solver constraints: %d zone and %d separation gradients checked, worst error %.3g", zoneChecks,
+          separationChecks, worst);
+    QVERIFY(zoneChecks >= 1500 && separationChecks == 1000);
 }
 
 QTEST_GUILESS_MAIN(TestPolicyAirspace)
