@@ -9,12 +9,11 @@ foreach(source ${MSTS_TEST_SOURCES})
   # The test code itself at -O1 whatever the build type: it only drives and checks the libraries
   # (compiled as the build type says), and at -O3 its Eigen-heavy checks took half the build.
   target_compile_options(${name} PRIVATE -O1)
-  # In the sanitized build (CI's) the libraries and the programs are instrumented, the test drivers
-  # not: instrumenting their Eigen-heavy checks was half of CI's build time, and the sanitizers are
-  # there for the product's code. The runtime is linked all the same (a leak of a test is still
-  # reported), and the drivers need no debug information.
+  # In the sanitized build (CI's) the test drivers need no debug information of their own (the
+  # reports name their functions all the same). They stay instrumented: Eigen's inline allocation
+  # differs under AddressSanitizer, and mixing instrumented and plain code freed memory wrongly.
   if(MSTS_SANITIZE)
-    target_compile_options(${name} PRIVATE -fno-sanitize=all -g0)
+    target_compile_options(${name} PRIVATE -g0)
   endif()
   target_link_libraries(${name} PRIVATE msts_core Qt6::Test msts_warnings)
   if(name MATCHES "^tst_ui_")
