@@ -16,7 +16,6 @@ constexpr int kCoarseGridBudget = 4096; // combinations of the coarse start grid
 constexpr int kMaxEvaluations = 200;
 constexpr double kRelativeXTolerance = 1e-6;
 constexpr double kAbsoluteXToleranceRad = 1e-9;
-constexpr double kStandoffToleranceM = 1e-6;
 
 struct ObjectiveData {
     const HeadingCost *cost = nullptr;

@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace msts {
@@ -68,7 +69,16 @@ PolicyContext makePolicyContext(const Scenario &scenario, int k, std::vector<Rec
         context.airspace = std::move(airspace);
     else if (scenario.airspace != Airspace{})
         context.airspace = std::make_shared<const Airspace>(scenario.airspace);
+    context.chooseStandoffMargins();
     return context;
+}
+
+double PredictedTarget::positionSpreadM(double afterS) const
+{
+    // The trace of the position block of A(tau) P A(tau)^T for the NCV A:
+    // tr P_pp + 2 tau tr P_pv + tau^2 tr P_vv.
+    const double trace = P(0, 0) + P(1, 1) + 2.0 * afterS * (P(0, 2) + P(1, 3)) + afterS * afterS * (P(2, 2) + P(3, 3));
+    return std::sqrt(std::max(0.0, trace));
 }
 
 std::vector<int> PolicyContext::mobileReceivers() const

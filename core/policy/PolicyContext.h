@@ -31,6 +31,10 @@ struct PredictedTarget {
     Mat4 P = Mat4::Identity();      // P_k|k-1
     Mat4 information = Mat4::Identity(); // P_k|k-1^-1
     double weight = 1.0;
+    // How far the filter's corrections may move the predicted position afterS seconds on: the
+    // root of the trace of the position block of P_k|k-1 carried forward (its RMS position error;
+    // the unit of the standoff's margin beyond the next step).
+    double positionSpreadM(double afterS) const;
 };
 
 // A feasible interval of headings [loRad, hiRad] (unwrapped, loRad <= hiRad, inside the turn box).
@@ -46,6 +50,10 @@ struct NearbyZones {
     bool empty() const { return noFly.empty() && !keepIn; }
 };
 
+// A step end this close inside the standoff circle keeps it: the closed-form arc ends land on the
+// circle only to rounding.
+inline constexpr double kStandoffToleranceM = 1e-6;
+
 class PolicyContext {
 public:
     double stepS = 1.0;
@@ -58,6 +66,9 @@ public:
     Mat4 Q = Mat4::Zero(); // the filter's Q (ECM's tr(W Q))
     Vec4 ecmWeights{1.0, 1.0, 1.0, 1.0};
     double standoffM = 0.0;
+    // Per receiver, how many of the targets' positionSpreadM its standoff escapes keep beyond d_min
+    // from the next step on (set by chooseStandoffMargins; empty: none).
+    std::vector<double> standoffSpread;
     // The scenario's airspace (MODEL.md 11), shared so that a context built every step copies no
     // polygon; nullptr: none.
     std::shared_ptr<const Airspace> airspace;
@@ -98,9 +109,27 @@ public:
     // Standoff (MODEL.md 7.6): the distance margin min_t |r_i,k(theta) - p_t,k|k-1| - d_min, and its
     // derivative with respect to theta. Positive or zero: the heading keeps the standoff.
     double standoffMargin(int receiver, double headingRad, double *dMargin = nullptr) const;
-    bool keepsStandoff(int receiver, double headingRad) const
+    // The standoff with its recursive feasibility (docs/model.md 7.6): the step's end keeps d_min
+    // and the receiver has a way out from there. exact: without the spread margin, whatever
+    // standoffSpread says (what the simulation judges a flown step by).
+    bool keepsStandoff(int receiver, double headingRad, bool exact = false) const
     {
-        return standoffM <= 0.0 || standoffMargin(receiver, headingRad) >= 0.0;
+        return standoffM <= 0.0 || (standoffMargin(receiver, headingRad) >= -kStandoffToleranceM &&
+                                    standoffEscapes(receiver, headingRad, exact ? 0.0 : spreadFor(receiver)));
+    }
+    // Whether from the end of its step along theta receiver i can keep d_min for ever from every
+    // target moving as predicted (constant velocity): it turns by C_i a step to one side until
+    // flying straight on never comes within d_min. The standoff's recursive feasibility: the
+    // targets move, so the static zones' circling disc does not apply. From the step after, the
+    // escape keeps d_min + spreads x positionSpreadM, so that the filter's next corrections of the
+    // target's position and velocity do not leave the receiver without a way out.
+    bool standoffEscapes(int receiver, double headingRad, double spreads = 0.0) const;
+    // Sets standoffSpread: per receiver the largest of 3, 2, 1 and 0 spreads that some heading of
+    // its box can keep (a correction larger than the margin costs a level, not the way out).
+    void chooseStandoffMargins();
+    double spreadFor(int receiver) const
+    {
+        return receiver < static_cast<int>(standoffSpread.size()) ? standoffSpread[receiver] : 0.0;
     }
     // The airspace (MODEL.md 11.2, docs/model.md 7.8). hasZones: a no-fly zone or a keep-in area.
     bool hasZones() const { return airspace && (!airspace->noFly.empty() || airspace->keepIn); }
@@ -115,7 +144,7 @@ public:
     // circle clear at its tightest turn on one side (recursive feasibility).
     bool stepClearOfZones(int receiver, double headingRad, const NearbyZones &near) const;
     // The standoff and the zones together; separation, which couples receivers, apart.
-    bool headingFeasible(int receiver, double headingRad) const;
+    bool headingFeasible(int receiver, double headingRad, bool exact = false) const;
     // The smallest signed margin of the step's end to the standoff and the zones (a no-fly zone's
     // signed distance, the keep-in area's negated), with its derivative with respect to theta:
     // what a receiver with no feasible heading maximises.

@@ -12,8 +12,10 @@ namespace msts {
 namespace {
 
 constexpr int kScanSamples = 181;        // headings scanned across the turn box for the zones
+constexpr int kEscapeScanSamples = 37;   // for the standoff's escape alone: it forbids one arc or two
 constexpr int kBisections = 30;          // per boundary: to 1e-9 of the box
 constexpr double kDiscToleranceM = 1e-6; // a turn circle touching a zone is clear (rounding)
+constexpr int kMaxEscapeTurns = 720;     // a whole turn at C >= 0.5 deg a step
 
 double tightestTurnRadius(const ReceiverKinematics &r, double stepS)
 {
@@ -27,6 +29,43 @@ bool discClear(const NearbyZones &near, const TurnCircle &disc)
         if (signedDistance(*zone, disc.centreM) < disc.radiusM - kDiscToleranceM)
             return false;
     return !near.keepIn || signedDistance(*near.keepIn, disc.centreM) <= -(disc.radiusM - kDiscToleranceM);
+}
+
+// The steps of an escape from the standoff: enough to turn all the way round at C.
+int escapeTurns(const ReceiverKinematics &r)
+{
+    const double turn = std::min(r.maxTurnRad, kPi);
+    return turn > 0.0 ? std::min(kMaxEscapeTurns, static_cast<int>(std::ceil(2.0 * kPi / turn))) : 0;
+}
+
+// How far ahead an escape is checked, in steps: twice the time to turn all the way round. A
+// certificate for ever would be stricter than needed (the receiver can turn again later) and
+// would count targets far away that outrun it.
+int escapeHorizon(const ReceiverKinematics &r)
+{
+    return 2 * escapeTurns(r) + 2;
+}
+
+// Whether a target can matter to the standoff escape of a receiver at `from`. Not when the
+// receiver outruns it whatever heading of its turn grid it holds (V cos(C/2) > |v_t|) and is so
+// far that it could first turn all the way round: somewhere on that turn it heads away with the
+// gap opening, and flying straight on from there keeps `radius`.
+bool threatens(const PredictedTarget &target, const ReceiverKinematics &r, const Vec2 &from, double radius,
+               double stepS)
+{
+    const double targetSpeed = velocityOf(target.x).norm();
+    const double outrun = r.speedMps * std::cos(0.5 * std::min(r.maxTurnRad, kPi));
+    const double reach = (escapeTurns(r) + 2) * stepS * (r.speedMps + targetSpeed);
+    return outrun <= targetSpeed || (from - positionOf(target.x)).norm() - radius <= reach;
+}
+
+// The least distance from the origin to the segment a -> b.
+double segmentDistanceToOrigin(const Vec2 &a, const Vec2 &b)
+{
+    const Vec2 ab = b - a;
+    const double length2 = ab.squaredNorm();
+    const double t = length2 > 0.0 ? std::clamp(-a.dot(ab) / length2, 0.0, 1.0) : 0.0;
+    return (a + t * ab).norm();
 }
 
 // box minus the forbidden intervals, sorted.
@@ -89,9 +128,115 @@ bool PolicyContext::stepClearOfZones(int receiver, double headingRad, const Near
     return false;
 }
 
-bool PolicyContext::headingFeasible(int receiver, double headingRad) const
+bool PolicyContext::standoffEscapes(int receiver, double headingRad, double spreads) const
 {
-    return keepsStandoff(receiver, headingRad) &&
+    const ReceiverKinematics &r = receivers[receiver];
+    if (standoffM <= 0.0 || !r.mobile)
+        return true;
+    const double length = stepS * r.speedMps;
+    const Vec2 end = r.positionM + length * unitVector(headingRad);
+    const int horizon = escapeHorizon(r);
+    const double escapeS = (horizon + 1) * stepS;
+    thread_local std::vector<const PredictedTarget *> threats; // no allocation per heading scanned
+    threats.clear();
+    for (const PredictedTarget &t : targets)
+        if (threatens(t, r, end, standoffM + spreads * t.positionSpreadM(escapeS), stepS))
+            threats.push_back(&t);
+    if (threats.empty())
+        return true;
+    // The radius to keep from target t at step k + h (h >= 1 beyond the step; h need not be
+    // whole), and where it is.
+    const auto radius = [&](const PredictedTarget &t, double h) {
+        return standoffM - kStandoffToleranceM +
+               (spreads > 0.0 && h >= 1.0 ? spreads * t.positionSpreadM(h * stepS) : 0.0);
+    };
+    const auto predictedAt = [&](const PredictedTarget &t, int h) {
+        return Vec2(positionOf(t.x) + h * stepS * velocityOf(t.x));
+    };
+    // The leg from `position` at step k + h to `next` at k + h + 1 keeps every radius.
+    const auto legKeeps = [&](const Vec2 &position, const Vec2 &next, int h) {
+        for (const PredictedTarget *t : threats)
+            if (segmentDistanceToOrigin(position - predictedAt(*t, h), next - predictedAt(*t, h + 1)) < radius(*t, h))
+                return false;
+        return true;
+    };
+    // Flying straight on at `velocity` from `position` (at step k + h, h >= 1) to the horizon keeps
+    // every radius: the relative motion is a straight line, closest where it stops closing or at
+    // the horizon; the radius is taken at that time.
+    const auto foreverKeeps = [&](const Vec2 &position, const Vec2 &velocity, int h) {
+        for (const PredictedTarget *t : threats) {
+            const Vec2 offset = position - predictedAt(*t, h);
+            const Vec2 relative = velocity - velocityOf(t->x);
+            const double closing = offset.dot(relative);
+            const double speed2 = relative.squaredNorm();
+            const double closestS = closing < 0.0 ? -closing / speed2 : 0.0;
+            const double keep = radius(*t, std::min<double>(h + closestS / stepS, horizon));
+            const double closest2 = (offset + closestS * relative).squaredNorm();
+            if (closest2 < keep * keep)
+                return false;
+        }
+        return true;
+    };
+    const auto straightOnKeeps = [&](const Vec2 &position, double heading, int h) {
+        const Vec2 velocity = r.speedMps * unitVector(heading);
+        if (h >= 1)
+            return foreverKeeps(position, velocity, h);
+        const Vec2 next = position + stepS * velocity; // the leg to k + 1 at d_min only
+        return legKeeps(position, next, 0) && foreverKeeps(next, velocity, 1);
+    };
+    const int turns = escapeTurns(r);
+    const double turn = std::min(r.maxTurnRad, kPi);
+    for (const int side : {+1, -1}) {
+        Vec2 position = end;
+        double heading = headingRad;
+        for (int h = 0;; ++h) {
+            if (straightOnKeeps(position, heading, h))
+                return true;
+            if (h == turns)
+                break;
+            heading += side * turn;
+            const Vec2 next = position + length * unitVector(heading);
+            if (!legKeeps(position, next, h))
+                break;
+            position = next;
+        }
+    }
+    return false;
+}
+
+void PolicyContext::chooseStandoffMargins()
+{
+    standoffSpread.assign(receivers.size(), 0.0);
+    if (standoffM <= 0.0)
+        return;
+    // A level holds when one heading of a coarse grid over the box keeps it (most steps: the
+    // first one tried); the policies then scan the box finely at that level.
+    constexpr int kLevelSamples = 37;
+    for (int i = 0; i < receiverCount(); ++i) {
+        if (!receivers[i].mobile)
+            continue;
+        const HeadingInterval box = turnBox(i);
+        const NearbyZones near = zonesNear(i);
+        for (const double spreads : {3.0, 2.0, 1.0}) {
+            bool holds = false;
+            for (int s = 0; s < kLevelSamples && !holds; ++s) {
+                // From the middle outwards: the previous heading first.
+                const int offset = (s + 1) / 2 * (s % 2 ? 1 : -1);
+                const double h = 0.5 * (box.loRad + box.hiRad) + offset * (box.hiRad - box.loRad) / (kLevelSamples - 1);
+                holds = standoffMargin(i, h) >= -kStandoffToleranceM && standoffEscapes(i, h, spreads) &&
+                        stepClearOfZones(i, h, near);
+            }
+            if (holds) {
+                standoffSpread[i] = spreads;
+                break;
+            }
+        }
+    }
+}
+
+bool PolicyContext::headingFeasible(int receiver, double headingRad, bool exact) const
+{
+    return keepsStandoff(receiver, headingRad, exact) &&
            (!hasZones() || stepClearOfZones(receiver, headingRad, zonesNear(receiver)));
 }
 
@@ -207,11 +352,21 @@ std::vector<HeadingInterval> PolicyContext::feasibleIntervals(int receiver, std:
             if (headingsNear(receiver, other, minSeparationM(), forbidden, all) && all)
                 return {};
     std::vector<HeadingInterval> feasible = subtract({box}, forbidden);
-    const double spacing = std::max(1e-12, (box.hiRad - box.loRad) / (kScanSamples - 1));
 
     const NearbyZones near = zonesNear(receiver);
-    if (!near.empty() && !feasible.empty())
-        feasible = scanIntervals(feasible, spacing, [&](double h) { return stepClearOfZones(receiver, h, near); });
+    const double spacing =
+        std::max(1e-12, (box.hiRad - box.loRad) / ((near.empty() ? kEscapeScanSamples : kScanSamples) - 1));
+    const ReceiverKinematics &r = receivers[receiver];
+    const double spread = spreadFor(receiver);
+    const bool escapes = standoffM > 0.0 && std::any_of(targets.begin(), targets.end(), [&](const PredictedTarget &t) {
+                             const double escapeS = (escapeHorizon(r) + 2) * stepS;
+                             return threatens(t, r, r.positionM,
+                                              standoffM + stepS * r.speedMps + spread * t.positionSpreadM(escapeS), stepS);
+                         });
+    if ((escapes || !near.empty()) && !feasible.empty())
+        feasible = scanIntervals(feasible, spacing, [&](double h) {
+            return (!escapes || standoffEscapes(receiver, h, spread)) && stepClearOfZones(receiver, h, near);
+        });
 
     return feasible;
 }

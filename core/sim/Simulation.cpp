@@ -162,7 +162,7 @@ void Simulation::moveReceivers(const HeadingDecision &decision, const PolicyCont
                 : r.headingRad;
         }
         // The constraints judged from the step flown, not from the policy's word (MODEL.md 11.2).
-        if (context.constrained() && !context.headingFeasible(i, heading))
+        if (context.constrained() && !context.headingFeasible(i, heading, true))
             infeasible[i] = 1;
         const Vec2 from = r.positionM;
         r = context.receiverAt(i, heading);
