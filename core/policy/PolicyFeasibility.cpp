@@ -41,10 +41,7 @@ int escapeTurns(const ReceiverKinematics &r)
 // How far ahead an escape is checked, in steps: twice the time to turn all the way round. A
 // certificate for ever would be stricter than needed (the receiver can turn again later) and
 // would count targets far away that outrun it.
-int escapeHorizon(const ReceiverKinematics &r)
-{
-    return 2 * escapeTurns(r) + 2;
-}
+int escapeHorizon(const ReceiverKinematics &r) { return 2 * escapeTurns(r) + 2; }
 
 // Whether a target can matter to the standoff escape of a receiver at `from`. Not when the
 // receiver outruns it whatever heading of its turn grid it holds (V cos(C/2) > |v_t|) and is so
@@ -358,11 +355,12 @@ std::vector<HeadingInterval> PolicyContext::feasibleIntervals(int receiver, std:
         std::max(1e-12, (box.hiRad - box.loRad) / ((near.empty() ? kEscapeScanSamples : kScanSamples) - 1));
     const ReceiverKinematics &r = receivers[receiver];
     const double spread = spreadFor(receiver);
-    const bool escapes = standoffM > 0.0 && std::any_of(targets.begin(), targets.end(), [&](const PredictedTarget &t) {
-                             const double escapeS = (escapeHorizon(r) + 2) * stepS;
-                             return threatens(t, r, r.positionM,
-                                              standoffM + stepS * r.speedMps + spread * t.positionSpreadM(escapeS), stepS);
-                         });
+    const bool escapes =
+        standoffM > 0.0 && std::any_of(targets.begin(), targets.end(), [&](const PredictedTarget &t) {
+            const double escapeS = (escapeHorizon(r) + 2) * stepS;
+            return threatens(t, r, r.positionM, standoffM + stepS * r.speedMps + spread * t.positionSpreadM(escapeS),
+                             stepS);
+        });
     if ((escapes || !near.empty()) && !feasible.empty())
         feasible = scanIntervals(feasible, spacing, [&](double h) {
             return (!escapes || standoffEscapes(receiver, h, spread)) && stepClearOfZones(receiver, h, near);

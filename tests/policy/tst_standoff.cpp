@@ -43,8 +43,8 @@ Layout randomLayout(std::mt19937 &rng)
         const double bearing = 2.0 * kPi * unit(rng);
         const double distance = kStandoffM + 1000.0 + 3000.0 * unit(rng) + 8000.0 * t;
         const Vec2 velocity = 0.9 * r.speedMps * unit(rng) * unitVector(2.0 * kPi * unit(rng));
-        layout.targets.push_back(Vec4(distance * std::cos(bearing), distance * std::sin(bearing), velocity.x(),
-                                      velocity.y()));
+        layout.targets.push_back(
+            Vec4(distance * std::cos(bearing), distance * std::sin(bearing), velocity.x(), velocity.y()));
     }
     return layout;
 }
@@ -105,8 +105,8 @@ double closestToTargets(const PolicyContext &context, const std::vector<double> 
 enum class Rule { Escape, StepEndOnly };
 
 struct Outcome {
-    bool trapped = false;   // a step with no feasible heading
-    double intrusionM = 0;  // the most any leg flown came inside the circle beyond its chord's dip
+    bool trapped = false;  // a step with no feasible heading
+    double intrusionM = 0; // the most any leg flown came inside the circle beyond its chord's dip
 };
 
 Outcome fly(Layout layout, Rule rule)
@@ -141,9 +141,9 @@ Outcome fly(Layout layout, Rule rule)
         const double heading = closestToTargets(context, candidates);
         const ReceiverKinematics moved = context.receiverAt(0, heading);
         for (std::size_t t = 0; t < next.size(); ++t)
-            outcome.intrusionM = std::max(outcome.intrusionM, sampledLegIntrusion(layout.receiver.positionM,
-                                                                                  moved.positionM, layout.targets[t],
-                                                                                  next[t]));
+            outcome.intrusionM =
+                std::max(outcome.intrusionM,
+                         sampledLegIntrusion(layout.receiver.positionM, moved.positionM, layout.targets[t], next[t]));
         layout.receiver = moved;
         layout.targets = next;
     }
@@ -155,7 +155,7 @@ Outcome fly(Layout layout, Rule rule)
 class TestStandoff : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     // positionSpreadM(t) is the root of the trace of the position block of A(t) P A(t)^T, for
     // random covariances and times.
     void spreadIsTheRmsPositionError()
@@ -172,8 +172,10 @@ private slots:
             const Mat4 A = transitionMatrix(afterS);
             const Eigen::Matrix2d block = (A * t.P * A.transpose()).topLeftCorner<2, 2>();
             const double expected = std::sqrt(block.trace());
-            QVERIFY2(std::abs(t.positionSpreadM(afterS) - expected) <= 1e-9 * expected,
-                     qPrintable(QStringLiteral("trial %1: %2 against %3").arg(trial).arg(t.positionSpreadM(afterS)).arg(expected)));
+            QVERIFY2(
+                std::abs(t.positionSpreadM(afterS) - expected) <= 1e-9 * expected,
+                qPrintable(
+                    QStringLiteral("trial %1: %2 against %3").arg(trial).arg(t.positionSpreadM(afterS)).arg(expected)));
         }
     }
 
