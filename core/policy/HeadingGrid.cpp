@@ -147,23 +147,20 @@ GridSearchResult enumerateGrid(const PolicyContext &context, const HeadingGrid &
     // Separation (MODEL.md 11.2): a combination counts only when every pair of the varied
     // receivers' step ends is far enough apart; checked for a would-be best only.
     const double separation = context.minSeparationM();
-    std::vector<std::vector<Vec2>> ends;
+    std::vector<std::vector<ReceiverKinematics>> ends;
     if (separation > 0.0 && L >= 2)
         for (int l = 0; l < L; ++l) {
             ends.emplace_back();
             for (double h : grid.candidates[l])
-                ends.back().push_back(context.receiverAt(grid.receivers[l], h).positionM);
+                ends.back().push_back(context.receiverAt(grid.receivers[l], h));
         }
     const auto separatedAt = [&](int last) {
         if (ends.empty())
             return true;
         for (int l = 0; l < L; ++l)
-            for (int m = 0; m < l; ++m) {
-                const Vec2 &a = ends[l][l == L - 1 ? last : index[l]];
-                const Vec2 &b = ends[m][index[m]];
-                if ((a - b).norm() < separation)
+            for (int m = 0; m < l; ++m)
+                if (!context.canSeparate(ends[l][l == L - 1 ? last : index[l]], ends[m][index[m]]))
                     return false;
-            }
         return true;
     };
 

@@ -353,11 +353,11 @@ std::vector<double> quasiNewtonHeadings(const PolicyContext &context, const Head
             opt.set_min_objective(objective, &data);
             if (standoff)
                 for (ConstraintData &c : constraints)
-                    opt.add_inequality_constraint(standoffConstraint, &c, kStandoffToleranceM);
+                    opt.add_inequality_constraint(standoffConstraint, &c, kBoundaryToleranceM);
             for (ZoneConstraintData &c : zoneConstraints)
-                opt.add_inequality_constraint(zoneConstraint, &c, kStandoffToleranceM);
+                opt.add_inequality_constraint(zoneConstraint, &c, kBoundaryToleranceM);
             for (SeparationConstraintData &c : separationConstraints)
-                opt.add_inequality_constraint(separationConstraint, &c, kStandoffToleranceM);
+                opt.add_inequality_constraint(separationConstraint, &c, kBoundaryToleranceM);
             opt.set_xtol_rel(kRelativeXTolerance);
             opt.set_xtol_abs(kAbsoluteXToleranceRad);
             opt.set_maxeval(kMaxEvaluations);

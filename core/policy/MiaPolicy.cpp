@@ -92,17 +92,20 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
     const int L = m_fit.sampleCount();
     // Separation couples the receivers: each keeps away from those placed before it (MODEL.md 11.2).
     const bool separation = context.minSeparationM() > 0.0;
-    std::vector<Vec2> placed;
+    std::vector<ReceiverKinematics> placed;
     for (int i = 0; i < N; ++i) {
         if (!context.receivers[i].mobile || T == 0)
             continue; // non-mobile receivers keep their headings
         const double previous = decision.headingsRad[i];
-        if (context.constrained() || (separation && !placed.empty())) {
-            m_arcs = context.feasibleIntervals(i, placed); // MODEL.md 7.6, 11.2
+        if (context.constrained() || separation) {
+            // Each receiver leaves the later ones room to separate from it, when it can.
+            m_arcs = context.feasibleIntervals(i, placed, true); // MODEL.md 7.6, 11.2
+            if (m_arcs.empty() && separation)
+                m_arcs = context.feasibleIntervals(i, placed);
             if (m_arcs.empty()) {
                 decision.headingsRad[i] = context.farthestHeading(i, placed); // the fallback
                 if (separation)
-                    placed.push_back(context.receiverAt(i, decision.headingsRad[i]).positionM);
+                    placed.push_back(context.receiverAt(i, decision.headingsRad[i]));
                 continue;
             }
         } else {
@@ -131,7 +134,7 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
         if (flat) {
             decision.headingsRad[i] = fallbackHeading(previous); // nothing to gain: fly straight on
             if (separation)
-                placed.push_back(context.receiverAt(i, decision.headingsRad[i]).positionM);
+                placed.push_back(context.receiverAt(i, decision.headingsRad[i]));
             continue;
         }
         // One target: the fit's maximiser over the arc (ends and stationary points); several:
@@ -141,7 +144,7 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
         decision.headingsRad[i] =
             best.found && std::isfinite(best.headingRad) ? best.headingRad : fallbackHeading(previous);
         if (separation)
-            placed.push_back(context.receiverAt(i, decision.headingsRad[i]).positionM);
+            placed.push_back(context.receiverAt(i, decision.headingsRad[i]));
     }
 
     decision.cost = miiCost(context, decision.headingsRad, priorForms);

@@ -197,7 +197,7 @@ double PolicyContext::standoffMargin(int receiver, double headingRad, double *dM
     return best - standoffM;
 }
 
-double PolicyContext::farthestHeading(int receiver, std::span<const Vec2> separatedFrom) const
+double PolicyContext::farthestHeading(int receiver, std::span<const ReceiverKinematics> separatedFrom) const
 {
     // The margin is smooth and has few extrema over the box: a fine scan, then a golden-section
     // polish around the best sample.
@@ -207,8 +207,8 @@ double PolicyContext::farthestHeading(int receiver, std::span<const Vec2> separa
         double m = constraintMargin(receiver, h, nullptr, &near);
         if (separation > 0.0 && !separatedFrom.empty()) {
             const Vec2 end = receiverAt(receiver, h).positionM;
-            for (const Vec2 &other : separatedFrom)
-                m = std::min(m, (end - other).norm() - separation);
+            for (const ReceiverKinematics &other : separatedFrom)
+                m = std::min(m, (end - other.positionM).norm() - separation);
         }
         return m;
     };

@@ -50,9 +50,9 @@ struct NearbyZones {
     bool empty() const { return noFly.empty() && !keepIn; }
 };
 
-// A step end this close inside the standoff circle keeps it: the closed-form arc ends land on the
-// circle only to rounding.
-inline constexpr double kStandoffToleranceM = 1e-6;
+// A step end this close inside the standoff circle keeps it, and two receivers this close inside
+// the separation keep it: the closed-form arc ends land on the circle only to rounding.
+inline constexpr double kBoundaryToleranceM = 1e-6;
 
 class PolicyContext {
 public:
@@ -114,7 +114,7 @@ public:
     // standoffSpread says (what the simulation judges a flown step by).
     bool keepsStandoff(int receiver, double headingRad, bool exact = false) const
     {
-        return standoffM <= 0.0 || (standoffMargin(receiver, headingRad) >= -kStandoffToleranceM &&
+        return standoffM <= 0.0 || (standoffMargin(receiver, headingRad) >= -kBoundaryToleranceM &&
                                     standoffEscapes(receiver, headingRad, exact ? 0.0 : spreadFor(receiver)));
     }
     // Whether from the end of its step along theta receiver i can keep d_min for ever from every
@@ -153,13 +153,21 @@ public:
 
     // The parts of the turn box that are feasible (the standoff and the zones), in increasing
     // order; the whole box when nothing constrains the receiver; empty when no heading is. With
-    // separatedFrom, also at least min_separation_m from each of those positions at step k.
-    std::vector<HeadingInterval> feasibleIntervals(int receiver, std::span<const Vec2> separatedFrom = {}) const;
+    // separatedFrom (receivers at step k), also separated from each of them (canSeparate). With
+    // leaveRoom (MIA, which places the receivers in scenario order), each mobile receiver after
+    // this one keeps one of 9 headings across its box that can separate from it.
+    std::vector<HeadingInterval> feasibleIntervals(int receiver, std::span<const ReceiverKinematics> separatedFrom = {},
+                                                   bool leaveRoom = false) const;
     // The heading of the box that maximises constraintMargin (and, with separatedFrom, the
     // distance to those positions less min_separation_m): what a receiver takes when no heading
     // is feasible (with only the standoff: the farthest from the predicted targets).
-    double farthestHeading(int receiver, std::span<const Vec2> separatedFrom = {}) const;
-    // Whether the step ends of the mobile receivers at these headings keep min_separation_m.
+    double farthestHeading(int receiver, std::span<const ReceiverKinematics> separatedFrom = {}) const;
+    // Two receivers at step k keep min_separation_m and can go on keeping it: each turns by its C
+    // a step to one side (four pairs of sides) until both flying straight on never come closer
+    // (the separation's recursive feasibility, docs/model.md 7.8).
+    bool canSeparate(const ReceiverKinematics &a, const ReceiverKinematics &b) const;
+    // Whether the step ends of the mobile receivers at these headings keep min_separation_m, pair
+    // by pair with canSeparate.
     bool separated(const std::vector<double> &headingsRad) const;
 
   private:

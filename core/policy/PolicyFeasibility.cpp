@@ -56,6 +56,13 @@ bool threatens(const PredictedTarget &target, const ReceiverKinematics &r, const
     return outrun <= targetSpeed || (from - positionOf(target.x)).norm() - radius <= reach;
 }
 
+// Whether two receivers could come within `separation` while both turn all the way round.
+bool separationThreatens(const ReceiverKinematics &a, const ReceiverKinematics &b, double separation, double stepS)
+{
+    const double reach = (std::max(escapeTurns(a), escapeTurns(b)) + 2) * stepS * (a.speedMps + b.speedMps);
+    return (a.positionM - b.positionM).norm() - separation <= reach;
+}
+
 // The least distance from the origin to the segment a -> b.
 double segmentDistanceToOrigin(const Vec2 &a, const Vec2 &b)
 {
@@ -144,7 +151,7 @@ bool PolicyContext::standoffEscapes(int receiver, double headingRad, double spre
     // The radius to keep from target t at step k + h (h >= 1 beyond the step; h need not be
     // whole), and where it is.
     const auto radius = [&](const PredictedTarget &t, double h) {
-        return standoffM - kStandoffToleranceM +
+        return standoffM - kBoundaryToleranceM +
                (spreads > 0.0 && h >= 1.0 ? spreads * t.positionSpreadM(h * stepS) : 0.0);
     };
     const auto predictedAt = [&](const PredictedTarget &t, int h) {
@@ -220,7 +227,7 @@ void PolicyContext::chooseStandoffMargins()
                 // From the middle outwards: the previous heading first.
                 const int offset = (s + 1) / 2 * (s % 2 ? 1 : -1);
                 const double h = 0.5 * (box.loRad + box.hiRad) + offset * (box.hiRad - box.loRad) / (kLevelSamples - 1);
-                holds = standoffMargin(i, h) >= -kStandoffToleranceM && standoffEscapes(i, h, spreads) &&
+                holds = standoffMargin(i, h) >= -kBoundaryToleranceM && standoffEscapes(i, h, spreads) &&
                         stepClearOfZones(i, h, near);
             }
             if (holds) {
@@ -332,10 +339,11 @@ std::vector<HeadingInterval> PolicyContext::scanIntervals(const std::vector<Head
     return result;
 }
 
-std::vector<HeadingInterval> PolicyContext::feasibleIntervals(int receiver, std::span<const Vec2> separatedFrom) const
+std::vector<HeadingInterval>
+PolicyContext::feasibleIntervals(int receiver, std::span<const ReceiverKinematics> separatedFrom, bool leaveRoom) const
 {
     const HeadingInterval box = turnBox(receiver);
-    const bool separation = minSeparationM() > 0.0 && !separatedFrom.empty();
+    const bool separation = minSeparationM() > 0.0 && (!separatedFrom.empty() || leaveRoom);
     if (!receivers[receiver].mobile || (!constrained() && !separation))
         return {box};
     std::vector<HeadingInterval> forbidden;
@@ -345,8 +353,8 @@ std::vector<HeadingInterval> PolicyContext::feasibleIntervals(int receiver, std:
             if (headingsNear(receiver, positionOf(t.x), standoffM, forbidden, all) && all)
                 return {};
     if (separation)
-        for (const Vec2 &other : separatedFrom)
-            if (headingsNear(receiver, other, minSeparationM(), forbidden, all) && all)
+        for (const ReceiverKinematics &other : separatedFrom)
+            if (headingsNear(receiver, other.positionM, minSeparationM(), forbidden, all) && all)
                 return {};
     std::vector<HeadingInterval> feasible = subtract({box}, forbidden);
 
@@ -361,26 +369,96 @@ std::vector<HeadingInterval> PolicyContext::feasibleIntervals(int receiver, std:
             return threatens(t, r, r.positionM, standoffM + stepS * r.speedMps + spread * t.positionSpreadM(escapeS),
                              stepS);
         });
-    if ((escapes || !near.empty()) && !feasible.empty())
+    // The others placed this step that this receiver could meet while it turns its way out.
+    std::vector<const ReceiverKinematics *> neighbours;
+    if (separation)
+        for (const ReceiverKinematics &other : separatedFrom)
+            if (separationThreatens(r, other, minSeparationM(), stepS))
+                neighbours.push_back(&other);
+    // The receivers still to be placed that could meet this one, each with 9 headings of its box.
+    std::vector<std::vector<ReceiverKinematics>> later;
+    if (leaveRoom && minSeparationM() > 0.0)
+        for (int j = receiver + 1; j < receiverCount(); ++j) {
+            const ReceiverKinematics &other = receivers[j];
+            const double reach = stepS * (r.speedMps + other.speedMps);
+            if (!other.mobile || !separationThreatens(r, other, minSeparationM() + reach, stepS))
+                continue;
+            const HeadingInterval otherBox = turnBox(j);
+            later.emplace_back();
+            for (int s = 0; s < 9; ++s)
+                later.back().push_back(receiverAt(j, otherBox.loRad + (otherBox.hiRad - otherBox.loRad) * s / 8));
+        }
+    if ((escapes || !near.empty() || !neighbours.empty() || !later.empty()) && !feasible.empty())
         feasible = scanIntervals(feasible, spacing, [&](double h) {
-            return (!escapes || standoffEscapes(receiver, h, spread)) && stepClearOfZones(receiver, h, near);
+            if (escapes && !standoffEscapes(receiver, h, spread))
+                return false;
+            if (!stepClearOfZones(receiver, h, near))
+                return false;
+            if (neighbours.empty() && later.empty())
+                return true;
+            const ReceiverKinematics moved = receiverAt(receiver, h);
+            return std::all_of(neighbours.begin(), neighbours.end(),
+                               [&](const ReceiverKinematics *other) { return canSeparate(moved, *other); }) &&
+                   std::all_of(later.begin(), later.end(), [&](const std::vector<ReceiverKinematics> &options) {
+                       return std::any_of(options.begin(), options.end(),
+                                          [&](const ReceiverKinematics &o) { return canSeparate(moved, o); });
+                   });
         });
 
     return feasible;
 }
 
+bool PolicyContext::canSeparate(const ReceiverKinematics &a, const ReceiverKinematics &b) const
+{
+    const double s = minSeparationM() - kBoundaryToleranceM;
+    if ((a.positionM - b.positionM).norm() < s)
+        return false;
+    if (!separationThreatens(a, b, s, stepS))
+        return true;
+    // Both flying straight on from these positions and headings never come closer than s: their
+    // relative motion is a straight line, closest where the gap stops closing.
+    const auto straightOnKeeps = [&](const Vec2 &pa, double ha, const Vec2 &pb, double hb) {
+        const Vec2 offset = pa - pb;
+        const Vec2 relative = a.speedMps * unitVector(ha) - b.speedMps * unitVector(hb);
+        const double closing = offset.dot(relative);
+        return closing >= 0.0 || offset.squaredNorm() - closing * closing / relative.squaredNorm() >= s * s;
+    };
+    if (straightOnKeeps(a.positionM, a.headingRad, b.positionM, b.headingRad))
+        return true;
+    const int turns = std::max(escapeTurns(a), escapeTurns(b));
+    const double turnA = std::min(a.maxTurnRad, kPi);
+    const double turnB = std::min(b.maxTurnRad, kPi);
+    for (const int sideA : {+1, -1})
+        for (const int sideB : {+1, -1}) {
+            Vec2 pa = a.positionM, pb = b.positionM;
+            double ha = a.headingRad, hb = b.headingRad;
+            for (int h = 0; h < turns; ++h) {
+                ha += sideA * turnA;
+                hb += sideB * turnB;
+                const Vec2 nextA = pa + stepS * a.speedMps * unitVector(ha);
+                const Vec2 nextB = pb + stepS * b.speedMps * unitVector(hb);
+                if (segmentDistanceToOrigin(pa - pb, nextA - nextB) < s)
+                    break;
+                pa = nextA;
+                pb = nextB;
+                if (straightOnKeeps(pa, ha, pb, hb))
+                    return true;
+            }
+        }
+    return false;
+}
+
 bool PolicyContext::separated(const std::vector<double> &headingsRad) const
 {
-    const double s = minSeparationM();
-    if (s <= 0.0)
+    if (minSeparationM() <= 0.0)
         return true;
-    std::vector<Vec2> ends;
+    std::vector<ReceiverKinematics> ends;
     for (int i = 0; i < receiverCount(); ++i)
         if (receivers[i].mobile)
-            ends.push_back(receiverAt(i, headingsRad[i]).positionM);
+            ends.push_back(receiverAt(i, headingsRad[i]));
     for (std::size_t i = 0; i < ends.size(); ++i)
         for (std::size_t j = 0; j < i; ++j)
-            if ((ends[i] - ends[j]).norm() < s)
+            if (!canSeparate(ends[i], ends[j]))
                 return false;
     return true;
 }

@@ -14,7 +14,7 @@ HeadingDecision RandomPolicy::decide(const PolicyContext &context)
     HeadingDecision decision;
     decision.headingsRad = context.previousHeadings();
     const bool separation = context.minSeparationM() > 0.0;
-    std::vector<Vec2> placed; // the mobile receivers placed this step, in scenario order
+    std::vector<ReceiverKinematics> placed; // the mobile receivers placed this step, in scenario order
     for (int i = 0; i < context.receiverCount(); ++i) {
         // Every receiver draws every step, mobile or not, so that streams stay aligned.
         const double c = context.receivers[i].maxTurnRad;
@@ -33,7 +33,7 @@ HeadingDecision RandomPolicy::decide(const PolicyContext &context)
         if (arcs.size() == 1 && arcs.front().loRad == box.loRad && arcs.front().hiRad == box.hiRad) {
             // Nothing excluded: exactly the unconstrained draw (uniform(-c, c) from the same u).
             decision.headingsRad[i] += -c + (c - -c) * u;
-            placed.push_back(context.receiverAt(i, decision.headingsRad[i]).positionM);
+            placed.push_back(context.receiverAt(i, decision.headingsRad[i]));
             continue;
         }
         double total = 0.0;
@@ -52,7 +52,7 @@ HeadingDecision RandomPolicy::decide(const PolicyContext &context)
             }
         }
         decision.headingsRad[i] = heading;
-        placed.push_back(context.receiverAt(i, heading).positionM);
+        placed.push_back(context.receiverAt(i, heading));
     }
     return decision;
 }

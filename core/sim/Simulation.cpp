@@ -176,7 +176,7 @@ void Simulation::moveReceivers(const HeadingDecision &decision, const PolicyCont
             if (m_receivers[i].mobile && m_receivers[j].mobile) {
                 const double d = (m_receivers[i].positionM - m_receivers[j].positionM).norm();
                 m_counters.minSeparationSeenM = std::min(m_counters.minSeparationSeenM, d);
-                if (d < separation)
+                if (d < separation - kBoundaryToleranceM)
                     infeasible[i] = 1;
             }
     for (int i = 0; i < N; ++i)

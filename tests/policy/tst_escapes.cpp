@@ -1,9 +1,10 @@
-// The standoff's recursive feasibility (MODEL.md 7.6, 11.2; docs/model.md 7.6), judged from the
-// outcome: a receiver that always flies the feasible heading closest to a constant-velocity target
-// (the worst a greedy policy can do) is flown step by step, and this file checks with its own
-// sampling of every leg that it never comes within d_min and always has a feasible heading. The
-// same receiver judged by the step's end alone (the old rule) is trapped, so the test can fail.
-// The spread unit against the carried-forward covariance, computed with the transition matrix.
+// The recursive feasibility of the moving constraints (MODEL.md 7.6, 11.2; docs/model.md 7.6,
+// 7.8), judged from the outcome. The standoff: a receiver that always flies the feasible heading
+// closest to a constant-velocity target (the worst a greedy policy can do) is flown step by step,
+// and this file checks with its own sampling of every leg that it never comes within d_min and
+// always has a feasible heading. The separation: two receivers that always fly the separated pair
+// of headings that brings them closest. Judged by the step's end alone (the old rule) both are
+// trapped, so the tests can fail. The spread unit against the carried-forward covariance.
 #include "TestSupport.h"
 #include "filter/Ekf.h"
 
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -150,9 +152,67 @@ Outcome fly(Layout layout, Rule rule)
     return outcome;
 }
 
+// Two receivers 1.2 to 6 km apart, at random headings, speeds and turn limits.
+std::vector<ReceiverKinematics> randomPair(std::mt19937 &rng)
+{
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<ReceiverKinematics> pair(2);
+    const double gap = 1200.0 + 4800.0 * unit(rng);
+    const double bearing = 2.0 * kPi * unit(rng);
+    for (int i = 0; i < 2; ++i) {
+        ReceiverKinematics &r = pair[i];
+        r.positionM = i == 0 ? Vec2::Zero() : Vec2(gap * unitVector(bearing));
+        r.speedMps = 60.0 + 80.0 * unit(rng);
+        r.maxTurnRad = degToRad(8.0 + 22.0 * unit(rng));
+        r.headingRad = 2.0 * kPi * unit(rng);
+        r.velocityMps = r.speedMps * unitVector(r.headingRad);
+    }
+    return pair;
+}
+
+constexpr double kSeparationM = 1000.0;
+constexpr int kPairGrid = 15;
+
+// Flies the pair kSteps steps, each time the pair of grid headings (kPairGrid per receiver) that
+// brings them closest among those the rule allows; the least distance seen, or -1 when a step
+// had no allowed pair.
+double flyPair(std::vector<ReceiverKinematics> pair, Rule rule)
+{
+    double least = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < kSteps; ++k) {
+        PolicyContext context;
+        context.stepS = 1.0;
+        context.receivers = pair;
+        auto airspace = std::make_shared<Airspace>();
+        airspace->minSeparationM = kSeparationM;
+        context.airspace = airspace;
+        double bestDistance = std::numeric_limits<double>::infinity();
+        std::vector<double> best;
+        const HeadingInterval a = context.turnBox(0), b = context.turnBox(1);
+        for (int s = 0; s < kPairGrid; ++s)
+            for (int t = 0; t < kPairGrid; ++t) {
+                const std::vector<double> headings{a.loRad + (a.hiRad - a.loRad) * s / (kPairGrid - 1),
+                                                   b.loRad + (b.hiRad - b.loRad) * t / (kPairGrid - 1)};
+                const double d =
+                    (context.receiverAt(0, headings[0]).positionM - context.receiverAt(1, headings[1]).positionM)
+                        .norm();
+                const bool allowed = rule == Rule::Escape ? context.separated(headings) : d >= kSeparationM;
+                if (allowed && d < bestDistance) {
+                    bestDistance = d;
+                    best = headings;
+                }
+            }
+        if (best.empty())
+            return -1.0;
+        pair = {context.receiverAt(0, best[0]), context.receiverAt(1, best[1])};
+        least = std::min(least, (pair[0].positionM - pair[1].positionM).norm());
+    }
+    return least;
+}
+
 } // namespace
 
-class TestStandoff : public QObject {
+class TestEscapes : public QObject {
     Q_OBJECT
 
   private slots:
@@ -198,7 +258,28 @@ class TestStandoff : public QObject {
         qInfo("%d of %d layouts trap the step-end rule", trappedWithoutEscape, kLayouts);
         QVERIFY(trappedWithoutEscape > 0);
     }
+
+    // Two receivers pulled together keep the separation for ever with canSeparate; with the step
+    // ends' distance alone some pairs are trapped.
+    void pairPulledTogetherStaysSeparated()
+    {
+        std::mt19937 rng(11);
+        int trappedWithoutEscape = 0;
+        constexpr int kPairs = 60;
+        for (int p = 0; p < kPairs; ++p) {
+            const std::vector<ReceiverKinematics> pair = randomPair(rng);
+            const double least = flyPair(pair, Rule::Escape);
+            QVERIFY2(least >= kSeparationM - 1e-6,
+                     qPrintable(QStringLiteral("pair %1: %2")
+                                    .arg(p)
+                                    .arg(least < 0 ? QStringLiteral("trapped") : QString::number(least))));
+            if (flyPair(pair, Rule::StepEndOnly) < 0.0)
+                ++trappedWithoutEscape;
+        }
+        qInfo("%d of %d pairs trap the step-end rule", trappedWithoutEscape, kPairs);
+        QVERIFY(trappedWithoutEscape > 0);
+    }
 };
 
-QTEST_GUILESS_MAIN(TestStandoff)
-#include "tst_standoff.moc"
+QTEST_GUILESS_MAIN(TestEscapes)
+#include "tst_escapes.moc"
