@@ -10,10 +10,12 @@ foreach(source ${MSTS_TEST_SOURCES})
   # (compiled as the build type says), and at -O3 its Eigen-heavy checks took half the build.
   target_compile_options(${name} PRIVATE -O1)
   # In the sanitized build (CI's) the test drivers need no debug information of their own (the
-  # reports name their functions all the same). They stay instrumented: Eigen's inline allocation
-  # differs under AddressSanitizer, and mixing instrumented and plain code freed memory wrongly.
+  # reports name their functions all the same). They stay under AddressSanitizer: Eigen's inline
+  # allocation differs under it, and mixing instrumented and plain code freed memory wrongly. They
+  # leave UndefinedBehaviorSanitizer to the libraries they test (which keep it): its checks of the
+  # drivers' own Eigen-heavy code took 40% of their compile time and cover no product code.
   if(MSTS_SANITIZE)
-    target_compile_options(${name} PRIVATE -g0)
+    target_compile_options(${name} PRIVATE -g0 -fno-sanitize=undefined)
   endif()
   target_link_libraries(${name} PRIVATE msts_core Qt6::Test msts_warnings)
   if(name MATCHES "^tst_ui_")
