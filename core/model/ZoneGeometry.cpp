@@ -23,8 +23,6 @@ Vec2 nearestOnSegment(const Vec2 &p, const Vec2 &u, const Vec2 &v)
     return u + t * d;
 }
 
-double segmentDistance(const Vec2 &p, const Vec2 &u, const Vec2 &v) { return (p - nearestOnSegment(p, u, v)).norm(); }
-
 // Crossing-number test; p must not be on the boundary.
 bool insidePolygon(std::span<const Vec2> polygon, const Vec2 &p)
 {
@@ -135,6 +133,8 @@ bool segmentsMeet(const Vec2 &a, const Vec2 &b, const Vec2 &c, const Vec2 &d)
 }
 
 } // namespace
+
+double segmentDistance(const Vec2 &p, const Vec2 &u, const Vec2 &v) { return (p - nearestOnSegment(p, u, v)).norm(); }
 
 ZoneSide zoneSide(const Zone &zone, const Vec2 &p)
 {

@@ -21,6 +21,9 @@ ZoneSide zoneSide(const Zone &zone, const Vec2 &p);
 // also its gradient with respect to p (a unit vector; on the boundary, the outward normal).
 double signedDistance(const Zone &zone, const Vec2 &p, Vec2 *gradient = nullptr);
 
+// The least distance from p to the segment [u, v].
+double segmentDistance(const Vec2 &p, const Vec2 &u, const Vec2 &v);
+
 // True when some point of the segment [a, b] is strictly inside the zone (a no-fly test).
 bool segmentEnters(const Zone &zone, const Vec2 &a, const Vec2 &b);
 // True when every point of the segment [a, b] is inside the zone or on its boundary (a keep-in

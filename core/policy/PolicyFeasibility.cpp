@@ -43,17 +43,29 @@ int escapeTurns(const ReceiverKinematics &r)
 // would count targets far away that outrun it.
 int escapeHorizon(const ReceiverKinematics &r) { return 2 * escapeTurns(r) + 2; }
 
-// Whether a target can matter to the standoff escape of a receiver at `from`. Not when the
-// receiver outruns it whatever heading of its turn grid it holds (V cos(C/2) > |v_t|) and is so
-// far that it could first turn all the way round: somewhere on that turn it heads away with the
-// gap opening, and flying straight on from there keeps `radius`.
-bool threatens(const PredictedTarget &target, const ReceiverKinematics &r, const Vec2 &from, double radius,
-               double stepS)
+// Whether a target can matter to the standoff escape of a receiver at `from`, `steps` steps
+// before the escape starts (0 at the step's end, 1 at its start: then within one step more). Not
+// when the receiver outruns it whatever heading of its turn grid it holds (V cos(C/2) > |v_t|)
+// and is so far that it could first turn all the way round: somewhere on that turn it heads away
+// with the gap opening, and flying straight on from there keeps d_min plus `spreads` of the
+// target's predicted position spread at the horizon.
+bool threatens(const PredictedTarget &target, const ReceiverKinematics &r, const Vec2 &from, double standoffM,
+               double spreads, int steps, double stepS)
 {
     const double targetSpeed = velocityOf(target.x).norm();
     const double outrun = r.speedMps * std::cos(0.5 * std::min(r.maxTurnRad, kPi));
+    const double radius = standoffM + steps * stepS * r.speedMps +
+                          spreads * target.positionSpreadM((escapeHorizon(r) + 1 + steps) * stepS);
     const double reach = (escapeTurns(r) + 2) * stepS * (r.speedMps + targetSpeed);
     return outrun <= targetSpeed || (from - positionOf(target.x)).norm() - radius <= reach;
+}
+
+// When offset + t relative (t >= 0, a straight relative motion) is closest to the origin.
+double closestApproachS(const Vec2 &offset, const Vec2 &relative)
+{
+    const double closing = offset.dot(relative);
+    const double speed2 = relative.squaredNorm();
+    return closing < 0.0 && speed2 > 0.0 ? -closing / speed2 : 0.0;
 }
 
 // Whether two receivers could come within `separation` while both turn all the way round.
@@ -61,15 +73,6 @@ bool separationThreatens(const ReceiverKinematics &a, const ReceiverKinematics &
 {
     const double reach = (std::max(escapeTurns(a), escapeTurns(b)) + 2) * stepS * (a.speedMps + b.speedMps);
     return (a.positionM - b.positionM).norm() - separation <= reach;
-}
-
-// The least distance from the origin to the segment a -> b.
-double segmentDistanceToOrigin(const Vec2 &a, const Vec2 &b)
-{
-    const Vec2 ab = b - a;
-    const double length2 = ab.squaredNorm();
-    const double t = length2 > 0.0 ? std::clamp(-a.dot(ab) / length2, 0.0, 1.0) : 0.0;
-    return (a + t * ab).norm();
 }
 
 // box minus the forbidden intervals, sorted.
@@ -140,11 +143,10 @@ bool PolicyContext::standoffEscapes(int receiver, double headingRad, double spre
     const double length = stepS * r.speedMps;
     const Vec2 end = r.positionM + length * unitVector(headingRad);
     const int horizon = escapeHorizon(r);
-    const double escapeS = (horizon + 1) * stepS;
     thread_local std::vector<const PredictedTarget *> threats; // no allocation per heading scanned
     threats.clear();
     for (const PredictedTarget &t : targets)
-        if (threatens(t, r, end, standoffM + spreads * t.positionSpreadM(escapeS), stepS))
+        if (threatens(t, r, end, standoffM, spreads, 0, stepS))
             threats.push_back(&t);
     if (threats.empty())
         return true;
@@ -160,7 +162,8 @@ bool PolicyContext::standoffEscapes(int receiver, double headingRad, double spre
     // The leg from `position` at step k + h to `next` at k + h + 1 keeps every radius.
     const auto legKeeps = [&](const Vec2 &position, const Vec2 &next, int h) {
         for (const PredictedTarget *t : threats)
-            if (segmentDistanceToOrigin(position - predictedAt(*t, h), next - predictedAt(*t, h + 1)) < radius(*t, h))
+            if (segmentDistance(Vec2::Zero(), position - predictedAt(*t, h), next - predictedAt(*t, h + 1)) <
+                radius(*t, h))
                 return false;
         return true;
     };
@@ -171,9 +174,7 @@ bool PolicyContext::standoffEscapes(int receiver, double headingRad, double spre
         for (const PredictedTarget *t : threats) {
             const Vec2 offset = position - predictedAt(*t, h);
             const Vec2 relative = velocity - velocityOf(t->x);
-            const double closing = offset.dot(relative);
-            const double speed2 = relative.squaredNorm();
-            const double closestS = closing < 0.0 ? -closing / speed2 : 0.0;
+            const double closestS = closestApproachS(offset, relative);
             const double keep = radius(*t, std::min<double>(h + closestS / stepS, horizon));
             const double closest2 = (offset + closestS * relative).squaredNorm();
             if (closest2 < keep * keep)
@@ -219,6 +220,13 @@ void PolicyContext::chooseStandoffMargins()
     for (int i = 0; i < receiverCount(); ++i) {
         if (!receivers[i].mobile)
             continue;
+        // No target within reach of the escape even at the widest margin: every level holds.
+        if (std::none_of(targets.begin(), targets.end(), [&](const PredictedTarget &t) {
+                return threatens(t, receivers[i], receivers[i].positionM, standoffM, 3.0, 1, stepS);
+            })) {
+            standoffSpread[i] = 3.0;
+            continue;
+        }
         const HeadingInterval box = turnBox(i);
         const NearbyZones near = zonesNear(i);
         for (const double spreads : {3.0, 2.0, 1.0}) {
@@ -363,19 +371,19 @@ PolicyContext::feasibleIntervals(int receiver, std::span<const ReceiverKinematic
         std::max(1e-12, (box.hiRad - box.loRad) / ((near.empty() ? kEscapeScanSamples : kScanSamples) - 1));
     const ReceiverKinematics &r = receivers[receiver];
     const double spread = spreadFor(receiver);
-    const bool escapes =
-        standoffM > 0.0 && std::any_of(targets.begin(), targets.end(), [&](const PredictedTarget &t) {
-            const double escapeS = (escapeHorizon(r) + 2) * stepS;
-            return threatens(t, r, r.positionM, standoffM + stepS * r.speedMps + spread * t.positionSpreadM(escapeS),
-                             stepS);
-        });
+    const bool escapes = standoffM > 0.0 && std::any_of(targets.begin(), targets.end(), [&](const PredictedTarget &t) {
+                             return threatens(t, r, r.positionM, standoffM, spread, 1, stepS);
+                         });
     // The others placed this step that this receiver could meet while it turns its way out.
     std::vector<const ReceiverKinematics *> neighbours;
     if (separation)
         for (const ReceiverKinematics &other : separatedFrom)
             if (separationThreatens(r, other, minSeparationM(), stepS))
                 neighbours.push_back(&other);
-    // The receivers still to be placed that could meet this one, each with 9 headings of its box.
+    // The receivers still to be placed that could meet this one, each with those of 9 headings of
+    // its box that keep its own constraints (all 9 when none does: its fallback is not ours to
+    // prevent). Without that filter two receivers side by side along a boundary were each left a
+    // heading that only the other's zone forbade, and the second fell back out of the keep-in area.
     std::vector<std::vector<ReceiverKinematics>> later;
     if (leaveRoom && minSeparationM() > 0.0)
         for (int j = receiver + 1; j < receiverCount(); ++j) {
@@ -384,9 +392,14 @@ PolicyContext::feasibleIntervals(int receiver, std::span<const ReceiverKinematic
             if (!other.mobile || !separationThreatens(r, other, minSeparationM() + reach, stepS))
                 continue;
             const HeadingInterval otherBox = turnBox(j);
-            later.emplace_back();
-            for (int s = 0; s < 9; ++s)
-                later.back().push_back(receiverAt(j, otherBox.loRad + (otherBox.hiRad - otherBox.loRad) * s / 8));
+            std::vector<ReceiverKinematics> options, feasibleOptions;
+            for (int s = 0; s < 9; ++s) {
+                const double h = otherBox.loRad + (otherBox.hiRad - otherBox.loRad) * s / 8;
+                options.push_back(receiverAt(j, h));
+                if (headingFeasible(j, h))
+                    feasibleOptions.push_back(options.back());
+            }
+            later.push_back(feasibleOptions.empty() ? std::move(options) : std::move(feasibleOptions));
         }
     if ((escapes || !near.empty() || !neighbours.empty() || !later.empty()) && !feasible.empty())
         feasible = scanIntervals(feasible, spacing, [&](double h) {
@@ -420,8 +433,7 @@ bool PolicyContext::canSeparate(const ReceiverKinematics &a, const ReceiverKinem
     const auto straightOnKeeps = [&](const Vec2 &pa, double ha, const Vec2 &pb, double hb) {
         const Vec2 offset = pa - pb;
         const Vec2 relative = a.speedMps * unitVector(ha) - b.speedMps * unitVector(hb);
-        const double closing = offset.dot(relative);
-        return closing >= 0.0 || offset.squaredNorm() - closing * closing / relative.squaredNorm() >= s * s;
+        return (offset + closestApproachS(offset, relative) * relative).squaredNorm() >= s * s;
     };
     if (straightOnKeeps(a.positionM, a.headingRad, b.positionM, b.headingRad))
         return true;
@@ -437,7 +449,7 @@ bool PolicyContext::canSeparate(const ReceiverKinematics &a, const ReceiverKinem
                 hb += sideB * turnB;
                 const Vec2 nextA = pa + stepS * a.speedMps * unitVector(ha);
                 const Vec2 nextB = pb + stepS * b.speedMps * unitVector(hb);
-                if (segmentDistanceToOrigin(pa - pb, nextA - nextB) < s)
+                if (segmentDistance(Vec2::Zero(), pa - pb, nextA - nextB) < s)
                     break;
                 pa = nextA;
                 pb = nextB;
