@@ -143,8 +143,9 @@ bool parsePolicyList(const std::string &text, std::vector<std::string> &policies
             error = "--policies: an empty policy name in '" + text + "'";
             return false;
         }
-        if (!isPolicyName(name)) {
-            error = "--policies: unknown policy '" + name + "' (known: " + joinedPolicyNames() + ")";
+        if (!policyVariant(name)) {
+            error = "--policies: unknown policy '" + name + "' (known: " + joinedPolicyNames() +
+                    "; ecm and mii also with a receding horizon of N steps, 1 to 50, as ecm@hN)";
             return false;
         }
         for (const std::string &p : policies)

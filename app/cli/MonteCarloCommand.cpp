@@ -19,13 +19,19 @@ const std::vector<OptionSpec> &monteCarloOptions()
 {
     static const std::vector<OptionSpec> options{
         {"runs", "N", "Paired runs per policy (required, 1 to 1000000).", false},
-        {"out", "DIR", "Write the study folder here (required). Replaces only an empty folder or an earlier study or shard folder.", false},
-        {"policies", "LIST", "Comma-separated policies (default: all registered, ecm,mii,mia,random,fixed).", false},
+        {"out", "DIR",
+         "Write the study folder here (required). Replaces only an empty folder or an earlier study or shard folder.",
+         false},
+        {"policies", "LIST",
+         "Comma-separated policies (default: all registered, ecm,mii,mia,random,fixed); ecm@hN and mii@hN plan N steps "
+         "ahead (receding horizon, N in 1..50), e.g. ecm,ecm@h5,ecm@h10.",
+         false},
         {"seed", "N", "Random seed (same as --set seed=N).", false},
         {"threads", "K", "Worker threads (default: all cores).", false},
         {"duration-s", "S", "Simulated duration in seconds (same as --set time.duration_s=S).", false},
         {"set", "KEY=VALUE", "Override a scenario field, e.g. receivers[1].speed_mps=90 (repeatable).", true},
-        {"shard", "I/N", "Run only the blocks of shard I of N (block b belongs to shard b mod N); merge them with msts merge.", false},
+        {"shard", "I/N",
+         "Run only the blocks of shard I of N (block b belongs to shard b mod N); merge them with msts merge.", false},
         {"version", "", "Show the version and exit.", false},
     };
     return options;

@@ -36,7 +36,7 @@ bool isFiguresFile(const QString &name)
     if (comparison.match(name).hasMatch())
         return true;
     const QRegularExpressionMatch m = perPolicy.match(name);
-    return m.hasMatch() && isPolicyName(m.captured(1).toStdString());
+    return m.hasMatch() && policyVariant(m.captured(1).toStdString()).has_value();
 }
 
 } // namespace

@@ -9,6 +9,8 @@ namespace msts {
 EcmPolicy::EcmPolicy(const PolicySetup &setup)
     : m_solver(setup.scenario.resolvedSolver()), m_gridPoints(setup.scenario.policy.gridPoints)
 {
+    if (setup.scenario.policy.horizonSteps > 1)
+        m_planner.emplace(HorizonObjective::Ecm, setup.scenario.policy.horizonSteps);
 }
 
 HeadingDecision EcmPolicy::decide(const PolicyContext &context)
@@ -32,6 +34,10 @@ HeadingDecision EcmPolicy::decide(const PolicyContext &context)
 
     HeadingDecision decision;
     decision.headingsRad = headingsInsideTurnBoxes(context, std::move(headings));
+    if (m_planner) { // the greedy choice above is the plan's start and its fallback
+        decision.headingsRad = m_planner->decide(context, decision.headingsRad);
+        decision.plannedPositionsM = m_planner->plannedPositionsM();
+    }
     decision.costKind = CostKind::Trace;
     decision.cost = ecmCost(context, decision.headingsRad);
     return decision;

@@ -19,6 +19,9 @@ struct HeadingDecision {
     CostKind costKind = CostKind::None;
     double cost = std::numeric_limits<double>::quiet_NaN(); // at the applied headings; NaN for None
     int priorFallbacks = 0; // targets for which MII used ln det(P^-1 + Phi) (MODEL.md 7.2)
+    // A receding-horizon policy's plan: per look-ahead step k + h, every receiver's position (the
+    // app draws it ahead of the receivers); empty for a greedy policy.
+    std::vector<std::vector<Vec2>> plannedPositionsM;
 };
 
 class HeadingPolicy {

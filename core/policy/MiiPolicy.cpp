@@ -11,6 +11,8 @@ namespace msts {
 MiiPolicy::MiiPolicy(const PolicySetup &setup)
     : m_solver(setup.scenario.resolvedSolver()), m_gridPoints(setup.scenario.policy.gridPoints)
 {
+    if (setup.scenario.policy.horizonSteps > 1)
+        m_planner.emplace(HorizonObjective::Mii, setup.scenario.policy.horizonSteps);
 }
 
 HeadingDecision MiiPolicy::decide(const PolicyContext &context)
@@ -61,6 +63,10 @@ HeadingDecision MiiPolicy::decide(const PolicyContext &context)
 
     HeadingDecision decision;
     decision.headingsRad = headingsInsideTurnBoxes(context, std::move(headings));
+    if (m_planner) { // the greedy choice above is the plan's start and its fallback
+        decision.headingsRad = m_planner->decide(context, decision.headingsRad);
+        decision.plannedPositionsM = m_planner->plannedPositionsM();
+    }
     decision.priorFallbacks = static_cast<int>(std::count(priorForms.begin(), priorForms.end(), 1));
     decision.costKind = decision.priorFallbacks > 0 ? CostKind::LogDetPrior : CostKind::LogDet;
     decision.cost = miiCost(context, decision.headingsRad, priorForms);

@@ -4,9 +4,12 @@
 // policy.solver resolves. A target whose Phi is rank-deficient this step (fewer than two usable
 // channels) is scored by ln det(P^-1 + Phi) instead, and so is every target when no candidate
 // gives a positive-definite Phi; the decision reports how many targets used that prior form.
+#include "model/Scenario.h"
 #include "policy/HeadingPolicy.h"
 #include "policy/PolicySetup.h"
-#include "model/Scenario.h"
+#include "policy/RecedingHorizon.h"
+
+#include <optional>
 
 namespace msts {
 
@@ -18,6 +21,7 @@ public:
 private:
     SolverKind m_solver = SolverKind::Grid;
     int m_gridPoints = 41;
+    std::optional<HorizonPlanner> m_planner; // policy.horizon_steps > 1 (MODEL.md 7.7)
 };
 
 } // namespace msts

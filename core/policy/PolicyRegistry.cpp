@@ -54,6 +54,22 @@ bool isPolicyName(const std::string &name)
     return std::find(names.begin(), names.end(), name) != names.end();
 }
 
+std::optional<PolicyVariant> policyVariant(const std::string &label)
+{
+    const std::size_t at = label.find("@h");
+    if (at == std::string::npos)
+        return isPolicyName(label) ? std::optional<PolicyVariant>(PolicyVariant{label, 0}) : std::nullopt;
+    const std::string name = label.substr(0, at);
+    const std::string digits = label.substr(at + 2);
+    if ((name != "ecm" && name != "mii") || digits.empty() || digits.size() > 2 ||
+        !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }) || digits[0] == '0')
+        return std::nullopt;
+    const int steps = std::stoi(digits);
+    if (steps > 50)
+        return std::nullopt;
+    return PolicyVariant{name, steps};
+}
+
 std::unique_ptr<HeadingPolicy> makePolicy(const std::string &name, const PolicySetup &setup)
 {
     for (const Registration &r : registrations())

@@ -500,14 +500,8 @@ class ScenarioReader : public JsonFieldReader {
                 readMiaSamples(o, root, s);
             } else if (f.key == "horizon_steps") {
                 int horizon = 1;
-                if (readInteger(o, p, f, horizon)) {
-                    if (horizon != 1)
-                        error("policy.horizon_steps",
-                              "receding horizon is not implemented yet; must be 1 (got " + std::to_string(horizon) +
-                                  ")");
-                    else
-                        s.policy.horizonSteps = horizon;
-                }
+                if (readInteger(o, p, f, horizon))
+                    s.policy.horizonSteps = horizon;
             } else {
                 return false;
             }
@@ -515,6 +509,7 @@ class ScenarioReader : public JsonFieldReader {
         });
         if (gridOk)
             report(gridCostIssue(s));
+        report(horizonIssue(s.policy));
     }
 
     void readPolicyName(const QJsonObject &o, Scenario &s)

@@ -96,6 +96,16 @@ std::optional<Issue> gridCostIssue(const Scenario &s)
                  {"policy.solver"}};
 }
 
+std::optional<Issue> horizonIssue(const PolicyConfig &policy)
+{
+    if (policy.horizonSteps <= 1 || policy.horizonSteps > 50 || policy.name == "ecm" || policy.name == "mii")
+        return std::nullopt;
+    return Issue{"policy.horizon_steps",
+                 "receding horizon applies to ecm and mii only; policy '" + policy.name + "' needs 1 (got " +
+                     std::to_string(policy.horizonSteps) + ")",
+                 {"policy.name"}};
+}
+
 std::optional<Issue> zonePolygonIssue(const Zone &zone, const std::string &path)
 {
     if (zone.circle)

@@ -33,6 +33,9 @@ Range miaSamplesRange(std::size_t transmitters);
 // kMaxGridEvaluations.
 std::optional<Issue> gridCostIssue(const Scenario &scenario);
 
+// policy.horizon_steps above 1 (and within its range) plans ahead, which only ecm and mii do.
+std::optional<Issue> horizonIssue(const PolicyConfig &policy);
+
 // Manoeuvre i of a target's list (listPath: e.g. "targets[0].manoeuvres") must turn or accelerate,
 // and start no earlier than the end of the one before it: a target's manoeuvres come in time
 // order and never overlap.

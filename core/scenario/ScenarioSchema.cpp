@@ -255,9 +255,8 @@ const std::array kFields{
     FieldSchema{O::Policy, "standoff_m", T::Number, "m", atLeast(0.0), "", "0 (off)",
                 "Least distance between each receiver's next position and the predicted target (MODEL.md 7.6).",
                 member<&Scenario::policy, &PolicyConfig::standoffM>()},
-    FieldSchema{O::Policy, "horizon_steps", T::Integer, "", atLeast(1.0),
-                "must be 1 for now (receding horizon is not implemented yet)", "1",
-                "Steps ahead the policy plans over (MODEL.md 7.7).",
+    FieldSchema{O::Policy, "horizon_steps", T::Integer, "", closed(1.0, 50.0), "above 1 only for ecm and mii", "1",
+                "Steps ahead ECM and MII plan over (receding horizon, MODEL.md 7.7); 1: greedy, the paper's.",
                 member<&Scenario::policy, &PolicyConfig::horizonSteps>()},
 
     FieldSchema{O::Metrics, "divergence_m", T::Number, "m", greaterThan(0.0), "", "5 km",

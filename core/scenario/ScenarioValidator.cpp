@@ -287,9 +287,7 @@ private:
             } else if (f.key == "mia_samples") {
                 checkMiaSamples(s);
             } else if (f.key == "horizon_steps") {
-                if (checkMember(p, f, &s) && s.policy.horizonSteps != 1)
-                    error("policy.horizon_steps", "receding horizon is not implemented yet; must be 1 (got " +
-                                                      std::to_string(s.policy.horizonSteps) + ")");
+                checkMember(p, f, &s);
             } else {
                 return false;
             }
@@ -297,6 +295,7 @@ private:
         });
         if (gridOk)
             report(gridCostIssue(s));
+        report(horizonIssue(s.policy));
     }
 
     void checkMiaSamples(const Scenario &s)

@@ -42,8 +42,12 @@ Simulation::Simulation(const Scenario &scenario, std::uint64_t runIndex, const s
     : m_scenario(scenario)
     , m_policyName(policyName.empty() ? scenario.policy.name : policyName)
 {
-    m_scenario.policy.name = m_policyName;
-    m_policy = makePolicy(m_policyName, PolicySetup{m_scenario, runIndex});
+    // A study's variant ("ecm@h10") runs its policy with that horizon; the outputs keep the label.
+    const std::optional<PolicyVariant> variant = policyVariant(m_policyName);
+    m_scenario.policy.name = variant ? variant->name : m_policyName;
+    if (variant && variant->horizonSteps > 0)
+        m_scenario.policy.horizonSteps = variant->horizonSteps;
+    m_policy = makePolicy(m_scenario.policy.name, PolicySetup{m_scenario, runIndex});
     if (!m_policy)
         throw std::invalid_argument("unknown policy '" + m_policyName + "'");
     m_receiversMove = m_policy->movesReceivers();

@@ -213,11 +213,12 @@ void TestScenarioErrors::validationRules_data()
     row("mia samples fractional", {"policy.mia_samples=5.5"}, "policy.mia_samples", "(got 5.5)");
     row("mia samples boolean", {"policy.mia_samples=true"}, "policy.mia_samples", "(got true)");
     row("standoff negative", {"policy.standoff_m=-1"}, "policy.standoff_m", "must be >= 0 (got -1)");
-    row("horizon 0", {"policy.horizon_steps=0"}, "policy.horizon_steps", "must be an integer >= 1 (got 0)");
+    row("horizon 0", {"policy.horizon_steps=0"}, "policy.horizon_steps", "must be an integer in [1, 50] (got 0)");
     row("horizon fractional", {"policy.horizon_steps=1.5"}, "policy.horizon_steps",
-        "must be an integer >= 1 (got 1.5)");
-    row("horizon 2", {"policy.horizon_steps=2"}, "policy.horizon_steps",
-        "receding horizon is not implemented yet; must be 1 (got 2)");
+        "must be an integer in [1, 50] (got 1.5)");
+    row("horizon 51", {"policy.horizon_steps=51"}, "policy.horizon_steps", "must be an integer in [1, 50] (got 51)");
+    row("horizon for mia", {"policy.name=\"mia\"", "policy.horizon_steps=2"}, "policy.horizon_steps",
+        "receding horizon applies to ecm and mii only; policy 'mia' needs 1 (got 2)");
     row("ecm all zero", {"policy.ecm_weights=[0, 0, 0, 0]"}, "policy.ecm_weights", "must not be all zero");
     row("ecm 3 numbers", {"policy.ecm_weights=[1, 1, 1]"}, "policy.ecm_weights", "must be an array of 4 numbers");
     row("ecm negative", {"policy.ecm_weights=[1, -1, 1, 1]"}, "policy.ecm_weights[1]", "must be >= 0 (got -1)");

@@ -515,8 +515,9 @@ void TestScenarioIo::badOverrides_data()
     QTest::newRow("dependent rule") << "transmitters[0].ipp_s=0.00001"
                                     << "--set transmitters[0].ipp_s=0.00001: transmitters[0].pulse_alpha_per_s: "
                                        "pulse_alpha_per_s * ipp_s must be >= 10";
-    QTest::newRow("whole object") << "policy={\"horizon_steps\": 2}"
-                                  << "--set policy={\"horizon_steps\": 2}: policy.horizon_steps: receding horizon";
+    QTest::newRow("whole object") << "policy={\"horizon_steps\": 60}"
+                                  << "--set policy={\"horizon_steps\": 60}: policy.horizon_steps: must be an integer "
+                                     "in [1, 50] (got 60)";
 }
 
 void TestScenarioIo::badOverrides()

@@ -310,7 +310,7 @@ void TestScenarioSchema::everyBoundFieldRoundTrips_data()
     QTest::addColumn<int>("index");
     const auto schema = scenarioSchema();
     for (std::size_t i = 0; i < schema.size(); ++i)
-        if (schema[i].member.bound() && schema[i].key != "horizon_steps") // must be 1 for now
+        if (schema[i].member.bound())
             QTest::newRow(valuePath(schema[i]).c_str()) << static_cast<int>(i);
 }
 
@@ -322,6 +322,8 @@ void TestScenarioSchema::everyBoundFieldRoundTrips()
     const ScenarioLoadResult r = parseScenario(paperScenario(), "paper", policyNames());
     QVERIFY2(r.ok(), allMessages(r).c_str());
     Scenario changed = *r.scenario;
+    if (f.key == "horizon_steps")
+        changed.policy.name = "ecm"; // the paper's mia plans no horizon (the rule of horizonIssue)
     changeMember(f, ownerOf(changed, f.object).first);
     QVERIFY(!(changed == *r.scenario));
     const ScenarioLoadResult again = parseScenario(serializeScenario(changed), "paper", policyNames());

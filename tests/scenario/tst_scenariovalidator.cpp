@@ -168,7 +168,11 @@ std::vector<Case> cases()
                        s.transmitters.back().name = "Base 2";
                        s.policy.miaSamples = 6;
                    }});
-    all.push_back({"horizon 2", [](Scenario &s) { s.policy.horizonSteps = 2; }});
+    all.push_back({"horizon 51", [](Scenario &s) { s.policy.horizonSteps = 51; }});
+    all.push_back({"horizon for random", [](Scenario &s) {
+                       s.policy.name = "random";
+                       s.policy.horizonSteps = 2;
+                   }});
     all.push_back({"explicit estimate far", [](Scenario &s) {
                        s.filter.initialEstimate = {InitialEstimateKind::Explicit, Vec4(2e7, 0.0, 1.0, 1.0)};
                        s.targets.front().initialEstimate =
