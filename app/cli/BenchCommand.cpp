@@ -92,6 +92,8 @@ std::string reportText(const BenchReport &report, const BenchSettings &settings)
     text += format("whole run (Simulation::step with mia): %.0f steps/s\n", report.wholeRunStepsPerS);
     text += "ratio MII grid / MIA: " + ratioText(report.miiGridOverMia) + "\n";
     text += "ratio ECM grid / ECM quasi-Newton: " + ratioText(report.ecmGridOverQuasiNewton) + "\n";
+    text += "ratio horizon 10 / horizon 5: ECM " + ratioText(report.ecmHorizon10Over5) + ", MII " +
+            ratioText(report.miiHorizon10Over5) + "\n";
     if (report.miaAirspaceOverNone || report.miiGridAirspaceOverNone) {
         text += "ratio MIA with / without airspace: " + ratioText(report.miaAirspaceOverNone) + "\n";
         text += "ratio MII grid with / without airspace: " + ratioText(report.miiGridAirspaceOverNone) + "\n";

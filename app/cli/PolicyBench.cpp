@@ -70,11 +70,15 @@ struct PolicyUnderTest {
     std::string name;
     SolverKind solver = SolverKind::Auto;
     bool hasSolver = false;
+    int horizonSteps = 1; // policy.horizon_steps (MODEL.md 7.7)
 };
 
-// As the scenario file names the solver, "-" for a policy without one.
+// As the scenario file names the solver, "-" for a policy without one; "horizon H" for a
+// receding-horizon plan (whose greedy start and fallback use the scenario's solver).
 std::string solverName(const PolicyUnderTest &p)
 {
+    if (p.horizonSteps > 1)
+        return "horizon " + std::to_string(p.horizonSteps);
     return p.hasSolver ? std::string(scenariofile::nameOf(p.solver)) : std::string("-");
 }
 
@@ -85,6 +89,7 @@ PolicyBenchRow timePolicy(const Scenario &scenario, const PolicyUnderTest &p, co
     PolicyBenchRow row{p.name, solverName(p), {}, {}};
     Scenario configured = scenario; // PolicySetup refers to it: it outlives the policy
     configured.policy.name = p.name;
+    configured.policy.horizonSteps = p.horizonSteps;
     if (p.hasSolver)
         configured.policy.solver = p.solver;
     if (p.hasSolver && p.solver == SolverKind::Grid
@@ -225,10 +230,12 @@ BenchReport benchScenario(const Scenario &input, const std::string &label, const
         {"ecm", SolverKind::Grid, true}, {"ecm", SolverKind::QuasiNewton, true}, {"mii", SolverKind::Grid, true},
         {"mii", SolverKind::QuasiNewton, true}, {"mia", SolverKind::Auto, false}, {"random", SolverKind::Auto, false},
         {"fixed", SolverKind::Auto, false},
+        {"ecm", SolverKind::Auto, false, 5}, {"ecm", SolverKind::Auto, false, 10},
+        {"mii", SolverKind::Auto, false, 5}, {"mii", SolverKind::Auto, false, 10},
     };
     std::vector<HeadingDecision> ecmGrid, ecmQuasiNewton, unused;
     for (const PolicyUnderTest &p : policies) {
-        std::vector<HeadingDecision> &decisions = p.name != "ecm" ? unused
+        std::vector<HeadingDecision> &decisions = p.name != "ecm" || p.horizonSteps > 1 ? unused
             : p.solver == SolverKind::Grid                        ? ecmGrid
                                                                   : ecmQuasiNewton;
         report.rows.push_back(timePolicy(scenario, p, contexts, settings, decisions));
@@ -266,6 +273,8 @@ BenchReport benchScenario(const Scenario &input, const std::string &label, const
         report.miiGridAirspaceOverNone = ratio(report, "mii", grid, "mii", grid + " (no airspace)");
     }
     report.ecmGridOverQuasiNewton = ratio(report, "ecm", grid, "ecm", quasiNewton);
+    report.ecmHorizon10Over5 = ratio(report, "ecm", "horizon 10", "ecm", "horizon 5");
+    report.miiHorizon10Over5 = ratio(report, "mii", "horizon 10", "mii", "horizon 5");
     return report;
 }
 

@@ -48,6 +48,9 @@ struct BenchReport {
     // the airspace taken away (rows marked "no airspace"), and the ratios with / without.
     std::optional<double> miaAirspaceOverNone;
     std::optional<double> miiGridAirspaceOverNone;
+    // Receding horizon (MODEL.md 7.7): the time per decision at H = 10 over H = 5 (2: linear in H).
+    std::optional<double> ecmHorizon10Over5;
+    std::optional<double> miiHorizon10Over5;
     int ecmCompared = 0; // steps where both ECM solvers were measured
     int ecmWithin = 0;   // ... and the quasi-Newton cost was within 1% of the grid's
 };

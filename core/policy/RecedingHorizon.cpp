@@ -20,7 +20,8 @@ namespace {
 // plan, so a plan trades a few metres of violation for no information.
 constexpr double kPenaltyPerM2 = 1e-4;
 constexpr int kMaxEvaluations = 200; // per refined start
-constexpr double kRelativeFTolerance = 1e-10;
+constexpr double kRelativeFTolerance = 1e-7;  // of ln J or ln det: far below a plan's differences
+constexpr double kAbsoluteXToleranceRad = 1e-6;
 constexpr int kRefinedStarts = 2;
 
 double inner(const Mat4 &a, const Mat4 &b) { return a.cwiseProduct(b).sum(); }
@@ -210,10 +211,12 @@ double horizonCost(const HorizonProblem &problem, const std::vector<double> &u, 
         miiSum += c.targets[t].weight * rec.logDetY;
     }
     const bool ecm = problem.objective == HorizonObjective::Ecm;
-    std::vector<std::vector<Vec2>> gPosition, gVelocity;
+    // d cost / d r_i,k+h, and d cost / d theta_i,k+h through the velocity v_i,k+h alone.
+    std::vector<std::vector<Vec2>> gPosition;
+    std::vector<std::vector<double>> gTurn;
     if (gradient) {
         gPosition.assign(H, std::vector<Vec2>(N, Vec2::Zero()));
-        gVelocity.assign(H, std::vector<Vec2>(N, Vec2::Zero()));
+        gTurn.assign(H, std::vector<double>(N, 0.0));
     }
     double cost = ecm ? std::log(ecmSum) : -miiSum;
     cost += addPenalty(problem, f, gradient ? &gPosition : nullptr);
@@ -256,7 +259,9 @@ double horizonCost(const HorizonProblem &problem, const std::vector<double> &u, 
                         return inner(gPhi[h], channelInformationDerivative(ch, s));
                     };
                     gPosition[h][i] += Vec2(along(Vec2::UnitX(), Vec2::Zero()), along(Vec2::UnitY(), Vec2::Zero()));
-                    gVelocity[h][i] += Vec2(along(Vec2::Zero(), Vec2::UnitX()), along(Vec2::Zero(), Vec2::UnitY()));
+                    // The speed is fixed: the velocity turns with theta_h, d v / d theta = V [-sin, cos].
+                    const double theta = f.headingsRad[h][i];
+                    gTurn[h][i] += along(Vec2::Zero(), c.receivers[i].speedMps * Vec2(-std::sin(theta), std::cos(theta)));
                 }
             }
     }
@@ -272,7 +277,7 @@ double horizonCost(const HorizonProblem &problem, const std::vector<double> &u, 
             laterPositions += gPosition[h][i];
             const double theta = f.headingsRad[h][i];
             const Vec2 perpendicular(-std::sin(theta), std::cos(theta));
-            laterHeadings += V * perpendicular.dot(gVelocity[h][i] + c.stepS * laterPositions);
+            laterHeadings += gTurn[h][i] + V * c.stepS * perpendicular.dot(laterPositions);
             (*gradient)[k * H + h] = laterHeadings;
         }
     }
@@ -348,6 +353,7 @@ std::vector<double> HorizonPlanner::decide(const PolicyContext &context, const s
             opt.set_upper_bounds(upper);
             opt.set_min_objective(objective, &data);
             opt.set_ftol_rel(kRelativeFTolerance);
+            opt.set_xtol_abs(kAbsoluteXToleranceRad);
             opt.set_maxeval(kMaxEvaluations);
             double value = 0.0;
             opt.optimize(x, value);
