@@ -140,6 +140,17 @@ std::string monteCarloSummaryTable(const MonteCarloSummary &summary)
                        r.velocityRmseMps, r.positionMedianM, r.positionP95M, static_cast<long long>(r.diverged),
                        r.meanNees, band.c_str(), 100.0 * r.neesStepsInBand, r.meanComputeUs);
     }
+    if (!summary.paired.empty()) {
+        text += format("\npaired against %s, run by run (paired.csv):\n", summary.paired.front().reference.c_str());
+        text += format("%-8s %-16s %12s %16s %23s %12s\n", "policy", "target", "RMSE ratio", "RMSE diff (m)",
+                       "95% CI of diff (m)", "runs better");
+        for (const MonteCarloPairedRow &r : summary.paired) {
+            const MeanInterval &d = r.positionRmseDifferenceM;
+            const std::string ci = d.hasInterval ? format("[%.2f, %.2f]", d.low, d.high) : "-";
+            text += format("%-8s %-16s %12.3f %16.2f %23s %12lld\n", r.policy.c_str(), r.target.c_str(),
+                           r.positionRmseRatio, d.mean, ci.c_str(), static_cast<long long>(r.runsBetter));
+        }
+    }
     return text;
 }
 
@@ -153,7 +164,9 @@ std::string monteCarloHelp()
            "summary.csv (per policy and target: RMSEs with 95% intervals, median and 95th\n"
            "percentile of the per-run RMSE, diverged runs, mean NEES with its 95% chi-square band,\n"
            "policy compute time, the fraction of steps whose mean NEES is in its band),\n"
-           "per_step.csv (per step: RMSEs, mean NEES and its band, PCRLB) and run.json.\n\n"
+           "per_step.csv (per step: RMSEs, mean NEES and its band, PCRLB), paired.csv (every\n"
+           "policy against the first, run by run: the RMSE ratio and the mean per-run RMSE\n"
+           "difference with its 95% interval) and run.json.\n\n"
            "With --shard I/N only the blocks of shard I run (block b belongs to shard b mod N) and\n"
            "DIR receives the shard's sums (blocks.csv, runs.csv, run.json); 'msts merge' combines\n"
            "the N shard folders into the same files an unsharded run gives.\n\n"

@@ -18,11 +18,15 @@ namespace msts {
 
 const char *const MonteCarloFiles::kSummaryFile = "summary.csv";
 const char *const MonteCarloFiles::kPerStepFile = "per_step.csv";
+const char *const MonteCarloFiles::kPairedFile = "paired.csv";
 const char *const MonteCarloFiles::kBlocksFile = "blocks.csv";
 const char *const MonteCarloFiles::kRunsFile = "runs.csv";
 const char *const MonteCarloFiles::kRunFile = "run.json";
 const char *const MonteCarloFiles::kStudyFormat = "msts-montecarlo";
 const char *const MonteCarloFiles::kShardFormat = "msts-montecarlo-shard";
+const char *const MonteCarloFiles::kPairedHeader =
+    "policy,reference,target,runs,pos_rmse_ratio,pos_rmse_diff_m,pos_rmse_diff_ci_low_m,pos_rmse_diff_ci_high_m,"
+    "runs_better\n";
 const char *const MonteCarloFiles::kSummaryHeader =
     "policy,target,runs,pos_rmse_m,pos_rmse_ci_low_m,pos_rmse_ci_high_m,vel_rmse_mps,vel_rmse_ci_low_mps,"
     "vel_rmse_ci_high_mps,pos_median_m,pos_p95_m,diverged,mean_nees,nees_band_low,nees_band_high,mean_compute_us,nees_"
@@ -159,6 +163,23 @@ std::string monteCarloSummaryCsv(const MonteCarloSummary &summary, std::vector<s
     return out;
 }
 
+std::string monteCarloPairedCsv(const MonteCarloSummary &summary, std::vector<std::int64_t> *emptied)
+{
+    std::string out = MonteCarloFiles::kPairedHeader;
+    for (const MonteCarloPairedRow &s : summary.paired) {
+        CsvRow row(out, emptied);
+        row.field(csvField(s.policy)).field(csvField(s.reference)).field(csvField(s.target)).integer(s.runs);
+        row.number(s.positionRmseRatio).number(s.positionRmseDifferenceM.mean);
+        if (s.positionRmseDifferenceM.hasInterval)
+            row.number(s.positionRmseDifferenceM.low).number(s.positionRmseDifferenceM.high);
+        else
+            row.empty(2);
+        row.integer(s.runsBetter);
+        row.end();
+    }
+    return out;
+}
+
 std::string monteCarloPerStepCsv(const MonteCarloData &data, const MonteCarloSummary &summary, const Scenario &scenario,
                                  std::vector<std::int64_t> *emptied)
 {
@@ -211,16 +232,18 @@ bool writeMonteCarloStudy(const std::string &dir, const MonteCarloData &data, co
         error = folder.errorString();
         return false;
     }
-    std::vector<std::int64_t> summaryEmptied, perStepEmptied;
+    std::vector<std::int64_t> summaryEmptied, perStepEmptied, pairedEmptied;
     if (!writeFile(folder, MonteCarloFiles::kSummaryFile, monteCarloSummaryCsv(summary, &summaryEmptied), error)
         || !writeFile(folder, MonteCarloFiles::kPerStepFile,
-                      monteCarloPerStepCsv(data, summary, provenance.scenario, &perStepEmptied), error))
+                      monteCarloPerStepCsv(data, summary, provenance.scenario, &perStepEmptied), error)
+        || !writeFile(folder, MonteCarloFiles::kPairedFile, monteCarloPairedCsv(summary, &pairedEmptied), error))
         return false;
     // A statistic that is not finite (a mean NEES over a run whose covariance overflowed) is an
     // empty cell; run.json says how many, by column, as a run's does.
     std::vector<NonFiniteColumn> emptied;
     appendNonFiniteColumns("summary", MonteCarloFiles::kSummaryHeader, summaryEmptied, emptied);
     appendNonFiniteColumns("per_step", MonteCarloFiles::kPerStepHeader, perStepEmptied, emptied);
+    appendNonFiniteColumns("paired", MonteCarloFiles::kPairedHeader, pairedEmptied, emptied);
     if (nonFinite)
         *nonFinite = emptied;
 

@@ -52,6 +52,7 @@ struct MonteCarloProvenance {
 struct MonteCarloFiles {
     static const char *const kSummaryFile;  // summary.csv
     static const char *const kPerStepFile;  // per_step.csv
+    static const char *const kPairedFile;   // paired.csv
     static const char *const kBlocksFile;   // blocks.csv
     static const char *const kRunsFile;     // runs.csv
     static const char *const kRunFile;      // run.json
@@ -59,6 +60,7 @@ struct MonteCarloFiles {
     static const char *const kShardFormat;  // "msts-montecarlo-shard"
     static const char *const kSummaryHeader;
     static const char *const kPerStepHeader;
+    static const char *const kPairedHeader;
     static const char *const kBlocksHeader;
     static const char *const kRunsHeader;
 };
@@ -66,6 +68,7 @@ struct MonteCarloFiles {
 // The text of summary.csv and per_step.csv (exactly the bytes written).
 // emptied (optional) counts, by column, the values written as empty cells because not finite.
 std::string monteCarloSummaryCsv(const MonteCarloSummary &summary, std::vector<std::int64_t> *emptied = nullptr);
+std::string monteCarloPairedCsv(const MonteCarloSummary &summary, std::vector<std::int64_t> *emptied = nullptr);
 std::string monteCarloPerStepCsv(const MonteCarloData &data, const MonteCarloSummary &summary, const Scenario &scenario,
                                  std::vector<std::int64_t> *emptied = nullptr);
 

@@ -20,7 +20,8 @@ bool isRunFile(const QString &name)
 
 bool isStudyFile(const QString &name)
 {
-    return name == QLatin1String(MonteCarloFiles::kSummaryFile) || name == QLatin1String(MonteCarloFiles::kPerStepFile);
+    return name == QLatin1String(MonteCarloFiles::kSummaryFile) || name == QLatin1String(MonteCarloFiles::kPerStepFile) ||
+           name == QLatin1String(MonteCarloFiles::kPairedFile);
 }
 
 bool isShardFile(const QString &name)

@@ -397,6 +397,26 @@ MonteCarloSummary summarizeMonteCarlo(const MonteCarloData &data)
         summary.divergedRuns[p] = std::count(anyDiverged.begin(), anyDiverged.end(), 1);
     }
 
+    // Paired against the first policy, run by run.
+    for (int p = 1; p < P; ++p)
+        for (int t = 0; t < T; ++t) {
+            MonteCarloPairedRow row;
+            row.policy = data.policies[p];
+            row.reference = data.policies[0];
+            row.target = data.targets[t];
+            row.runs = N;
+            const double reference = summary.rows[static_cast<std::size_t>(t)].positionRmseM;
+            row.positionRmseRatio = summary.rows[static_cast<std::size_t>(p) * T + t].positionRmseM / reference;
+            std::vector<double> differences(static_cast<std::size_t>(N));
+            for (std::int64_t r = 0; r < N; ++r) {
+                differences[r] = std::sqrt(data.runValues[data.runIndex(p, t, r)].positionMeanSquare) -
+                                 std::sqrt(data.runValues[data.runIndex(0, t, r)].positionMeanSquare);
+                row.runsBetter += differences[r] < 0.0;
+            }
+            row.positionRmseDifferenceM = meanInterval95(differences);
+            summary.paired.push_back(row);
+        }
+
     // Per step: the totals, which addBlock() formed in block order.
     summary.steps.resize(size);
     for (std::size_t i = 0; i < size && i < total.size(); ++i) {

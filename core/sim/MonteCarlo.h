@@ -161,8 +161,22 @@ struct MonteCarloStepRow {
     double neesBandLow = 0.0, neesBandHigh = 0.0;
 };
 
+// One row of paired.csv: a policy against the study's first (the reference), run by run: run r
+// of both saw the same truth and noise, so the per-run difference is what the policy changed.
+struct MonteCarloPairedRow {
+    std::string policy;
+    std::string reference;
+    std::string target;
+    std::int64_t runs = 0;
+    double positionRmseRatio = 0.0; // pos_rmse_m of the policy over the reference's
+    // sqrt(MSE_r) of the policy minus the reference's: mean and 95% interval over the runs.
+    MeanInterval positionRmseDifferenceM;
+    std::int64_t runsBetter = 0; // runs with a negative difference
+};
+
 struct MonteCarloSummary {
     std::vector<MonteCarloSummaryRow> rows; // policy-major, then target
+    std::vector<MonteCarloPairedRow> paired; // every policy after the first, then target
     std::vector<MonteCarloStepRow> steps;   // indexed like MonteCarloData::sumIndex
     std::vector<std::int64_t> divergedRuns; // per policy: runs in which any target diverged
 };

@@ -125,7 +125,12 @@ void TestCliMonteCarlo::shortStudy()
                               "--set", "time.duration_s=20", "--threads", "2", "--out", dir});
     QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
     QCOMPARE(entries(parent.path()), QStringList{QStringLiteral("study")});
-    QCOMPARE(entries(dir), (QStringList{"per_step.csv", "run.json", "summary.csv"}));
+    QCOMPARE(entries(dir), (QStringList{"paired.csv", "per_step.csv", "run.json", "summary.csv"}));
+    const QList<QByteArray> paired = readAll(dir + "/paired.csv").split('\n');
+    QCOMPARE(paired.size(), 3); // header, fixed against mia, the empty piece after the last \n
+    QVERIFY(paired[0].startsWith("policy,reference,target,runs,pos_rmse_ratio,"));
+    QVERIFY(paired[1].startsWith("fixed,mia,Target,4,"));
+    QVERIFY2(r.out.contains("paired against mia"), qPrintable(describe(r)));
     const QList<QByteArray> summary = readAll(dir + "/summary.csv").split('\n');
     QCOMPARE(summary.size(), 4); // header, mia, fixed, and the empty piece after the last \n
     QVERIFY(summary[1].startsWith("mia,Target,4,"));
@@ -167,6 +172,7 @@ void TestCliMonteCarlo::shardsAndMerge()
     r = runMsts(QStringList{"merge"} + shardDirs + QStringList{"--out", merged});
     QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
     QCOMPARE(readAll(merged + "/per_step.csv"), readAll(whole + "/per_step.csv"));
+    QCOMPARE(readAll(merged + "/paired.csv"), readAll(whole + "/paired.csv"));
     QCOMPARE(withoutColumn(readAll(merged + "/summary.csv"), "mean_compute_us"),
              withoutColumn(readAll(whole + "/summary.csv"), "mean_compute_us"));
     QVERIFY(readAll(merged + "/summary.csv").startsWith("policy,target,runs,"));

@@ -131,6 +131,7 @@ void TestMonteCarlo::figuresMatchIndependentRuns()
     QVERIFY(outcome.ok);
     const MonteCarloSummary summary = summarizeMonteCarlo(outcome.data);
     QCOMPARE(summary.rows.size(), std::size_t(2));
+    std::vector<std::vector<double>> perRunRmse(2); // per policy, per run: sqrt(MSE_r)
     for (int p = 0; p < 2; ++p) {
         const std::string policy = p == 0 ? "mia" : "fixed";
         const Independent ind = simulateIndependently(s, policy, runs);
@@ -148,6 +149,7 @@ void TestMonteCarlo::figuresMatchIndependentRuns()
             positionMs.push_back(sp / K);
             velocityMs.push_back(sv / K);
             positionRmse.push_back(std::sqrt(sp / K));
+            perRunRmse[p].push_back(std::sqrt(sp / K));
             neesSum += sn;
             diverged += ind.diverged[r] ? 1 : 0;
         }
@@ -194,6 +196,27 @@ void TestMonteCarlo::figuresMatchIndependentRuns()
             VERIFY_CLOSE(step.meanNees, sn / runs, 1e-12);
         }
     }
+    // paired.csv: fixed against mia, run by run.
+    QCOMPARE(summary.paired.size(), std::size_t(1));
+    const MonteCarloPairedRow &paired = summary.paired.front();
+    QCOMPARE(paired.policy, std::string("fixed"));
+    QCOMPARE(paired.reference, std::string("mia"));
+    QCOMPARE(paired.runs, std::int64_t(runs));
+    double meanDifference = 0.0;
+    std::int64_t better = 0;
+    for (int r = 0; r < runs; ++r) {
+        meanDifference += (perRunRmse[1][r] - perRunRmse[0][r]) / runs;
+        better += perRunRmse[1][r] < perRunRmse[0][r];
+    }
+    double ss = 0.0;
+    for (int r = 0; r < runs; ++r)
+        ss += std::pow(perRunRmse[1][r] - perRunRmse[0][r] - meanDifference, 2);
+    const double half = 2.7764451051977987 * std::sqrt(ss / (runs - 1)) / std::sqrt(double(runs)); // t(0.975, 4)
+    VERIFY_CLOSE(paired.positionRmseDifferenceM.mean, meanDifference, 1e-12);
+    VERIFY_CLOSE(paired.positionRmseDifferenceM.low, meanDifference - half, 1e-9);
+    VERIFY_CLOSE(paired.positionRmseDifferenceM.high, meanDifference + half, 1e-9);
+    QCOMPARE(paired.runsBetter, better);
+    VERIFY_CLOSE(paired.positionRmseRatio, summary.rows[1].positionRmseM / summary.rows[0].positionRmseM, 1e-15);
 }
 
 void TestMonteCarlo::pcrlbAverageOverBlocks()
