@@ -617,7 +617,8 @@ void TestUiPanels::policyPanelSetsPolicyAndEnablesWhatApplies()
     QCOMPARE(field<QCheckBox>(&panel, "policy.mia_samples.auto")->isEnabled(), samples);
     QCOMPARE(field<QGroupBox>(&panel, "policy.ecm_weights")->isEnabled(), weights);
     QCOMPARE(field<QDoubleSpinBox>(&panel, "policy.standoff_m")->isEnabled(), standoff);
-    QVERIFY(!field<panels::IntegerSpinBox>(&panel, "policy.horizon_steps")->isEnabled()); // not implemented yet
+    // Only ECM and MII plan ahead (MODEL.md 7.7), the policies that search.
+    QCOMPARE(field<panels::IntegerSpinBox>(&panel, "policy.horizon_steps")->isEnabled(), solver);
 
     m_document->undoStack()->undo();
     QCOMPARE(name->currentData().toString(), QString::fromStdString(m_document->scenario().policy.name));

@@ -135,15 +135,16 @@ void HeadingPolicyPanel::addStandoffAndHorizon(FormSection &policy, ScenarioBind
                                          paperText(field(SchemaObject::Policy, "standoff_m"))));
     b->bindNumber(
         m_standoff, tr("standoff"), [](Scenario &s) { return &s.policy.standoffM; }, 3);
-    auto *horizon = policy.row(QStringLiteral("policy.horizon_steps"), tr("Horizon steps"),
-                               makeInteger(field(SchemaObject::Policy, "horizon_steps")),
-                               fieldToolTip(tr("Receding horizon"), QStringLiteral("policy.horizon_steps"),
-                                            tr("Steps ahead ECM would plan over (MODEL.md 7.7). Not implemented yet, "
-                                               "so it stays 1."),
-                                            validText(field(SchemaObject::Policy, "horizon_steps"), Shown{}),
-                                            paperText(field(SchemaObject::Policy, "horizon_steps"))));
-    horizon->setEnabled(false);
-    b->bindInteger(horizon, tr("horizon"), [](Scenario &s) { return &s.policy.horizonSteps; });
+    m_horizon = policy.row(QStringLiteral("policy.horizon_steps"), tr("Horizon steps"),
+                           makeInteger(field(SchemaObject::Policy, "horizon_steps")),
+                           fieldToolTip(tr("Receding horizon"), QStringLiteral("policy.horizon_steps"),
+                                        tr("Steps H that ECM and MII plan ahead (MODEL.md 7.7): they choose the "
+                                           "turns of the next H steps, fly the first and plan again. 1 is the "
+                                           "paper's greedy policy. While a run is paused the map draws each "
+                                           "UAV's plan ahead of it as a dashed line."),
+                                        validText(field(SchemaObject::Policy, "horizon_steps"), Shown{}),
+                                        paperText(field(SchemaObject::Policy, "horizon_steps"))));
+    b->bindInteger(m_horizon, tr("horizon"), [](Scenario &s) { return &s.policy.horizonSteps; });
 }
 
 QGroupBox *HeadingPolicyPanel::addEcmWeights(ScenarioBinder *b, QList<QLabel *> *alignedLabels)
@@ -182,6 +183,8 @@ void HeadingPolicyPanel::showWhatApplies(const Scenario &s)
         m_samples->setValue(s.policy.resolvedMiaSamples(int(s.transmitters.size())));
     m_weights->setEnabled(!entry || entry->weighted);
     m_standoff->setEnabled(!entry || entry->standoff);
+    // Only ECM and MII plan ahead; another policy keeps 1 (a larger value is the validator's error).
+    m_horizon->setEnabled(!entry || entry->searches || s.policy.horizonSteps != 1);
     m_description->setText(policyDescription(QString::fromStdString(s.policy.name)));
 
     const int mobile = s.mobileReceiverCount();

@@ -41,6 +41,7 @@ private:
     QCheckBox *m_samplesAuto = nullptr;
     IntegerSpinBox *m_samples = nullptr;
     NumberSpinBox *m_standoff = nullptr;
+    IntegerSpinBox *m_horizon = nullptr; // policy.horizon_steps
     QGroupBox *m_weights = nullptr;
 };
 
