@@ -109,6 +109,8 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_controller, &SimulationController::stateChanged, this, [this] {
         if (m_controller->state() == SimulationController::State::Finished) // the last step in view
             m_mapTools->followRun(m_controller->history(), true);
+        // A receding-horizon policy's plans while paused: what it means to do next.
+        m_mapScene->setShowHorizonPlans(m_controller->state() == SimulationController::State::Paused);
     });
     // Reset restores the scenario's view. Not on every return to Idle: an edit after a run resets
     // it too, and the map must not jump while the user drags an item.

@@ -131,6 +131,7 @@ const StepRecord &Simulation::step()
     record.computeUs = std::chrono::duration<double, std::micro>(stopped - started).count();
     record.costKind = decision.costKind;
     record.cost = decision.cost; // may be non-finite: the writers write an empty cell and count it
+    record.plannedPositionsM = std::move(decision.plannedPositionsM);
     m_counters.priorFallbacks += decision.priorFallbacks;
 
     // 3. receivers move with theta_k; transmitters move to p_j,k.

@@ -49,6 +49,9 @@ struct StepRecord {
     double cost = 0.0;       // meaningful unless costKind is None; may be non-finite (an empty cell)
     double computeUs = 0.0;  // the policy's own compute time
     int constraintFallbacks = 0; // mobile receivers whose step had no feasible heading (MODEL.md 11.2)
+    // A receding-horizon policy's plan made at this step: per look-ahead step k + h, every
+    // receiver's planned position (MODEL.md 7.7); empty for a greedy policy.
+    std::vector<std::vector<Vec2>> plannedPositionsM;
 };
 
 } // namespace msts

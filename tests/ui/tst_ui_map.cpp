@@ -8,6 +8,7 @@
 #include "RunHistory.h"
 #include "ScenarioDocument.h"
 #include "map/HeadingHandle.h"
+#include "map/HorizonPlans.h"
 #include "map/MapCoordinates.h"
 #include "map/MapRenderer.h"
 #include "map/MapScene.h"
@@ -89,6 +90,7 @@ private slots:
     void fitAllReachesAnyExtent();
     void aFittedViewStaysFittedWhenResized();
     void manoeuvresDrawThePlannedPath();
+    void horizonPlansDrawWhilePaused();
     void wheelZoomKeepsThePointUnderTheCursor();
     void arrowKeysAndMiddleDragPan();
     void runOverlays();
@@ -284,6 +286,68 @@ void TestUiMap::fitAllReachesAnyExtent()
     f.view->fitAll();
     QVERIFY(std::isfinite(f.view->pixelsPerMetre()) && f.view->pixelsPerMetre() > 0.0);
     QVERIFY(inner.contains(f.view->mapFromScene(toScene(Vec2(10000.0, 20000.0))))); // UAV 1's start
+}
+
+// A receding-horizon run's plans (MODEL.md 7.7) are drawn only when asked (the window: while
+// paused), from each UAV along the plan of the step shown; a greedy run has none.
+void TestUiMap::horizonPlansDrawWhilePaused()
+{
+    MapFixture f;
+    Scenario s = test::paperScenario();
+    s.policy.name = "ecm";
+    s.policy.horizonSteps = 5;
+    s.time.durationS = 4.0;
+    f.document.reset(s);
+    RunHistory history;
+    history.reset(s);
+    Simulation sim(s, 0);
+    history.append(sim.initialRecord());
+    StepRecord last;
+    for (int k = 1; k <= 3; ++k)
+        history.append(last = sim.step());
+    f.scene->setRunHistory(&history);
+    // The plan flies as UAVs do: legs of V dt, turning at most C a step (from the outcome).
+    QCOMPARE(last.plannedPositionsM.size(), std::size_t(5));
+    for (int i = 0; i < 2; ++i) {
+        const double V = s.receivers[i].speedMps;
+        for (int h = 1; h < 5; ++h) {
+            const Vec2 leg = last.plannedPositionsM[h][i] - last.plannedPositionsM[h - 1][i];
+            QVERIFY(std::abs(leg.norm() - V * s.time.stepS) < 1e-6);
+            if (h > 1) {
+                const Vec2 before = last.plannedPositionsM[h - 1][i] - last.plannedPositionsM[h - 2][i];
+                const double turn = std::acos(std::clamp(leg.dot(before) / (leg.norm() * before.norm()), -1.0, 1.0));
+                QVERIFY(turn <= degToRad(s.receivers[i].maxTurnDegPerStep) + 1e-9);
+            }
+        }
+    }
+    QCOMPARE(f.scene->horizonPlans().shownCount(), 0);
+    f.scene->setShowHorizonPlans(true);
+    QCOMPARE(f.scene->horizonPlans().shownCount(), 2);
+    for (QGraphicsItem *item : f.scene->items()) {
+        auto *p = dynamic_cast<QGraphicsPathItem *>(item);
+        if (!p || !p->isVisible() || !p->toolTip().contains(QStringLiteral("plan:")))
+            continue;
+        const QPainterPath &path = p->path();
+        QCOMPARE(path.elementCount(), 5); // where the UAV is, then the plan's steps k + 1 .. k + 4
+        bool fromAUav = false, alongAPlan = false;
+        for (int i = 0; i < 2; ++i) {
+            fromAUav |= QLineF(path.elementAt(0), toScene(last.platforms[1 + i].positionM)).length() < 1e-9;
+            alongAPlan |= QLineF(path.elementAt(4), toScene(last.plannedPositionsM[4][i])).length() < 1e-9;
+        }
+        QVERIFY(fromAUav && alongAPlan);
+    }
+    f.scene->setShowHorizonPlans(false);
+    QCOMPARE(f.scene->horizonPlans().shownCount(), 0);
+
+    s.policy.horizonSteps = 1; // greedy: nothing to draw
+    f.document.reset(s);
+    history.reset(s);
+    Simulation greedy(s, 0);
+    history.append(greedy.initialRecord());
+    history.append(greedy.step());
+    f.scene->setShowHorizonPlans(true);
+    f.scene->refreshRun();
+    QCOMPARE(f.scene->horizonPlans().shownCount(), 0);
 }
 
 void TestUiMap::wheelZoomKeepsThePointUnderTheCursor()

@@ -2,6 +2,7 @@
 
 #include "AirspaceItems.h"
 #include "HeadingHandle.h"
+#include "HorizonPlans.h"
 #include "MapCoordinates.h"
 #include "PlannedPaths.h"
 #include "PlatformItem.h"
@@ -76,6 +77,7 @@ map::DrawShape drawShape(MapScene::Tool tool)
 MapScene::MapScene(ScenarioDocument *document, QObject *parent)
     : QGraphicsScene(parent), m_document(document), m_overlay(std::make_unique<map::TrackOverlay>(this)),
       m_plannedPaths(std::make_unique<map::PlannedPaths>(this)),
+      m_horizonPlans(std::make_unique<map::HorizonPlans>(this)),
       m_airspace(std::make_unique<map::AirspaceItems>(this, this)), m_drawing(std::make_unique<map::ZoneDrawing>(this))
 {
     setSceneRect(-kSceneHalfExtentM, -kSceneHalfExtentM, 2 * kSceneHalfExtentM, 2 * kSceneHalfExtentM);
@@ -242,7 +244,23 @@ void MapScene::refreshRun()
     updatePlatformDisplays();
     updateRangeEllipses();
     updatePlannedPaths();
+    updateHorizonPlans();
     update(); // the views' legend and clock (drawn in the foreground)
+}
+
+void MapScene::setShowHorizonPlans(bool show)
+{
+    if (show == m_showHorizonPlans)
+        return;
+    m_showHorizonPlans = show;
+    updateHorizonPlans();
+}
+
+void MapScene::updateHorizonPlans()
+{
+    const bool run = isShowingRun() && m_document;
+    m_horizonPlans->update(run ? &m_history->shown() : nullptr,
+                           run ? static_cast<int>(m_document->scenario().transmitters.size()) : 0, m_showHorizonPlans);
 }
 
 void MapScene::setCovarianceSigma(double sigma)

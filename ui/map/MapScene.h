@@ -24,6 +24,7 @@ class RunHistory;
 
 namespace map {
 class PlannedPaths;
+class HorizonPlans;
 class PlatformItem;
 class AirspaceItems;
 struct DrawStep;
@@ -88,6 +89,11 @@ public:
     // edit. The scenario shows again when the history is reset or removed.
     bool isShowingRun() const;
     bool isEditable() const { return !isShowingRun(); } // platforms and handles can be dragged
+
+    // The receding-horizon plans of the step shown (MODEL.md 7.7), drawn while `show` (the main
+    // window: while the run is paused).
+    void setShowHorizonPlans(bool show);
+    const map::HorizonPlans &horizonPlans() const { return *m_horizonPlans; }
 
     void setCovarianceSigma(double sigma); // ellipse size in standard deviations (1, 2, 3)
     double covarianceSigma() const { return m_covarianceSigma; }
@@ -154,6 +160,7 @@ private:
     void syncSelectionFromDocument();
     void updateRangeEllipses();
     void updatePlannedPaths();
+    void updateHorizonPlans();
     void placeAt(EntityKind kind, const QPointF &scenePos, double metresPerPixel);
     // Says the step's words; adds its finished zone as one undoable edit (false, said why, when
     // the document refuses it), and then returns to Select unless keepTool (Shift was held).
@@ -183,6 +190,8 @@ private:
 
     std::unique_ptr<map::TrackOverlay> m_overlay;
     std::unique_ptr<map::PlannedPaths> m_plannedPaths;
+    std::unique_ptr<map::HorizonPlans> m_horizonPlans;
+    bool m_showHorizonPlans = false;
     std::unique_ptr<map::AirspaceItems> m_airspace;
     std::unique_ptr<map::ZoneDrawing> m_drawing;
 };
