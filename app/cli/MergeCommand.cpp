@@ -82,7 +82,7 @@ int mergeCommand(const std::vector<std::string> &arguments)
         if (!warning.empty())
             printErr("msts merge: warning: " + warning + "\n");
         const Scenario &s = provenance.scenario;
-        printOut("msts merge: wrote " + target + " (summary.csv, per_step.csv, run.json)\n"
+        printOut("msts merge: wrote " + target + " (summary.csv, per_step.csv, paired.csv, run.json)\n"
                  + format("scenario '%s', seed %llu, %lld paired runs of %zu policies, %d steps of %g s, from %zu shards\n",
                           s.name.c_str(), static_cast<unsigned long long>(s.seed),
                           static_cast<long long>(provenance.runs), provenance.policies.size(), s.time.steps(),

@@ -112,7 +112,7 @@ int writeStudy(const Scenario &scenario, const MonteCarloOptions &options, bool 
                  summaryHeaderText(scenario, runs, options.policies.size(), outcome.threads, outcome.wallTimeS) +
                  "combine the shard folders with: msts merge SHARD_DIR... --out DIR\n");
     } else {
-        printOut("msts montecarlo: wrote " + target + " (summary.csv, per_step.csv, run.json)\n" +
+        printOut("msts montecarlo: wrote " + target + " (summary.csv, per_step.csv, paired.csv, run.json)\n" +
                  summaryHeaderText(scenario, runs, options.policies.size(), outcome.threads, outcome.wallTimeS) +
                  monteCarloSummaryTable(summary) + nonFiniteWarning(nonFinite));
     }
