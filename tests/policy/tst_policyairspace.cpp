@@ -6,6 +6,7 @@
 // derivative against central finite differences.
 // (No "empty airspace is unchanged" test: there is no reference independent of the program
 // itself to compare the records with.)
+#include "ZoneTestSupport.h"
 #include "TestSupport.h"
 #include "policy/HeadingQuasiNewton.h"
 #include "policy/PolicyRegistry.h"
@@ -23,6 +24,10 @@
 #include <vector>
 
 using namespace msts;
+using msts::test::circleZone;
+using msts::test::distanceToSegment;
+using msts::test::insidePolygon;
+using msts::test::polygonZone;
 
 namespace {
 
@@ -30,31 +35,6 @@ constexpr double kToleranceM = 1e-6;
 constexpr int kSegmentSamples = 50;
 
 // ---- Own geometry (independent of core/model/ZoneGeometry) ----
-
-double distanceToSegment(const Vec2 &p, const Vec2 &a, const Vec2 &b)
-{
-    const Vec2 ab = b - a;
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    return (p - (a + t * ab)).norm();
-}
-
-// Crossing number (even-odd rule).
-bool insidePolygon(const std::vector<Vec2> &poly, const Vec2 &p)
-{
-    bool inside = false;
-    const std::size_t n = poly.size();
-    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-        const Vec2 &a = poly[i];
-        const Vec2 &b = poly[j];
-        if ((a.y() > p.y()) != (b.y() > p.y())) {
-            const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
-            if (p.x() < x)
-                inside = !inside;
-        }
-    }
-    return inside;
-}
 
 double distanceToBoundary(const std::vector<Vec2> &poly, const Vec2 &p)
 {
@@ -102,22 +82,6 @@ bool segmentLeavesOwn(const Zone &zone, const Vec2 &a, const Vec2 &b)
 }
 
 // ---- Zones ----
-
-Zone circleZone(const std::string &name, const Vec2 &centre, double radius)
-{
-    Zone z;
-    z.name = name;
-    z.circle = ZoneCircle{centre, radius};
-    return z;
-}
-
-Zone polygonZone(const std::string &name, std::vector<Vec2> vertices)
-{
-    Zone z;
-    z.name = name;
-    z.polygonM = std::move(vertices);
-    return z;
-}
 
 // A random convex polygon (3-7 vertices on a circle at sorted random angles) or a non-convex star
 // (6-10 vertices at sorted angles, alternately at radius R and a fraction of it: star-shaped about

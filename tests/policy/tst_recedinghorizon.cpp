@@ -5,6 +5,7 @@
 // motion written out in this file (evaluateChannel + channelInformation, full Eigen inverses); the
 // planner's applied headings against the exact feasibility tests of the context.
 #include "EcmMiiTestSupport.h"
+#include "ZoneTestSupport.h"
 #include "policy/RecedingHorizon.h"
 #include "radar/DelayDopplerModel.h"
 
@@ -157,46 +158,6 @@ OwnCosts ownRecursion(const PolicyContext &c, const OwnPath &path)
 }
 
 // ---- Own airspace geometry (independent of core/model/ZoneGeometry) ----
-
-Zone circleZone(const std::string &name, const Vec2 &centre, double radius)
-{
-    Zone z;
-    z.name = name;
-    z.circle = ZoneCircle{centre, radius};
-    return z;
-}
-
-Zone polygonZone(const std::string &name, std::vector<Vec2> vertices)
-{
-    Zone z;
-    z.name = name;
-    z.polygonM = std::move(vertices);
-    return z;
-}
-
-double distanceToSegment(const Vec2 &p, const Vec2 &a, const Vec2 &b)
-{
-    const Vec2 ab = b - a;
-    const double len2 = ab.squaredNorm();
-    const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    return (p - (a + s * ab)).norm();
-}
-
-bool insidePolygon(const std::vector<Vec2> &poly, const Vec2 &p)
-{
-    bool inside = false;
-    const std::size_t n = poly.size();
-    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-        const Vec2 &a = poly[i];
-        const Vec2 &b = poly[j];
-        if ((a.y() > p.y()) != (b.y() > p.y())) {
-            const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
-            if (p.x() < x)
-                inside = !inside;
-        }
-    }
-    return inside;
-}
 
 // The signed distance of p to the zone (negative inside) and the gap between the two nearest
 // boundary features (edges), where the distance has a kink when it is zero.

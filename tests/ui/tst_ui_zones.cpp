@@ -3,6 +3,7 @@
 // in the scenario tree and in the property editor; the zones in an exported map. Every outcome is
 // read from the document's Scenario, and expected positions from the view's pixel -> plane
 // mapping. Runs offscreen.
+#include "ZoneTestSupport.h"
 #include "MainWindow.h"
 #include "MapTestSupport.h"
 #include "MatrixCompare.h"
@@ -39,6 +40,8 @@
 using namespace msts;
 using namespace msts::ui;
 using msts::test::MapFixture;
+using msts::test::circleZone;
+using msts::test::polygonZone;
 
 namespace {
 
@@ -58,22 +61,6 @@ void drag(QWidget *viewport, const QPoint &from, const QPoint &by, int steps = 4
     for (int k = 1; k <= steps; ++k)
         QTest::mouseMove(viewport, from + by * k / steps);
     QTest::mouseRelease(viewport, Qt::LeftButton, {}, from + by);
-}
-
-Zone circleZone(const std::string &name, const Vec2 &centreM, double radiusM)
-{
-    Zone z;
-    z.name = name;
-    z.circle = ZoneCircle{centreM, radiusM};
-    return z;
-}
-
-Zone polygonZone(const std::string &name, std::vector<Vec2> vertices)
-{
-    Zone z;
-    z.name = name;
-    z.polygonM = std::move(vertices);
-    return z;
 }
 
 // The paper scenario with a no-fly circle at (30, 30) km, a no-fly square east of it and a
