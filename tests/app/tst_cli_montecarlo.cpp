@@ -46,6 +46,7 @@ private slots:
     void badUsage();
     void refusesAnUnrelatedFolder();
     void shortStudy();
+    void horizonVariants();
     void shardsAndMerge();
     void mergeRejectsMismatchedShards();
     void mergeRejectsImpossibleRunCounts_data();
@@ -80,6 +81,9 @@ void TestCliMonteCarlo::badUsage_data()
     QTest::newRow("zero runs") << QStringList{"montecarlo", scenario, "--runs", "0", "--out", out} << "--runs";
     QTest::newRow("unknown policy") << QStringList{"montecarlo", scenario, "--runs", "3", "--policies", "mia,nope", "--out", out}
                                     << "unknown policy 'nope'";
+    for (const char *variant : {"ecm@h0", "ecm@h51", "mia@h5", "ecm@hx", "ecm@h05"})
+        QTest::newRow(variant) << QStringList{"montecarlo", scenario, "--runs", "3", "--policies", variant, "--out", out}
+                               << QStringLiteral("unknown policy '%1'").arg(QLatin1String(variant)) + " (known: ";
     QTest::newRow("repeated policy") << QStringList{"montecarlo", scenario, "--runs", "3", "--policies", "mia,mia", "--out", out}
                                      << "'mia' given twice";
     QTest::newRow("bad shard") << QStringList{"montecarlo", scenario, "--runs", "3", "--shard", "3/3", "--out", out}
@@ -145,6 +149,22 @@ void TestCliMonteCarlo::shortStudy()
     QVERIFY2(r.out.contains("mia") && r.out.contains("RMSE"), qPrintable(describe(r)));
     QVERIFY2(r.err.contains("100% (8/8 runs"), qPrintable(describe(r)));
     QVERIFY(!r.err.contains('\r'));
+}
+
+// ecm@h3 is ECM planning three steps ahead in the same study, on the same runs (MODEL.md 7.7).
+void TestCliMonteCarlo::horizonVariants()
+{
+    QTemporaryDir parent;
+    QVERIFY(parent.isValid());
+    const QString dir = parent.filePath(QStringLiteral("study"));
+    const CliResult r = runMsts({"montecarlo", paperScenario(), "--runs", "2", "--policies", "ecm,ecm@h3", "--set",
+                                 "time.duration_s=15", "--threads", "2", "--out", dir});
+    QVERIFY2(r.finished && r.exitCode == 0, qPrintable(describe(r)));
+    const QList<QByteArray> summary = readAll(dir + "/summary.csv").split('\n');
+    QVERIFY(summary[1].startsWith("ecm,Target,2,"));
+    QVERIFY(summary[2].startsWith("ecm@h3,Target,2,"));
+    QVERIFY(summary[1].split(',')[3] != summary[2].split(',')[3]); // other headings, other errors
+    QVERIFY(readAll(dir + "/paired.csv").contains("\necm@h3,ecm,Target,2,"));
 }
 
 void TestCliMonteCarlo::shardsAndMerge()
