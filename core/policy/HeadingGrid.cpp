@@ -196,6 +196,8 @@ GridSearchResult enumerateGrid(const PolicyContext &context, const HeadingGrid &
     result.finite = found;
     for (int l = 0; l < L; ++l)
         result.headingsRad[grid.receivers[l]] = grid.candidates[l][found ? bestIndex[l] : 0];
+    if (!found && !ends.empty()) // no separated combination: as far apart as the rest allows
+        result.headingsRad = context.farthestHeadings(grid.receivers, std::move(result.headingsRad));
     return result;
 }
 

@@ -369,6 +369,8 @@ std::vector<double> quasiNewtonHeadings(const PolicyContext &context, const Head
         }
         consider(x);
     }
+    if (!haveBest && context.minSeparationM() > 0.0) // no separated point: as far apart as the rest allows
+        best = context.farthestHeadings(free, best);
     return best;
 }
 

@@ -240,4 +240,19 @@ double PolicyContext::farthestHeading(int receiver, std::span<const ReceiverKine
     return margin(polished) >= bestMargin ? polished : bestHeading;
 }
 
+std::vector<double> PolicyContext::farthestHeadings(const std::vector<int> &free, std::vector<double> headings) const
+{
+    constexpr int kSweeps = 3;
+    std::vector<ReceiverKinematics> others;
+    for (int sweep = 0; sweep < kSweeps; ++sweep)
+        for (const int i : free) {
+            others.clear();
+            for (int j = 0; j < receiverCount(); ++j)
+                if (j != i && receivers[j].mobile)
+                    others.push_back(receiverAt(j, headings[j]));
+            headings[i] = farthestHeading(i, others);
+        }
+    return headings;
+}
+
 } // namespace msts
