@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <string>
 
 namespace msts::ui {
@@ -62,10 +63,19 @@ inline QColor transmitterColor(int j)
 // Policy number i of policyNames() (so a policy keeps its colour whichever are compared).
 inline QColor policyColor(int i) { return seriesColor(i); }
 // A policy by name (an unregistered name gets the colour after the registered ones).
+// A registered policy's colour; a receding-horizon variant ("ecm@h10") a tone of its policy's:
+// lighter up to 5 steps ahead (H = 5: 65% lighter), darker beyond (H = 10: 90% darker), so that a
+// study's horizons read as one family and stay apart.
 inline QColor policyColor(const std::string &name)
 {
     const auto &names = policyNames();
-    return policyColor(static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin()));
+    const std::optional<PolicyVariant> variant = policyVariant(name);
+    const std::string base = variant ? variant->name : name;
+    const QColor color = policyColor(static_cast<int>(std::find(names.begin(), names.end(), base) - names.begin()));
+    if (!variant || variant->horizonSteps <= 1)
+        return color;
+    const int h = variant->horizonSteps;
+    return h <= 5 ? color.lighter(100 + 13 * h) : color.darker(100 + 9 * std::min(h, 15));
 }
 
 // Target t's line where policies are compared (one colour per policy): solid, dash-dot, dotted.
