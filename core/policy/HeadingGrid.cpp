@@ -166,6 +166,7 @@ GridSearchResult enumerateGrid(const PolicyContext &context, const HeadingGrid &
 
     double best = floorScore;
     bool found = false;
+    bool scored = false; // some combination had a score above the floor (separated or not)
     const int lastCount = sizes[L - 1];
     const SymmetricPacked4 *lastLevel = tables.levels[L - 1].data();
     for (;;) {
@@ -173,6 +174,7 @@ GridSearchResult enumerateGrid(const PolicyContext &context, const HeadingGrid &
         for (int b = 0; b < lastCount; ++b) {
             const SymmetricPacked4 *last = lastLevel + static_cast<std::size_t>(b) * T;
             const double s = score(outer, last);
+            scored = scored || s > floorScore;
             if (s > best && separatedAt(b) && confirm(outer, last)) {
                 best = s;
                 found = true;
@@ -193,7 +195,8 @@ GridSearchResult enumerateGrid(const PolicyContext &context, const HeadingGrid &
                 addPacked(prefix[m * T + t], prefix[(m - 1) * T + t],
                           tables.levels[m - 1][static_cast<std::size_t>(index[m - 1]) * T + t]);
     }
-    result.finite = found;
+    // Costs were finite, only the separation failed: that is no reason for MII's prior form.
+    result.finite = found || (scored && !ends.empty());
     for (int l = 0; l < L; ++l)
         result.headingsRad[grid.receivers[l]] = grid.candidates[l][found ? bestIndex[l] : 0];
     if (!found && !ends.empty()) // no separated combination: as far apart as the rest allows

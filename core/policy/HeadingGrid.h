@@ -33,7 +33,8 @@ HeadingGrid makeHeadingGrid(const PolicyContext &context, int gridPoints);
 
 struct GridSearchResult {
     std::vector<double> headingsRad; // every receiver, non-mobile ones at their previous heading
-    bool finite = false;             // false: no combination had a finite cost (the first is returned)
+    bool finite = false;             // false: no combination had a finite cost (the first is returned);
+                                     // true also when only the separation failed (farthestHeadings)
 };
 
 // ECM, eq. (17): the first combination minimising sum_t w_t J_t.

@@ -243,14 +243,35 @@ double PolicyContext::farthestHeading(int receiver, std::span<const ReceiverKine
 std::vector<double> PolicyContext::farthestHeadings(const std::vector<int> &free, std::vector<double> headings) const
 {
     constexpr int kSweeps = 3;
+    constexpr int kSamplesPerArc = 37;
     std::vector<ReceiverKinematics> others;
     for (int sweep = 0; sweep < kSweeps; ++sweep)
         for (const int i : free) {
+            if (!receivers[i].mobile || !(receivers[i].maxTurnRad > 0.0))
+                continue;
+            // A receiver none of whose headings keeps the zones and the standoff keeps its own
+            // fallback; the others stay on their feasible arcs (the zones and the standoff come
+            // first) and there take the heading farthest from the others' step ends.
+            const std::vector<HeadingInterval> arcs = feasibleIntervals(i);
+            if (arcs.empty())
+                continue;
             others.clear();
             for (int j = 0; j < receiverCount(); ++j)
                 if (j != i && receivers[j].mobile)
                     others.push_back(receiverAt(j, headings[j]));
-            headings[i] = farthestHeading(i, others);
+            double bestDistance = -1.0;
+            for (const HeadingInterval &arc : arcs)
+                for (int s = 0; s < kSamplesPerArc; ++s) {
+                    const double h = arc.loRad + (arc.hiRad - arc.loRad) * s / (kSamplesPerArc - 1);
+                    const Vec2 end = receiverAt(i, h).positionM;
+                    double nearest = std::numeric_limits<double>::infinity();
+                    for (const ReceiverKinematics &other : others)
+                        nearest = std::min(nearest, (end - other.positionM).norm());
+                    if (nearest > bestDistance) {
+                        bestDistance = nearest;
+                        headings[i] = h;
+                    }
+                }
         }
     return headings;
 }

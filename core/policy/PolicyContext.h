@@ -163,9 +163,10 @@ public:
     // is feasible (with only the standoff: the farthest from the predicted targets).
     double farthestHeading(int receiver, std::span<const ReceiverKinematics> separatedFrom = {}) const;
     // The fallback of a joint choice that found no separated headings (the grid, quasi-Newton):
-    // from `headings`, three sweeps in which each receiver of `free` in turn takes its
-    // farthestHeading from the others' step ends (docs/model.md 7.8), so that the pair that cannot
-    // keep the separation comes as little inside it as the zones and the standoff allow.
+    // from `headings`, three sweeps in which each receiver of `free` in turn takes the heading of
+    // its feasible arcs (the zones and the standoff) farthest from the others' step ends (a
+    // receiver without one keeps its heading), so that the pair that cannot keep the separation
+    // comes as little inside it as the zones and the standoff allow (docs/model.md 7.8).
     std::vector<double> farthestHeadings(const std::vector<int> &free, std::vector<double> headings) const;
     // Two receivers at step k keep min_separation_m and can go on keeping it: each turns by its C
     // a step to one side (four pairs of sides) until both flying straight on never come closer

@@ -341,8 +341,12 @@ std::vector<double> HorizonPlanner::decide(const PolicyContext &context, const s
         const std::vector<double> u(x, x + size);
         std::vector<double> g;
         const double value = horizonCost(*d.problem, u, grad ? &g : nullptr);
-        if (grad)
-            std::copy(g.begin(), g.end(), grad);
+        if (grad) {
+            if (std::isfinite(value))
+                std::copy(g.begin(), g.end(), grad);
+            else
+                std::fill(grad, grad + size, 0.0); // never a NaN gradient into L-BFGS
+        }
         return std::isfinite(value) ? value : std::numeric_limits<double>::max();
     };
     for (int r = 0; r < kRefinedStarts && r < static_cast<int>(order.size()) && n > 0; ++r) {
