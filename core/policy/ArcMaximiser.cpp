@@ -220,7 +220,8 @@ ArcMaximum ArcMaximiser::refineLogSum(const Eigen::Ref<const Eigen::MatrixXd> &c
 {
     double x = startRad;
     SeriesPoint p = logSumPoint(coefficients, weights, x);
-    if (!(p.value >= startValue))
+    // The scan's value came from logSumValue: the two may differ in the last bits.
+    if (!(p.value > kNegInf))
         return {true, startRad, startValue};
     for (int iteration = 0; iteration < 50; ++iteration) {
         double step = 0.0;
@@ -250,16 +251,60 @@ ArcMaximum ArcMaximiser::refineLogSum(const Eigen::Ref<const Eigen::MatrixXd> &c
     return {true, x, p.value};
 }
 
+double ArcMaximiser::logSumValue(const Eigen::Ref<const Eigen::MatrixXd> &coefficients, std::span<const double> weights,
+                                 double cosTheta, double sinTheta) const
+{
+    const int harmonics = std::min<int>(m_harmonics, static_cast<int>((coefficients.rows() - 1) / 2));
+    double total = 0.0;
+    for (Eigen::Index t = 0; t < coefficients.cols(); ++t) {
+        const double w = weights[t];
+        if (w == 0.0)
+            continue;
+        double f = coefficients(0, t);
+        double cm = 1.0;
+        double sm = 0.0;
+        for (int m = 1; m <= harmonics; ++m) {
+            const double next = cm * cosTheta - sm * sinTheta;
+            sm = sm * cosTheta + cm * sinTheta;
+            cm = next;
+            f += coefficients(2 * m - 1, t) * cm + coefficients(2 * m, t) * sm;
+        }
+        if (!(f > 0.0) || !std::isfinite(f))
+            return kNegInf;
+        total += w * std::log(f);
+    }
+    return std::isfinite(total) ? total : kNegInf;
+}
+
+int ArcMaximiser::scanIntervals(double widthRad)
+{
+    return std::clamp(static_cast<int>(std::ceil(widthRad / kScanSpacingRad)), kMinScanIntervals, kScanIntervals);
+}
+
 ArcMaximum ArcMaximiser::maximiseLogSum(const Eigen::Ref<const Eigen::MatrixXd> &coefficients,
                                         std::span<const double> weights, std::span<const HeadingInterval> arcs)
 {
     ArcMaximum best;
-    const int n = kScanIntervals;
     for (const HeadingInterval &arc : arcs) {
         const double width = arc.hiRad - arc.loRad;
+        const int n = scanIntervals(width);
         auto at = [&](int s) { return s == n ? arc.hiRad : arc.loRad + width * s / n; };
-        for (int s = 0; s <= n; ++s)
-            m_scan[s] = logSumPoint(coefficients, weights, at(s)).value;
+        // The scan headings by rotation from the arc's start: one sine and cosine per arc, not per
+        // point (the rounding of n rotations, ~n eps, only moves where the scan looks).
+        const double stepCos = std::cos(width / n);
+        const double stepSin = std::sin(width / n);
+        double c = std::cos(arc.loRad);
+        double sn = std::sin(arc.loRad);
+        for (int s = 0; s <= n; ++s) {
+            if (s == n) {
+                c = std::cos(arc.hiRad);
+                sn = std::sin(arc.hiRad);
+            }
+            m_scan[s] = logSumValue(coefficients, weights, c, sn);
+            const double next = c * stepCos - sn * stepSin;
+            sn = sn * stepCos + c * stepSin;
+            c = next;
+        }
         for (int s = 0; s <= n; ++s) {
             const double v = m_scan[s];
             if (v == kNegInf)

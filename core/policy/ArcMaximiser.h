@@ -59,7 +59,7 @@ public:
     ArcMaximum maximise(const Eigen::Ref<const Eigen::VectorXd> &coefficients, std::span<const HeadingInterval> arcs);
 
     // The maximum of sum_t w_t ln(series_t) over the arcs (MODEL.md 8), one series per column of
-    // coefficients: a dense scan of each arc (kScanIntervals + 1 points, ends included), then a
+    // coefficients: a dense scan of each arc (scanIntervals(width) + 1 points, ends included), then a
     // safeguarded Newton refinement on the analytic derivatives from every local maximum of the
     // scan. Points where a series with non-zero weight is <= 0 score -infinity and are skipped.
     ArcMaximum maximiseLogSum(const Eigen::Ref<const Eigen::MatrixXd> &coefficients, std::span<const double> weights,
@@ -70,9 +70,16 @@ public:
     SeriesPoint logSumPoint(const Eigen::Ref<const Eigen::MatrixXd> &coefficients, std::span<const double> weights,
                             double thetaRad);
 
+    // The scan's intervals over an arc of widthRad: kScanSpacingRad apart, at least
+    // kMinScanIntervals and at most kScanIntervals. The log sum's stationary points are roots of a
+    // trigonometric polynomial of degree T K (2 T K of them at most around the circle), so the
+    // spacing is set by the series' degree, not by the arc: a turn box of +-20 deg gets 29.
+    static int scanIntervals(double widthRad);
     static constexpr int kScanIntervals = 64;
+    static constexpr int kMinScanIntervals = 16;
+    static constexpr double kScanSpacingRad = 2.0 * kPi / 256.0;
 
-private:
+  private:
     using Complex = std::complex<double>;
 
     // Roots of sum_k m_polynomial[k] z^k for k = 0..degree (degree >= 1, leading coefficient non
@@ -105,6 +112,9 @@ private:
     bool aberth(const Complex *p, int degree);
     void companionRoots(const Complex *p, int degree);
     void fillHarmonicTable(double thetaRad);
+    // The log sum's value alone at the heading whose cosine and sine are given (the scan's points).
+    double logSumValue(const Eigen::Ref<const Eigen::MatrixXd> &coefficients, std::span<const double> weights,
+                       double cosTheta, double sinTheta) const;
     // Safeguarded Newton ascent of the log sum inside [loRad, hiRad], from startRad.
     ArcMaximum refineLogSum(const Eigen::Ref<const Eigen::MatrixXd> &coefficients, std::span<const double> weights,
                             double loRad, double hiRad, double startRad, double startValue);

@@ -54,6 +54,13 @@ struct NearbyZones {
 // the separation keep it: the closed-form arc ends land on the circle only to rounding.
 inline constexpr double kBoundaryToleranceM = 1e-6;
 
+// Whether a target can threaten a receiver's standoff escape from a point (PolicyFeasibility.cpp):
+// always, or when the point is within limitM of the target's predicted position.
+struct ThreatReach {
+    bool always = false;
+    double limitM = 0.0;
+};
+
 class PolicyContext {
 public:
     double stepS = 1.0;
@@ -177,6 +184,15 @@ public:
     bool separated(const std::vector<double> &headingsRad) const;
 
   private:
+    // A target with the constants of its threat to a receiver's standoff escape, which do not
+    // depend on the heading: what a scan of the box computes once, not at every heading.
+    struct EscapeThreat {
+        const PredictedTarget *target = nullptr;
+        ThreatReach reach;
+    };
+    std::vector<EscapeThreat> escapeThreats(int receiver, double spreads) const;
+    bool standoffEscapes(int receiver, double headingRad, double spreads,
+                         std::span<const EscapeThreat> candidates) const;
     // The sub-intervals of `within` where `holds` is true: a scan of each with samples spacingRad
     // apart, every change refined by bisection to the side where it holds.
     template <typename Holds>

@@ -48,16 +48,24 @@ int escapeHorizon(const ReceiverKinematics &r) { return 2 * escapeTurns(r) + 2; 
 // when the receiver outruns it whatever heading of its turn grid it holds (V cos(C/2) > |v_t|)
 // and is so far that it could first turn all the way round: somewhere on that turn it heads away
 // with the gap opening, and flying straight on from there keeps d_min plus `spreads` of the
-// target's predicted position spread at the horizon.
-bool threatens(const PredictedTarget &target, const ReceiverKinematics &r, const Vec2 &from, double standoffM,
-               double spreads, int steps, double stepS)
+// target's predicted position spread at the horizon. threatReach: the part that does not depend
+// on `from`.
+ThreatReach threatReach(const PredictedTarget &target, const ReceiverKinematics &r, double standoffM, double spreads,
+                        int steps, double stepS)
 {
     const double targetSpeed = velocityOf(target.x).norm();
     const double outrun = r.speedMps * std::cos(0.5 * std::min(r.maxTurnRad, kPi));
     const double radius = standoffM + steps * stepS * r.speedMps +
                           spreads * target.positionSpreadM((escapeHorizon(r) + 1 + steps) * stepS);
     const double reach = (escapeTurns(r) + 2) * stepS * (r.speedMps + targetSpeed);
-    return outrun <= targetSpeed || (from - positionOf(target.x)).norm() - radius <= reach;
+    return {outrun <= targetSpeed, radius + reach};
+}
+
+bool threatens(const PredictedTarget &target, const ReceiverKinematics &r, const Vec2 &from, double standoffM,
+               double spreads, int steps, double stepS)
+{
+    const ThreatReach threat = threatReach(target, r, standoffM, spreads, steps, stepS);
+    return threat.always || (from - positionOf(target.x)).norm() <= threat.limitM;
 }
 
 // When offset + t relative (t >= 0, a straight relative motion) is closest to the origin.
@@ -135,7 +143,21 @@ bool PolicyContext::stepClearOfZones(int receiver, double headingRad, const Near
     return false;
 }
 
+std::vector<PolicyContext::EscapeThreat> PolicyContext::escapeThreats(int receiver, double spreads) const
+{
+    std::vector<EscapeThreat> threats;
+    for (const PredictedTarget &t : targets)
+        threats.push_back({&t, threatReach(t, receivers[receiver], standoffM, spreads, 0, stepS)});
+    return threats;
+}
+
 bool PolicyContext::standoffEscapes(int receiver, double headingRad, double spreads) const
+{
+    return standoffEscapes(receiver, headingRad, spreads, escapeThreats(receiver, spreads));
+}
+
+bool PolicyContext::standoffEscapes(int receiver, double headingRad, double spreads,
+                                    std::span<const EscapeThreat> candidates) const
 {
     const ReceiverKinematics &r = receivers[receiver];
     if (standoffM <= 0.0 || !r.mobile)
@@ -145,9 +167,9 @@ bool PolicyContext::standoffEscapes(int receiver, double headingRad, double spre
     const int horizon = escapeHorizon(r);
     thread_local std::vector<const PredictedTarget *> threats; // no allocation per heading scanned
     threats.clear();
-    for (const PredictedTarget &t : targets)
-        if (threatens(t, r, end, standoffM, spreads, 0, stepS))
-            threats.push_back(&t);
+    for (const EscapeThreat &c : candidates)
+        if (c.reach.always || (end - positionOf(c.target->x)).norm() <= c.reach.limitM)
+            threats.push_back(c.target);
     if (threats.empty())
         return true;
     // The radius to keep from target t at step k + h (h >= 1 beyond the step; h need not be
@@ -230,12 +252,13 @@ void PolicyContext::chooseStandoffMargins()
         const HeadingInterval box = turnBox(i);
         const NearbyZones near = zonesNear(i);
         for (const double spreads : {3.0, 2.0, 1.0}) {
+            const std::vector<EscapeThreat> threats = escapeThreats(i, spreads);
             bool holds = false;
             for (int s = 0; s < kLevelSamples && !holds; ++s) {
                 // From the middle outwards: the previous heading first.
                 const int offset = (s + 1) / 2 * (s % 2 ? 1 : -1);
                 const double h = 0.5 * (box.loRad + box.hiRad) + offset * (box.hiRad - box.loRad) / (kLevelSamples - 1);
-                holds = standoffMargin(i, h) >= -kBoundaryToleranceM && standoffEscapes(i, h, spreads) &&
+                holds = standoffMargin(i, h) >= -kBoundaryToleranceM && standoffEscapes(i, h, spreads, threats) &&
                         stepClearOfZones(i, h, near);
             }
             if (holds) {
@@ -374,6 +397,7 @@ PolicyContext::feasibleIntervals(int receiver, std::span<const ReceiverKinematic
     const bool escapes = standoffM > 0.0 && std::any_of(targets.begin(), targets.end(), [&](const PredictedTarget &t) {
                              return threatens(t, r, r.positionM, standoffM, spread, 1, stepS);
                          });
+    const std::vector<EscapeThreat> threats = escapes ? escapeThreats(receiver, spread) : std::vector<EscapeThreat>{};
     // The others placed this step that this receiver could meet while it turns its way out.
     std::vector<const ReceiverKinematics *> neighbours;
     if (separation)
@@ -403,7 +427,7 @@ PolicyContext::feasibleIntervals(int receiver, std::span<const ReceiverKinematic
         }
     if ((escapes || !near.empty() || !neighbours.empty() || !later.empty()) && !feasible.empty())
         feasible = scanIntervals(feasible, spacing, [&](double h) {
-            if (escapes && !standoffEscapes(receiver, h, spread))
+            if (escapes && !standoffEscapes(receiver, h, spread, threats))
                 return false;
             if (!stepClearOfZones(receiver, h, near))
                 return false;
