@@ -28,7 +28,9 @@ HeadingDecision EcmPolicy::decide(const PolicyContext &context)
         if (coarse > 0)
             starts.push_back(ecmGridSearch(context, makeCoarseGrid(context, problem, coarse)).headingsRad);
         else
-            starts.push_back(coordinateCoarsePass(context, problem, cost, problem.heldHeadingsRad, m_gridPoints));
+            starts.push_back(coordinateCoarsePass(
+                context, problem, [&context](std::span<const Mat4> phi) { return ecmInformationCost(context, phi); },
+                problem.heldHeadingsRad, m_gridPoints));
         headings = quasiNewtonHeadings(context, problem, cost, starts);
     }
 

@@ -242,32 +242,58 @@ HeadingGrid makeCoarseGrid(const PolicyContext &context, const HeadingProblem &p
 }
 
 std::vector<double> coordinateCoarsePass(const PolicyContext &context, const HeadingProblem &problem,
-                                         const HeadingCost &cost, const std::vector<double> &start,
+                                         const InformationCost &cost, const std::vector<double> &start,
                                          int pointsPerReceiver, bool *finite)
 {
     const HeadingGrid grid = makeCoarseGrid(context, problem, pointsPerReceiver);
+    const int N = context.receiverCount();
+    const int T = context.targetCount();
     std::vector<double> headings = start;
     for (std::size_t l = 0; l < grid.receivers.size(); ++l)
         headings[grid.receivers[l]] = grid.candidates[l].front();
+    // Phi_t,i of every receiver at its current heading, and of every grid receiver's candidates.
+    std::vector<Mat4> current(static_cast<std::size_t>(N) * T);
+    for (int i = 0; i < N; ++i)
+        for (int t = 0; t < T; ++t)
+            current[i * T + t] = context.receiverInformation(t, i, headings[i]);
+    std::vector<std::vector<Mat4>> candidateInformation(grid.receivers.size());
+    for (std::size_t l = 0; l < grid.receivers.size(); ++l) {
+        if (grid.candidates[l].size() == 1)
+            continue;
+        for (double h : grid.candidates[l])
+            for (int t = 0; t < T; ++t)
+                candidateInformation[l].push_back(context.receiverInformation(t, grid.receivers[l], h));
+    }
+    std::vector<Mat4> others(T), phi(T);
     bool anyFinite = false;
     for (int sweep = 0; sweep < 2; ++sweep) {
         for (std::size_t l = 0; l < grid.receivers.size(); ++l) {
-            if (grid.candidates[l].size() == 1)
+            const std::vector<double> &candidates = grid.candidates[l];
+            if (candidates.size() == 1)
                 continue;
             // The receiver's current heading is one of its candidates after the first sweep, so a
             // sweep never makes the cost worse.
             const int i = grid.receivers[l];
+            for (int t = 0; t < T; ++t) {
+                others[t].setZero();
+                for (int j = 0; j < N; ++j)
+                    if (j != i)
+                        others[t] += current[j * T + t];
+            }
             double best = std::numeric_limits<double>::infinity();
-            double bestHeading = grid.candidates[l].front();
-            for (double h : grid.candidates[l]) {
-                headings[i] = h;
-                const double value = cost(headings, nullptr);
+            std::size_t bestCandidate = 0;
+            for (std::size_t c = 0; c < candidates.size(); ++c) {
+                for (int t = 0; t < T; ++t)
+                    phi[t] = others[t] + candidateInformation[l][c * T + t];
+                const double value = cost(phi);
                 if (value < best) {
                     best = value;
-                    bestHeading = h;
+                    bestCandidate = c;
                 }
             }
-            headings[i] = bestHeading;
+            headings[i] = candidates[bestCandidate];
+            for (int t = 0; t < T; ++t)
+                current[i * T + t] = candidateInformation[l][bestCandidate * T + t];
             anyFinite = anyFinite || std::isfinite(best);
         }
     }

@@ -6,6 +6,7 @@
 #include "policy/HeadingGrid.h"
 
 #include <functional>
+#include <span>
 #include <vector>
 
 namespace msts {
@@ -30,11 +31,16 @@ int coarseGridPoints(int freeReceivers, int maxPoints);
 // the middle of each standoff-feasible interval; the held receivers as their single candidate.
 HeadingGrid makeCoarseGrid(const PolicyContext &context, const HeadingProblem &problem, int pointsPerReceiver);
 
+// A cost that depends on the headings only through each target's Phi_t = sum_i Phi_t,i(theta_i),
+// given per target (ECM and MII: ecmInformationCost, miiInformationCost).
+using InformationCost = std::function<double(std::span<const Mat4> phiPerTarget)>;
+
 // Instead of a coarse grid when it would be too large: from start, two sweeps in which every free
 // receiver in turn takes its best coarse candidate with the others held. finite tells whether any
-// candidate had a finite cost.
+// candidate had a finite cost. Each receiver's Phi_t,i is computed once per candidate and the
+// others' sum once per receiver and sweep, so a sweep costs N G one-receiver terms, not N^2 G.
 std::vector<double> coordinateCoarsePass(const PolicyContext &context, const HeadingProblem &problem,
-                                         const HeadingCost &cost, const std::vector<double> &start,
+                                         const InformationCost &cost, const std::vector<double> &start,
                                          int pointsPerReceiver, bool *finite = nullptr);
 
 // The solver's airspace constraints c(theta) <= 0 (MODEL.md 11.2), with their derivatives:

@@ -49,12 +49,15 @@ HeadingDecision MiiPolicy::decide(const PolicyContext &context)
             }
             starts.push_back(std::move(result.headingsRad));
         } else {
+            const InformationCost informationCost = [&context, &priorForms](std::span<const Mat4> phi) {
+                return -miiInformationCost(context, phi, priorForms);
+            };
             bool finite = false;
-            std::vector<double> start
-                = coordinateCoarsePass(context, problem, cost, problem.heldHeadingsRad, m_gridPoints, &finite);
+            std::vector<double> start =
+                coordinateCoarsePass(context, problem, informationCost, problem.heldHeadingsRad, m_gridPoints, &finite);
             if (!finite && priorForms != allPrior) {
                 priorForms = allPrior;
-                start = coordinateCoarsePass(context, problem, cost, problem.heldHeadingsRad, m_gridPoints);
+                start = coordinateCoarsePass(context, problem, informationCost, problem.heldHeadingsRad, m_gridPoints);
             }
             starts.push_back(std::move(start));
         }

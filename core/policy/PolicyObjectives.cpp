@@ -29,6 +29,23 @@ double ecmTargetCost(const PolicyContext &context, int target, const Mat4 &phi)
     return (w.asDiagonal() * nextCovariance).trace() + (w.asDiagonal() * context.Q).trace();
 }
 
+double ecmInformationCost(const PolicyContext &context, std::span<const Mat4> phiPerTarget)
+{
+    double total = 0.0;
+    for (int t = 0; t < context.targetCount(); ++t)
+        total += context.targets[t].weight * ecmTargetCost(context, t, phiPerTarget[t]);
+    return total;
+}
+
+double miiInformationCost(const PolicyContext &context, std::span<const Mat4> phiPerTarget,
+                          const std::vector<char> &priorForms)
+{
+    double total = 0.0;
+    for (int t = 0; t < context.targetCount(); ++t)
+        total += context.targets[t].weight * miiTargetLogDet(context, t, phiPerTarget[t], priorForms[t] != 0);
+    return total;
+}
+
 double ecmCost(const PolicyContext &context, const std::vector<double> &headingsRad, std::vector<double> *gradient)
 {
     if (gradient)

@@ -4,6 +4,7 @@
 // same size, zero for receivers that do not move.
 #include "policy/PolicyContext.h"
 
+#include <span>
 #include <vector>
 
 namespace msts {
@@ -14,6 +15,8 @@ std::vector<Mat4> informationAt(const PolicyContext &context, const std::vector<
 
 // ECM, eq. (17): J_t = tr(W A B^-1 A^T) + tr(W Q), B = P_k|k-1^-1 + Phi_t.
 double ecmTargetCost(const PolicyContext &context, int target, const Mat4 &phi);
+// sum_t w_t J_t from each target's Phi_t.
+double ecmInformationCost(const PolicyContext &context, std::span<const Mat4> phiPerTarget);
 // sum_t w_t J_t, with its gradient eq. (19): dJ/dtheta_i = -tr(W A B^-1 dPhi_i B^-1 A^T).
 double ecmCost(const PolicyContext &context, const std::vector<double> &headingsRad,
                std::vector<double> *gradient = nullptr);
@@ -24,6 +27,9 @@ double miiTargetLogDet(const PolicyContext &context, int target, const Mat4 &phi
 // Per target: whether this step must use the prior form because fewer than two channels are
 // usable at the receivers' previous headings (Phi is then rank-deficient for every heading).
 std::vector<char> miiPriorForms(const PolicyContext &context);
+// sum_t w_t ln det(...) from each target's Phi_t.
+double miiInformationCost(const PolicyContext &context, std::span<const Mat4> phiPerTarget,
+                          const std::vector<char> &priorForms);
 // sum_t w_t ln det(...), with its gradient sum_t w_t tr(M_t^-1 dPhi_t/dtheta_i).
 double miiCost(const PolicyContext &context, const std::vector<double> &headingsRad,
                const std::vector<char> &priorForms, std::vector<double> *gradient = nullptr);

@@ -142,11 +142,38 @@ void TestEcmMii::quasiNewtonCoordinatePassForManyReceivers()
             const HeadingCost cost = [&](const std::vector<double> &h, std::vector<double> *) {
                 return ecm ? ecmCost(context, h) : -miiCost(context, h, forms);
             };
-            const std::vector<double> pass = coordinateCoarsePass(context, problem, cost, straight, 41);
+            const InformationCost informationCost = [&](std::span<const Mat4> phi) {
+                return ecm ? ecmInformationCost(context, phi) : -miiInformationCost(context, phi, forms);
+            };
+            const std::vector<double> pass = coordinateCoarsePass(context, problem, informationCost, straight, 41);
             const double chosen = ecm ? d.cost : -d.cost;
             QVERIFY(chosen <= cost(straight, nullptr));
             QVERIFY(chosen <= cost(pass, nullptr));
             QVERIFY(cost(pass, nullptr) <= cost(straight, nullptr));
+            // The pass's incremental sums against the plain one: every candidate scored by the
+            // full cost of the whole heading vector.
+            const HeadingGrid grid = makeCoarseGrid(context, problem, 41);
+            std::vector<double> plain = straight;
+            for (std::size_t l = 0; l < grid.receivers.size(); ++l)
+                plain[grid.receivers[l]] = grid.candidates[l].front();
+            for (int sweep = 0; sweep < 2; ++sweep)
+                for (std::size_t l = 0; l < grid.receivers.size(); ++l) {
+                    double best = std::numeric_limits<double>::infinity();
+                    double bestHeading = grid.candidates[l].front();
+                    for (double h : grid.candidates[l]) {
+                        plain[grid.receivers[l]] = h;
+                        const double value = cost(plain, nullptr);
+                        if (value < best) {
+                            best = value;
+                            bestHeading = h;
+                        }
+                    }
+                    plain[grid.receivers[l]] = bestHeading;
+                }
+            const double passCost = cost(pass, nullptr);
+            const double plainCost = cost(plain, nullptr);
+            QVERIFY2(std::abs(passCost - plainCost) <= 1e-9 * std::abs(plainCost),
+                     qPrintable(QString::asprintf("incremental pass %.15g, plain pass %.15g", passCost, plainCost)));
         }
     }
 }
