@@ -252,10 +252,16 @@ ArcMaximum ArcMaximiser::refineLogSum(const Eigen::Ref<const Eigen::MatrixXd> &c
 }
 
 double ArcMaximiser::logSumValue(const Eigen::Ref<const Eigen::MatrixXd> &coefficients, std::span<const double> weights,
-                                 double cosTheta, double sinTheta) const
+                                 double cosTheta, double sinTheta)
 {
+    m_fitValues.resize(static_cast<std::size_t>(coefficients.cols()));
     const int harmonics = std::min<int>(m_harmonics, static_cast<int>((coefficients.rows() - 1) / 2));
+    // With equal weights (the usual case) one logarithm of the product serves, unless the
+    // product leaves the normal range.
     double total = 0.0;
+    double product = 1.0;
+    double commonWeight = 0.0;
+    bool common = true;
     for (Eigen::Index t = 0; t < coefficients.cols(); ++t) {
         const double w = weights[t];
         if (w == 0.0)
@@ -271,8 +277,16 @@ double ArcMaximiser::logSumValue(const Eigen::Ref<const Eigen::MatrixXd> &coeffi
         }
         if (!(f > 0.0) || !std::isfinite(f))
             return kNegInf;
-        total += w * std::log(f);
+        m_fitValues[t] = f;
+        common = common && (commonWeight == 0.0 || w == commonWeight);
+        commonWeight = w;
+        product *= f;
     }
+    if (common && commonWeight != 0.0 && std::isnormal(product))
+        return commonWeight * std::log(product);
+    for (Eigen::Index t = 0; t < coefficients.cols(); ++t)
+        if (weights[t] != 0.0)
+            total += weights[t] * std::log(m_fitValues[t]);
     return std::isfinite(total) ? total : kNegInf;
 }
 

@@ -73,11 +73,11 @@ public:
     // The scan's intervals over an arc of widthRad: kScanSpacingRad apart, at least
     // kMinScanIntervals and at most kScanIntervals. The log sum's stationary points are roots of a
     // trigonometric polynomial of degree T K (2 T K of them at most around the circle), so the
-    // spacing is set by the series' degree, not by the arc: a turn box of +-20 deg gets 29.
+    // spacing is set by the series' degree, not by the arc: a turn box of +-20 deg gets 16.
     static int scanIntervals(double widthRad);
     static constexpr int kScanIntervals = 64;
     static constexpr int kMinScanIntervals = 16;
-    static constexpr double kScanSpacingRad = 2.0 * kPi / 256.0;
+    static constexpr double kScanSpacingRad = 2.0 * kPi / 128.0;
 
   private:
     using Complex = std::complex<double>;
@@ -114,7 +114,7 @@ public:
     void fillHarmonicTable(double thetaRad);
     // The log sum's value alone at the heading whose cosine and sine are given (the scan's points).
     double logSumValue(const Eigen::Ref<const Eigen::MatrixXd> &coefficients, std::span<const double> weights,
-                       double cosTheta, double sinTheta) const;
+                       double cosTheta, double sinTheta);
     // Safeguarded Newton ascent of the log sum inside [loRad, hiRad], from startRad.
     ArcMaximum refineLogSum(const Eigen::Ref<const Eigen::MatrixXd> &coefficients, std::span<const double> weights,
                             double loRad, double hiRad, double startRad, double startValue);
@@ -139,6 +139,7 @@ public:
     };
     std::vector<ArcCandidate> m_arcCandidates;
     std::vector<double> m_scan;          // the dense scan's values
+    std::vector<double> m_fitValues;     // logSumValue's fits at one heading, one per target
     Eigen::MatrixXcd m_companion;
     // Held by pointer: Eigen leaves a solver's ComputationInfo uninitialised until its first
     // compute(), and a member-wise move (MiaPolicy::prepare's m_maximiser = ArcMaximiser(K))

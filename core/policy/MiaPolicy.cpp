@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace msts {
 namespace {
@@ -97,15 +98,30 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
         if (!context.receivers[i].mobile || T == 0)
             continue; // non-mobile receivers keep their headings
         const double previous = decision.headingsRad[i];
-        if (context.constrained() || separation) {
-            // Each receiver leaves the later ones room to separate from it, when it can.
-            m_arcs = context.feasibleIntervals(i, placed, true); // MODEL.md 7.6, 11.2
+        const auto place = [&](double heading) {
+            decision.headingsRad[i] = heading;
+            if (separation)
+                placed.push_back(context.receiverAt(i, heading));
+        };
+        // The feasible arcs (MODEL.md 7.6, 11.2). What only a scan of the box can tell is asked
+        // lazily: the closed-form arcs first, and the scan only if their maximiser is not
+        // feasible (when it is, it is the maximiser over the feasible arcs, which it contains).
+        PolicyContext::ReceiverFeasibility feasibility;
+        bool scanned = true;
+        // Each receiver leaves the later ones room to separate from it, when it can.
+        const auto scanArcs = [&] {
+            m_arcs = context.feasibleIntervals(feasibility);
             if (m_arcs.empty() && separation)
                 m_arcs = context.feasibleIntervals(i, placed);
-            if (m_arcs.empty()) {
-                decision.headingsRad[i] = context.farthestHeading(i, placed); // the fallback
-                if (separation)
-                    placed.push_back(context.receiverAt(i, decision.headingsRad[i]));
+            scanned = true;
+            return !m_arcs.empty();
+        };
+        if (context.constrained() || separation) {
+            feasibility = context.receiverFeasibility(i, placed, true);
+            scanned = !feasibility.holds || feasibility.closedForm.empty();
+            m_arcs = feasibility.closedForm;
+            if ((scanned && !scanArcs()) || (!scanned && m_arcs.empty())) {
+                place(context.farthestHeading(i, placed)); // the fallback
                 continue;
             }
         } else {
@@ -131,20 +147,29 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
         bool flat = true;
         for (int t = 0; t < T && flat; ++t)
             flat = m_weights[t] == 0.0 || isFlat(m_coefficients.col(t));
-        if (flat) {
-            decision.headingsRad[i] = fallbackHeading(previous); // nothing to gain: fly straight on
-            if (separation)
-                placed.push_back(context.receiverAt(i, decision.headingsRad[i]));
+        if (flat) { // nothing to gain: fly straight on
+            if (!scanned && !scanArcs())
+                place(context.farthestHeading(i, placed));
+            else
+                place(fallbackHeading(previous));
             continue;
         }
         // One target: the fit's maximiser over the arc (ends and stationary points); several:
         // sum_t w_t ln(fit_t) (MODEL.md 8).
-        const ArcMaximum best = T == 1 ? m_maximiser.maximise(m_coefficients.col(0), m_arcs)
-                                       : m_maximiser.maximiseLogSum(m_coefficients, m_weights, m_arcs);
-        decision.headingsRad[i] =
-            best.found && std::isfinite(best.headingRad) ? best.headingRad : fallbackHeading(previous);
-        if (separation)
-            placed.push_back(context.receiverAt(i, decision.headingsRad[i]));
+        const auto maximise = [&] {
+            const ArcMaximum best = T == 1 ? m_maximiser.maximise(m_coefficients.col(0), m_arcs)
+                                           : m_maximiser.maximiseLogSum(m_coefficients, m_weights, m_arcs);
+            return best.found && std::isfinite(best.headingRad) ? std::optional<double>(best.headingRad) : std::nullopt;
+        };
+        std::optional<double> best = maximise();
+        if (!scanned && !(best && feasibility.holds(*best))) {
+            if (!scanArcs()) {
+                place(context.farthestHeading(i, placed));
+                continue;
+            }
+            best = maximise();
+        }
+        place(best ? *best : fallbackHeading(previous));
     }
 
     decision.cost = miiCost(context, decision.headingsRad, priorForms);

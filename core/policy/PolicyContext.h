@@ -6,6 +6,7 @@
 #include "model/Scenario.h"
 #include "radar/DelayDopplerModel.h"
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -165,6 +166,20 @@ public:
     // this one keeps one of 9 headings across its box that can separate from it.
     std::vector<HeadingInterval> feasibleIntervals(int receiver, std::span<const ReceiverKinematics> separatedFrom = {},
                                                    bool leaveRoom = false) const;
+    // The same in two parts, prepared once: the intervals in closed form (the box less the
+    // headings within d_min of a target or min_separation_m of a receiver of separatedFrom) and,
+    // when anything else applies (the standoff's escape, the zones, the separation's recursive
+    // feasibility, room for the later receivers), its predicate per heading, which
+    // feasibleIntervals(feasibility) scans the closed form with. A caller that only needs to know
+    // whether one heading of the closed form is feasible asks holds (MIA at its maximiser).
+    struct ReceiverFeasibility {
+        std::vector<HeadingInterval> closedForm;
+        std::function<bool(double headingRad)> holds; // empty: the closed form is the answer
+        double spacingRad = 0.0;                      // of the scan
+    };
+    ReceiverFeasibility receiverFeasibility(int receiver, std::span<const ReceiverKinematics> separatedFrom = {},
+                                            bool leaveRoom = false) const;
+    std::vector<HeadingInterval> feasibleIntervals(const ReceiverFeasibility &feasibility) const;
     // The heading of the box that maximises constraintMargin (and, with separatedFrom, the
     // distance to those positions less min_separation_m): what a receiver takes when no heading
     // is feasible (with only the standoff: the farthest from the predicted targets).

@@ -163,7 +163,8 @@ bool PolicyContext::standoffEscapes(int receiver, double headingRad, double spre
     if (standoffM <= 0.0 || !r.mobile)
         return true;
     const double length = stepS * r.speedMps;
-    const Vec2 end = r.positionM + length * unitVector(headingRad);
+    const Vec2 along = unitVector(headingRad);
+    const Vec2 end = r.positionM + length * along;
     const int horizon = escapeHorizon(r);
     thread_local std::vector<const PredictedTarget *> threats; // no allocation per heading scanned
     threats.clear();
@@ -204,8 +205,8 @@ bool PolicyContext::standoffEscapes(int receiver, double headingRad, double spre
         }
         return true;
     };
-    const auto straightOnKeeps = [&](const Vec2 &position, double heading, int h) {
-        const Vec2 velocity = r.speedMps * unitVector(heading);
+    const auto straightOnKeeps = [&](const Vec2 &position, const Vec2 &direction, int h) {
+        const Vec2 velocity = r.speedMps * direction;
         if (h >= 1)
             return foreverKeeps(position, velocity, h);
         const Vec2 next = position + stepS * velocity; // the leg to k + 1 at d_min only
@@ -213,16 +214,19 @@ bool PolicyContext::standoffEscapes(int receiver, double headingRad, double spre
     };
     const int turns = escapeTurns(r);
     const double turn = std::min(r.maxTurnRad, kPi);
+    const double turnCos = std::cos(turn);
+    const double turnSin = std::sin(turn);
     for (const int side : {+1, -1}) {
         Vec2 position = end;
-        double heading = headingRad;
+        Vec2 direction = along; // turned by side x C a step, by rotation
         for (int h = 0;; ++h) {
-            if (straightOnKeeps(position, heading, h))
+            if (straightOnKeeps(position, direction, h))
                 return true;
             if (h == turns)
                 break;
-            heading += side * turn;
-            const Vec2 next = position + length * unitVector(heading);
+            direction = Vec2(turnCos * direction.x() - side * turnSin * direction.y(),
+                             side * turnSin * direction.x() + turnCos * direction.y());
+            const Vec2 next = position + length * direction;
             if (!legKeeps(position, next, h))
                 break;
             position = next;
@@ -370,40 +374,43 @@ std::vector<HeadingInterval> PolicyContext::scanIntervals(const std::vector<Head
     return result;
 }
 
-std::vector<HeadingInterval>
-PolicyContext::feasibleIntervals(int receiver, std::span<const ReceiverKinematics> separatedFrom, bool leaveRoom) const
+PolicyContext::ReceiverFeasibility PolicyContext::receiverFeasibility(int receiver,
+                                                                      std::span<const ReceiverKinematics> separatedFrom,
+                                                                      bool leaveRoom) const
 {
+    ReceiverFeasibility f;
     const HeadingInterval box = turnBox(receiver);
     const bool separation = minSeparationM() > 0.0 && (!separatedFrom.empty() || leaveRoom);
-    if (!receivers[receiver].mobile || (!constrained() && !separation))
-        return {box};
+    if (!receivers[receiver].mobile || (!constrained() && !separation)) {
+        f.closedForm = {box};
+        return f;
+    }
     std::vector<HeadingInterval> forbidden;
     bool all = false;
     if (standoffM > 0.0)
         for (const PredictedTarget &t : targets)
             if (headingsNear(receiver, positionOf(t.x), standoffM, forbidden, all) && all)
-                return {};
+                return f;
     if (separation)
         for (const ReceiverKinematics &other : separatedFrom)
             if (headingsNear(receiver, other.positionM, minSeparationM(), forbidden, all) && all)
-                return {};
-    std::vector<HeadingInterval> feasible = subtract({box}, forbidden);
+                return f;
+    f.closedForm = subtract({box}, forbidden);
 
-    const NearbyZones near = zonesNear(receiver);
-    const double spacing =
-        std::max(1e-12, (box.hiRad - box.loRad) / ((near.empty() ? kEscapeScanSamples : kScanSamples) - 1));
+    NearbyZones near = zonesNear(receiver);
+    f.spacingRad = std::max(1e-12, (box.hiRad - box.loRad) / ((near.empty() ? kEscapeScanSamples : kScanSamples) - 1));
     const ReceiverKinematics &r = receivers[receiver];
     const double spread = spreadFor(receiver);
     const bool escapes = standoffM > 0.0 && std::any_of(targets.begin(), targets.end(), [&](const PredictedTarget &t) {
                              return threatens(t, r, r.positionM, standoffM, spread, 1, stepS);
                          });
-    const std::vector<EscapeThreat> threats = escapes ? escapeThreats(receiver, spread) : std::vector<EscapeThreat>{};
+    std::vector<EscapeThreat> threats = escapes ? escapeThreats(receiver, spread) : std::vector<EscapeThreat>{};
     // The others placed this step that this receiver could meet while it turns its way out.
-    std::vector<const ReceiverKinematics *> neighbours;
+    std::vector<ReceiverKinematics> neighbours;
     if (separation)
         for (const ReceiverKinematics &other : separatedFrom)
             if (separationThreatens(r, other, minSeparationM(), stepS))
-                neighbours.push_back(&other);
+                neighbours.push_back(other);
     // The receivers still to be placed that could meet this one, each with those of 9 headings of
     // its box that keep its own constraints (all 9 when none does: its fallback is not ours to
     // prevent). Without that filter two receivers side by side along a boundary were each left a
@@ -425,24 +432,38 @@ PolicyContext::feasibleIntervals(int receiver, std::span<const ReceiverKinematic
             }
             later.push_back(feasibleOptions.empty() ? std::move(options) : std::move(feasibleOptions));
         }
-    if ((escapes || !near.empty() || !neighbours.empty() || !later.empty()) && !feasible.empty())
-        feasible = scanIntervals(feasible, spacing, [&](double h) {
-            if (escapes && !standoffEscapes(receiver, h, spread, threats))
-                return false;
-            if (!stepClearOfZones(receiver, h, near))
-                return false;
-            if (neighbours.empty() && later.empty())
-                return true;
-            const ReceiverKinematics moved = receiverAt(receiver, h);
-            return std::all_of(neighbours.begin(), neighbours.end(),
-                               [&](const ReceiverKinematics *other) { return canSeparate(moved, *other); }) &&
-                   std::all_of(later.begin(), later.end(), [&](const std::vector<ReceiverKinematics> &options) {
-                       return std::any_of(options.begin(), options.end(),
-                                          [&](const ReceiverKinematics &o) { return canSeparate(moved, o); });
-                   });
-        });
+    if (!escapes && near.empty() && neighbours.empty() && later.empty())
+        return f;
+    f.holds = [this, receiver, spread, escapes, threats = std::move(threats), near = std::move(near),
+               neighbours = std::move(neighbours), later = std::move(later)](double h) {
+        if (escapes && !standoffEscapes(receiver, h, spread, threats))
+            return false;
+        if (!stepClearOfZones(receiver, h, near))
+            return false;
+        if (neighbours.empty() && later.empty())
+            return true;
+        const ReceiverKinematics moved = receiverAt(receiver, h);
+        return std::all_of(neighbours.begin(), neighbours.end(),
+                           [&](const ReceiverKinematics &other) { return canSeparate(moved, other); }) &&
+               std::all_of(later.begin(), later.end(), [&](const std::vector<ReceiverKinematics> &options) {
+                   return std::any_of(options.begin(), options.end(),
+                                      [&](const ReceiverKinematics &o) { return canSeparate(moved, o); });
+               });
+    };
+    return f;
+}
 
-    return feasible;
+std::vector<HeadingInterval> PolicyContext::feasibleIntervals(const ReceiverFeasibility &feasibility) const
+{
+    if (!feasibility.holds || feasibility.closedForm.empty())
+        return feasibility.closedForm;
+    return scanIntervals(feasibility.closedForm, feasibility.spacingRad, feasibility.holds);
+}
+
+std::vector<HeadingInterval>
+PolicyContext::feasibleIntervals(int receiver, std::span<const ReceiverKinematics> separatedFrom, bool leaveRoom) const
+{
+    return feasibleIntervals(receiverFeasibility(receiver, separatedFrom, leaveRoom));
 }
 
 bool PolicyContext::canSeparate(const ReceiverKinematics &a, const ReceiverKinematics &b) const
