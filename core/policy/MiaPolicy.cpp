@@ -94,6 +94,7 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
     // Separation couples the receivers: each keeps away from those placed before it (MODEL.md 11.2).
     const bool separation = context.minSeparationM() > 0.0;
     std::vector<ReceiverKinematics> placed;
+    const SeparationRoom room(context); // what each receiver leaves the later ones
     for (int i = 0; i < N; ++i) {
         if (!context.receivers[i].mobile || T == 0)
             continue; // non-mobile receivers keep their headings
@@ -117,7 +118,7 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
             return !m_arcs.empty();
         };
         if (context.constrained() || separation) {
-            feasibility = context.receiverFeasibility(i, placed, true);
+            feasibility = context.receiverFeasibility(i, placed, &room);
             scanned = !feasibility.holds || feasibility.closedForm.empty();
             m_arcs = feasibility.closedForm;
             if ((scanned && !scanArcs()) || (!scanned && m_arcs.empty())) {

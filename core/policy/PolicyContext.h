@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -61,6 +62,8 @@ struct ThreatReach {
     bool always = false;
     double limitM = 0.0;
 };
+
+class SeparationRoom;
 
 class PolicyContext {
 public:
@@ -177,8 +180,16 @@ public:
         std::function<bool(double headingRad)> holds; // empty: the closed form is the answer
         double spacingRad = 0.0;                      // of the scan
     };
+    // room: the later receivers' separationOptions, when this receiver must leave them room
+    // (leaveRoom above); nullptr: no room is left.
     ReceiverFeasibility receiverFeasibility(int receiver, std::span<const ReceiverKinematics> separatedFrom = {},
-                                            bool leaveRoom = false) const;
+                                            const SeparationRoom *room = nullptr) const;
+    // The 9 headings across receiver j's box (as receivers at step k) that keep its own standoff
+    // and zones, all 9 when none does (its fallback is not another receiver's to prevent): what a
+    // receiver placed before it must leave it room to separate from. Without that filter two
+    // receivers side by side along a boundary were each left a heading that only the other's zone
+    // forbade, and the second fell back out of the keep-in area.
+    std::vector<ReceiverKinematics> separationOptions(int receiver) const;
     std::vector<HeadingInterval> feasibleIntervals(const ReceiverFeasibility &feasibility) const;
     // The heading of the box that maximises constraintMargin (and, with separatedFrom, the
     // distance to those positions less min_separation_m): what a receiver takes when no heading
@@ -219,6 +230,19 @@ public:
                       bool &all) const;
     // Receiver i's position and velocity at k when it flies along headingUnit (eq. 15).
     void moveAlong(int receiver, const Vec2 &headingUnit, Vec2 &positionM, Vec2 &velocityMps) const;
+};
+
+// Every receiver's separationOptions in one context, each formed when first asked for (most
+// receivers are out of every other's reach) and then kept: what MIA's receivers, placed in turn,
+// share in a step.
+class SeparationRoom {
+public:
+    explicit SeparationRoom(const PolicyContext &context) : m_context(&context), m_options(context.receivers.size()) {}
+    const std::vector<ReceiverKinematics> &optionsOf(int receiver) const;
+
+private:
+    const PolicyContext *m_context;
+    mutable std::vector<std::optional<std::vector<ReceiverKinematics>>> m_options;
 };
 
 // One target's prediction at step k, as its filter hands it to the policy.

@@ -374,10 +374,32 @@ std::vector<HeadingInterval> PolicyContext::scanIntervals(const std::vector<Head
     return result;
 }
 
-PolicyContext::ReceiverFeasibility PolicyContext::receiverFeasibility(int receiver,
-                                                                      std::span<const ReceiverKinematics> separatedFrom,
-                                                                      bool leaveRoom) const
+std::vector<ReceiverKinematics> PolicyContext::separationOptions(int receiver) const
 {
+    const HeadingInterval box = turnBox(receiver);
+    std::vector<ReceiverKinematics> options, feasibleOptions;
+    for (int s = 0; s < 9; ++s) {
+        const double h = box.loRad + (box.hiRad - box.loRad) * s / 8;
+        options.push_back(receiverAt(receiver, h));
+        if (headingFeasible(receiver, h))
+            feasibleOptions.push_back(options.back());
+    }
+    return feasibleOptions.empty() ? options : feasibleOptions;
+}
+
+const std::vector<ReceiverKinematics> &SeparationRoom::optionsOf(int receiver) const
+{
+    std::optional<std::vector<ReceiverKinematics>> &options = m_options[receiver];
+    if (!options)
+        options = m_context->separationOptions(receiver);
+    return *options;
+}
+
+PolicyContext::ReceiverFeasibility
+PolicyContext::receiverFeasibility(int receiver, std::span<const ReceiverKinematics> separatedFrom,
+                                   const SeparationRoom *room) const
+{
+    const bool leaveRoom = room != nullptr;
     ReceiverFeasibility f;
     const HeadingInterval box = turnBox(receiver);
     const bool separation = minSeparationM() > 0.0 && (!separatedFrom.empty() || leaveRoom);
@@ -411,26 +433,14 @@ PolicyContext::ReceiverFeasibility PolicyContext::receiverFeasibility(int receiv
         for (const ReceiverKinematics &other : separatedFrom)
             if (separationThreatens(r, other, minSeparationM(), stepS))
                 neighbours.push_back(other);
-    // The receivers still to be placed that could meet this one, each with those of 9 headings of
-    // its box that keep its own constraints (all 9 when none does: its fallback is not ours to
-    // prevent). Without that filter two receivers side by side along a boundary were each left a
-    // heading that only the other's zone forbade, and the second fell back out of the keep-in area.
+    // The receivers still to be placed that could meet this one, each with its separationOptions.
     std::vector<std::vector<ReceiverKinematics>> later;
     if (leaveRoom && minSeparationM() > 0.0)
         for (int j = receiver + 1; j < receiverCount(); ++j) {
             const ReceiverKinematics &other = receivers[j];
             const double reach = stepS * (r.speedMps + other.speedMps);
-            if (!other.mobile || !separationThreatens(r, other, minSeparationM() + reach, stepS))
-                continue;
-            const HeadingInterval otherBox = turnBox(j);
-            std::vector<ReceiverKinematics> options, feasibleOptions;
-            for (int s = 0; s < 9; ++s) {
-                const double h = otherBox.loRad + (otherBox.hiRad - otherBox.loRad) * s / 8;
-                options.push_back(receiverAt(j, h));
-                if (headingFeasible(j, h))
-                    feasibleOptions.push_back(options.back());
-            }
-            later.push_back(feasibleOptions.empty() ? std::move(options) : std::move(feasibleOptions));
+            if (other.mobile && separationThreatens(r, other, minSeparationM() + reach, stepS))
+                later.push_back(room->optionsOf(j));
         }
     if (!escapes && near.empty() && neighbours.empty() && later.empty())
         return f;
@@ -463,7 +473,8 @@ std::vector<HeadingInterval> PolicyContext::feasibleIntervals(const ReceiverFeas
 std::vector<HeadingInterval>
 PolicyContext::feasibleIntervals(int receiver, std::span<const ReceiverKinematics> separatedFrom, bool leaveRoom) const
 {
-    return feasibleIntervals(receiverFeasibility(receiver, separatedFrom, leaveRoom));
+    const SeparationRoom room(*this);
+    return feasibleIntervals(receiverFeasibility(receiver, separatedFrom, leaveRoom ? &room : nullptr));
 }
 
 bool PolicyContext::canSeparate(const ReceiverKinematics &a, const ReceiverKinematics &b) const
