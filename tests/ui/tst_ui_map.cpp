@@ -321,8 +321,15 @@ void TestUiMap::horizonPlansDrawWhilePaused()
         }
     }
     QCOMPARE(f.scene->horizonPlans().shownCount(), 0);
+    QSignalSpy said(f.scene.get(), &MapScene::statusMessage);
     f.scene->setShowHorizonPlans(true);
     QCOMPARE(f.scene->horizonPlans().shownCount(), 2);
+    // The status bar says where the plans are: 4 steps ahead from the UAV's position, about 4 V dt.
+    QCOMPARE(said.count(), 1);
+    const QString message = said.front().front().toString();
+    QVERIFY2(message.contains(QStringLiteral("4 steps ahead")) &&
+                 message.contains(QString::number(4 * s.receivers[0].speedMps * s.time.stepS / 1000.0, 'f', 1)),
+             qPrintable(message));
     for (QGraphicsItem *item : f.scene->items()) {
         auto *p = dynamic_cast<QGraphicsPathItem *>(item);
         if (!p || !p->isVisible() || !p->toolTip().contains(QStringLiteral("plan:")))

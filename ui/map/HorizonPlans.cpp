@@ -9,6 +9,8 @@
 #include <QGraphicsScene>
 #include <QPainterPath>
 
+#include <algorithm>
+
 namespace msts::ui::map {
 
 void HorizonPlans::update(const StepRecord *shown, int transmitters, bool show)
@@ -17,6 +19,8 @@ void HorizonPlans::update(const StepRecord *shown, int transmitters, bool show)
     const std::size_t receivers = any ? shown->plannedPositionsM.front().size() : 0;
     for (std::size_t i = 0; i < m_items.size(); ++i)
         m_items[i]->setVisible(false);
+    m_steps = any ? static_cast<int>(shown->plannedPositionsM.size()) - 1 : 0;
+    m_longestM = 0.0;
     for (std::size_t i = 0; i < receivers; ++i) {
         const std::size_t platform = static_cast<std::size_t>(transmitters) + i;
         if (platform >= shown->platforms.size())
@@ -33,8 +37,14 @@ void HorizonPlans::update(const StepRecord *shown, int transmitters, bool show)
         // The plan's first position is step k's, where the UAV now is when the plan's first
         // step was flown (else the greedy one was, and the plan is drawn from where the UAV is).
         QPainterPath line(toScene(shown->platforms[platform].positionM));
-        for (std::size_t h = 1; h < shown->plannedPositionsM.size(); ++h)
+        double lengthM = 0.0;
+        Vec2 previous = shown->platforms[platform].positionM;
+        for (std::size_t h = 1; h < shown->plannedPositionsM.size(); ++h) {
             line.lineTo(toScene(shown->plannedPositionsM[h][i]));
+            lengthM += (shown->plannedPositionsM[h][i] - previous).norm();
+            previous = shown->plannedPositionsM[h][i];
+        }
+        m_longestM = std::max(m_longestM, lengthM);
         m_items[i]->setPath(line);
         m_items[i]->setVisible(true);
     }

@@ -20,10 +20,15 @@ class HorizonPlans {
     // `transmitters` first) when `show`, hides them otherwise or when it has none.
     void update(const StepRecord *shown, int transmitters, bool show);
     int shownCount() const;
+    // Of the plans last shown: their steps ahead and the longest one's length (m).
+    int steps() const { return m_steps; }
+    double longestM() const { return m_longestM; }
 
   private:
     QGraphicsScene *m_scene;
     std::vector<QGraphicsPathItem *> m_items; // per receiver, created at its first plan
+    int m_steps = 0;
+    double m_longestM = 0.0;
 };
 
 } // namespace msts::ui::map

@@ -254,6 +254,11 @@ void MapScene::setShowHorizonPlans(bool show)
         return;
     m_showHorizonPlans = show;
     updateHorizonPlans();
+    // The plan spans H V dt, a kilometre or so: a dot at a whole scenario's scale. Say where it is.
+    if (show && m_horizonPlans->shownCount() > 0)
+        emit statusMessage(tr("Dashed: each UAV's plan %1 steps ahead (%2 km); zoom in on a UAV to see it")
+                               .arg(m_horizonPlans->steps())
+                               .arg(m_horizonPlans->longestM() / 1000.0, 0, 'f', 1));
 }
 
 void MapScene::updateHorizonPlans()

@@ -143,9 +143,9 @@ signals:
     void toolChanged(MapScene::Tool tool);
     void fitAllRequested(); // "Fit all" from the context menu: the view fits
     void entityActivated(const msts::ui::EntityRef &entity); // double-click: e.g. show its properties
-    void statusMessage(const QString &message); // a refused edit or drag, for the status bar
+    void statusMessage(const QString &message); // a refused edit or drag, where the plans are, for the status bar
 
-protected:
+  protected:
     void mousePressEvent(QGraphicsSceneMouseEvent *event) override;
     void mouseMoveEvent(QGraphicsSceneMouseEvent *event) override;
     void mouseReleaseEvent(QGraphicsSceneMouseEvent *event) override;
