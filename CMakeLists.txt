@@ -11,6 +11,9 @@ endif()
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Svg Concurrent Test)
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(NLopt 2.7 REQUIRED CONFIG)
+# Debian's libgeographiclib-dev ships a find module, not a package configuration.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED) # 2.1 in Debian 12
 qt_standard_project_setup()
 
 # libFuzzer targets for the scenario parser (tests/fuzz/, README "Fuzzing"), in a build folder of

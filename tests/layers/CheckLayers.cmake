@@ -4,15 +4,16 @@
 # compiles only because every layer shares one include directory.
 #   cmake -DSOURCE_DIR=<repository> -P CheckLayers.cmake
 cmake_minimum_required(VERSION 3.25)
-set(order model radar filter policy sim scenario output)
+set(order model geo radar filter policy sim scenario output)
 # scenario sits beside sim: neither may include the other.
 set(allowed_model model)
+set(allowed_geo model geo)
 set(allowed_radar model radar)
 set(allowed_filter model radar filter)
 set(allowed_policy model radar filter policy)
 set(allowed_sim model radar filter policy sim)
 set(allowed_scenario model scenario)
-set(allowed_output model radar filter policy sim scenario output)
+set(allowed_output model geo radar filter policy sim scenario output)
 
 set(failures "")
 foreach(layer IN LISTS order)
