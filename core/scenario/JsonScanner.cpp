@@ -469,7 +469,8 @@ bool JsonScanner::word()
     if (w == "true" || w == "false" || w == "null")
         return true;
     if (w == "NaN" || w == "nan" || w == "Infinity" || w == "inf")
-        return fail(start, "'" + std::string(w) + "' is not a JSON number; numbers must be finite");
+        // append, not "'" + std::string(w): GCC 12 warns (-Wrestrict, a false positive) on the latter.
+        return fail(start, std::string("'").append(w).append("' is not a JSON number; numbers must be finite"));
     return fail(start, "unexpected word '" + truncated(std::string(w)) +
                            "' (strings need double quotes; the literals are true, false and null)");
 }
