@@ -1,7 +1,8 @@
 // PolicyContext's constraints (MODEL.md 7.6 and 11.2, docs/model.md 7.6 and 7.8): which headings
-// of a receiver's turn box keep the standoff, stay clear of the zones with a way out, and keep
-// the separation, as a predicate and as intervals.
+// of a receiver's turn box keep the standoff and stay clear of the zones with a way out, and the
+// feasible intervals with the separation (whose pairwise test is PolicySeparation.cpp's).
 #include "model/ZoneGeometry.h"
+#include "policy/EscapeTurns.h"
 #include "policy/PolicyContext.h"
 
 #include <algorithm>
@@ -9,13 +10,17 @@
 #include <limits>
 
 namespace msts {
+
+using escape::closestApproachS;
+using escape::escapeTurns;
+using escape::separationThreatens;
+
 namespace {
 
 constexpr int kScanSamples = 181;        // headings scanned across the turn box for the zones
 constexpr int kEscapeScanSamples = 37;   // for the standoff's escape alone: it forbids one arc or two
 constexpr int kBisections = 30;          // per boundary: to 1e-9 of the box
 constexpr double kDiscToleranceM = 1e-6; // a turn circle touching a zone is clear (rounding)
-constexpr int kMaxEscapeTurns = 720;     // a whole turn at C >= 0.5 deg a step
 
 double tightestTurnRadius(const ReceiverKinematics &r, double stepS)
 {
@@ -29,13 +34,6 @@ bool discClear(const NearbyZones &near, const TurnCircle &disc)
         if (signedDistance(*zone, disc.centreM) < disc.radiusM - kDiscToleranceM)
             return false;
     return !near.keepIn || signedDistance(*near.keepIn, disc.centreM) <= -(disc.radiusM - kDiscToleranceM);
-}
-
-// The steps of an escape from the standoff: enough to turn all the way round at C.
-int escapeTurns(const ReceiverKinematics &r)
-{
-    const double turn = std::min(r.maxTurnRad, kPi);
-    return turn > 0.0 ? std::min(kMaxEscapeTurns, static_cast<int>(std::ceil(2.0 * kPi / turn))) : 0;
 }
 
 // How far ahead an escape is checked, in steps: twice the time to turn all the way round. A
@@ -66,21 +64,6 @@ bool threatens(const PredictedTarget &target, const ReceiverKinematics &r, const
 {
     const ThreatReach threat = threatReach(target, r, standoffM, spreads, steps, stepS);
     return threat.always || (from - positionOf(target.x)).norm() <= threat.limitM;
-}
-
-// When offset + t relative (t >= 0, a straight relative motion) is closest to the origin.
-double closestApproachS(const Vec2 &offset, const Vec2 &relative)
-{
-    const double closing = offset.dot(relative);
-    const double speed2 = relative.squaredNorm();
-    return closing < 0.0 && speed2 > 0.0 ? -closing / speed2 : 0.0;
-}
-
-// Whether two receivers could come within `separation` while both turn all the way round.
-bool separationThreatens(const ReceiverKinematics &a, const ReceiverKinematics &b, double separation, double stepS)
-{
-    const double reach = (std::max(escapeTurns(a), escapeTurns(b)) + 2) * stepS * (a.speedMps + b.speedMps);
-    return (a.positionM - b.positionM).norm() - separation <= reach;
 }
 
 // box minus the forbidden intervals, sorted.
@@ -374,27 +357,6 @@ std::vector<HeadingInterval> PolicyContext::scanIntervals(const std::vector<Head
     return result;
 }
 
-std::vector<ReceiverKinematics> PolicyContext::separationOptions(int receiver) const
-{
-    const HeadingInterval box = turnBox(receiver);
-    std::vector<ReceiverKinematics> options, feasibleOptions;
-    for (int s = 0; s < 9; ++s) {
-        const double h = box.loRad + (box.hiRad - box.loRad) * s / 8;
-        options.push_back(receiverAt(receiver, h));
-        if (headingFeasible(receiver, h))
-            feasibleOptions.push_back(options.back());
-    }
-    return feasibleOptions.empty() ? options : feasibleOptions;
-}
-
-const std::vector<ReceiverKinematics> &SeparationRoom::optionsOf(int receiver) const
-{
-    std::optional<std::vector<ReceiverKinematics>> &options = m_options[receiver];
-    if (!options)
-        options = m_context->separationOptions(receiver);
-    return *options;
-}
-
 PolicyContext::ReceiverFeasibility
 PolicyContext::receiverFeasibility(int receiver, std::span<const ReceiverKinematics> separatedFrom,
                                    const SeparationRoom *room) const
@@ -475,60 +437,6 @@ PolicyContext::feasibleIntervals(int receiver, std::span<const ReceiverKinematic
 {
     const SeparationRoom room(*this);
     return feasibleIntervals(receiverFeasibility(receiver, separatedFrom, leaveRoom ? &room : nullptr));
-}
-
-bool PolicyContext::canSeparate(const ReceiverKinematics &a, const ReceiverKinematics &b) const
-{
-    const double s = minSeparationM() - kBoundaryToleranceM;
-    if ((a.positionM - b.positionM).norm() < s)
-        return false;
-    if (!separationThreatens(a, b, s, stepS))
-        return true;
-    // Both flying straight on from these positions and headings never come closer than s: their
-    // relative motion is a straight line, closest where the gap stops closing.
-    const auto straightOnKeeps = [&](const Vec2 &pa, double ha, const Vec2 &pb, double hb) {
-        const Vec2 offset = pa - pb;
-        const Vec2 relative = a.speedMps * unitVector(ha) - b.speedMps * unitVector(hb);
-        return (offset + closestApproachS(offset, relative) * relative).squaredNorm() >= s * s;
-    };
-    if (straightOnKeeps(a.positionM, a.headingRad, b.positionM, b.headingRad))
-        return true;
-    const int turns = std::max(escapeTurns(a), escapeTurns(b));
-    const double turnA = std::min(a.maxTurnRad, kPi);
-    const double turnB = std::min(b.maxTurnRad, kPi);
-    for (const int sideA : {+1, -1})
-        for (const int sideB : {+1, -1}) {
-            Vec2 pa = a.positionM, pb = b.positionM;
-            double ha = a.headingRad, hb = b.headingRad;
-            for (int h = 0; h < turns; ++h) {
-                ha += sideA * turnA;
-                hb += sideB * turnB;
-                const Vec2 nextA = pa + stepS * a.speedMps * unitVector(ha);
-                const Vec2 nextB = pb + stepS * b.speedMps * unitVector(hb);
-                if (segmentDistance(Vec2::Zero(), pa - pb, nextA - nextB) < s)
-                    break;
-                pa = nextA;
-                pb = nextB;
-                if (straightOnKeeps(pa, ha, pb, hb))
-                    return true;
-            }
-        }
-    return false;
-}
-
-bool PolicyContext::separated(const std::vector<double> &headingsRad) const
-{
-    if (minSeparationM() <= 0.0)
-        return true;
-    std::vector<ReceiverKinematics> ends;
-    for (int i = 0; i < receiverCount(); ++i)
-        if (receivers[i].mobile)
-            ends.push_back(receiverAt(i, headingsRad[i]));
-    for (std::size_t i = 0; i < ends.size(); ++i)
-        for (std::size_t j = 0; j < i; ++j)
-            if (!canSeparate(ends[i], ends[j]))
-                return false;
-    return true;
 }
 
 } // namespace msts
