@@ -121,7 +121,7 @@ HeadingDecision MiaPolicy::decide(const PolicyContext &context)
             feasibility = context.receiverFeasibility(i, placed, &room);
             scanned = !feasibility.holds || feasibility.closedForm.empty();
             m_arcs = feasibility.closedForm;
-            if ((scanned && !scanArcs()) || (!scanned && m_arcs.empty())) {
+            if (scanned ? !scanArcs() : m_arcs.empty()) {
                 place(context.farthestHeading(i, placed)); // the fallback
                 continue;
             }
